@@ -1,0 +1,88 @@
+// Numerical tolerances, in one place per scalar type.
+//
+// Every threshold in gafro (series branches near zero, degeneracy checks, "is this coefficient a
+// structural zero" checks) is taken from Tolerance<T>, so float, double and automatic-differentiation
+// scalars use thresholds that fit their precision. For Eigen::AutoDiffScalar the thresholds are those
+// of its value type, and branches are taken on the value.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+namespace Eigen
+{
+    template <typename DerivativeType>
+    class AutoDiffScalar;
+}
+
+namespace gafro
+{
+    template <class T>
+    struct ScalarTraits
+    {
+        static_assert(std::is_floating_point_v<T>, "gafro scalars are float, double, long double or Eigen::AutoDiffScalar");
+        using Real = T;
+
+        static Real value(const T &x)
+        {
+            return x;
+        }
+    };
+
+    template <class D>
+    struct ScalarTraits<Eigen::AutoDiffScalar<D>>
+    {
+        using Real = typename std::remove_cvref_t<D>::Scalar;
+
+        static Real value(const Eigen::AutoDiffScalar<D> &x)
+        {
+            return x.value();
+        }
+    };
+
+    /// The real value of a scalar (the value of an automatic-differentiation scalar), for branching.
+    template <class T>
+    typename ScalarTraits<T>::Real valueOf(const T &x)
+    {
+        return ScalarTraits<T>::value(x);
+    }
+
+    template <class T>
+    struct Tolerance
+    {
+        using Real = typename ScalarTraits<T>::Real;
+
+        /// Machine epsilon of the scalar type.
+        static constexpr Real epsilon()
+        {
+            return std::numeric_limits<Real>::epsilon();
+        }
+
+        /// Relative size under which a computed coefficient counts as a rounding residue of an exact zero
+        /// (used e.g. to recognise that X * ~X is a scalar).
+        static constexpr Real roundoff()
+        {
+            return Real(256) * epsilon();
+        }
+
+        /// Relative weight under which a primitive is degenerate (coincident or collinear construction
+        /// points, parallel flats): sqrt(epsilon).
+        static Real degenerate()
+        {
+            using std::sqrt;
+            return sqrt(epsilon());
+        }
+
+        /// Angle below which exp, log and their Jacobians switch to Taylor series, which are kept to the
+        /// fourth power: their truncation error (angle^6) is then below epsilon, while the closed forms
+        /// lose at most about epsilon / angle^4 = epsilon^(1/3) of relative accuracy above it.
+        static Real seriesAngle()
+        {
+            using std::cbrt;
+            using std::sqrt;
+            return sqrt(cbrt(epsilon()));
+        }
+    };
+
+}  // namespace gafro

@@ -1,0 +1,36 @@
+// Circles P1 ^ P2 ^ P3.
+#pragma once
+
+#include <gafro/algebra/cga/Plane.hpp>
+#include <gafro/algebra/cga/Point.hpp>
+
+namespace gafro
+{
+    /// The circle through three points, C = P1 ^ P2 ^ P3. Its centre is C ei C (up to weight), its
+    /// carrier plane C ^ ei and its squared radius -C^2 / (ei _| C)^2.
+    template <class T>
+    class Circle : public Multivector<T, blades::e012, blades::e013, blades::e023, blades::e123, blades::e01i, blades::e02i,
+                                      blades::e12i, blades::e03i, blades::e13i, blades::e23i>
+    {
+      public:
+        using Base = Multivector<T, blades::e012, blades::e013, blades::e023, blades::e123, blades::e01i, blades::e02i, blades::e12i,
+                                 blades::e03i, blades::e13i, blades::e23i>;
+        using Base::Base;
+
+        Circle() = default;
+        Circle(const Point<T> &p1, const Point<T> &p2, const Point<T> &p3);
+
+        /// Throws std::domain_error for a flat circle (collinear points: a line).
+        Eigen::Matrix<T, 3, 1> getCenter() const;
+
+        /// Signed squared radius (negative for an imaginary circle).
+        T getSquaredRadius() const;
+
+        /// Throws std::domain_error for a flat or imaginary circle.
+        T getRadius() const;
+
+        /// The carrier plane C ^ ei.
+        Plane<T> getPlane() const;
+    };
+
+}  // namespace gafro

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <gafro/algebra/cga/Line.hpp>
+
+namespace gafro
+{
+    template <class T>
+    Line<T>::Line(const Point<T> &p1, const Point<T> &p2)
+      : Base(p1 ^ p2 ^ Multivector<T, blades::ei>(Eigen::Matrix<T, 1, 1>(T(1))))
+    {}
+
+    template <class T>
+    Eigen::Matrix<T, 3, 1> Line<T>::getDirection() const
+    {
+        const Eigen::Matrix<T, 3, 1> d(this->template get<blades::e01i>(), this->template get<blades::e02i>(), this->template get<blades::e03i>());
+        const T n = d.norm();
+        detail::requireWeight(n, this->maxAbsCoefficient(), "Line::getDirection");
+        return d / n;
+    }
+
+    template <class T>
+    Eigen::Matrix<T, 3, 1> Line<T>::getMoment() const
+    {
+        const Eigen::Matrix<T, 3, 1> d(this->template get<blades::e01i>(), this->template get<blades::e02i>(), this->template get<blades::e03i>());
+        const T n = d.norm();
+        detail::requireWeight(n, this->maxAbsCoefficient(), "Line::getMoment");
+        // x1 ^ x2 has e12 = (x1 x x2)_z, e13 = -(x1 x x2)_y, e23 = (x1 x x2)_x.
+        return Eigen::Matrix<T, 3, 1>(this->template get<blades::e23i>(), -this->template get<blades::e13i>(), this->template get<blades::e12i>()) / n;
+    }
+
+    template <class T>
+    Eigen::Matrix<T, 3, 1> Line<T>::getClosestPointToOrigin() const
+    {
+        return getDirection().cross(getMoment());
+    }
+
+}  // namespace gafro

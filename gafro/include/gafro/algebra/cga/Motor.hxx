@@ -1,0 +1,269 @@
+#pragma once
+
+#include <cmath>
+#include <gafro/algebra/cga/Motor.hpp>
+#include <gafro/algebra/cga/Rotor.hxx>
+#include <gafro/algebra/cga/Translator.hxx>
+#include <stdexcept>
+
+namespace gafro
+{
+    namespace detail
+    {
+        template <class T>
+        Eigen::Matrix<T, 3, 3> hat(const Eigen::Matrix<T, 3, 1> &v)
+        {
+            Eigen::Matrix<T, 3, 3> m;
+            m << T(0), -v.z(), v.y(), v.z(), T(0), -v.x(), -v.y(), v.x(), T(0);
+            return m;
+        }
+
+        /// Coefficients of the SO(3) and SE(3) series, each with its Taylor branch near zero.
+        template <class T>
+        struct ScrewCoefficients
+        {
+            T a;   // (1 - cos t) / t^2
+            T b;   // (t - sin t) / t^3
+            T c;   // (1 - (t / 2) cot(t / 2)) / t^2
+            T q2;  // (t^2 + 2 cos t - 2) / (2 t^4)
+            T q3;  // (2 t - 3 sin t + t cos t) / (2 t^5)
+
+            explicit ScrewCoefficients(const T &theta2)
+            {
+                using std::cos;
+                using std::sin;
+                using std::sqrt;
+                if (valueOf(theta2) < Tolerance<T>::seriesAngle() * Tolerance<T>::seriesAngle())
+                {
+                    const T t4 = theta2 * theta2;
+                    a = T(1) / T(2) - theta2 / T(24) + t4 / T(720);
+                    b = T(1) / T(6) - theta2 / T(120) + t4 / T(5040);
+                    c = T(1) / T(12) + theta2 / T(720) + t4 / T(30240);
+                    q2 = T(1) / T(24) - theta2 / T(720) + t4 / T(40320);
+                    q3 = T(1) / T(120) - theta2 / T(2520) + t4 / T(120960);
+                }
+                else
+                {
+                    const T t = sqrt(theta2);
+                    const T s = sin(t);
+                    const T co = cos(t);
+                    a = (T(1) - co) / theta2;
+                    b = (t - s) / (theta2 * t);
+                    c = (T(1) - T(0.5) * t * s / (T(1) - co)) / theta2;
+                    q2 = (theta2 + T(2) * co - T(2)) / (T(2) * theta2 * theta2);
+                    q3 = (T(2) * t - T(3) * s + t * co) / (T(2) * theta2 * theta2 * t);
+                }
+            }
+        };
+
+        /// Left Jacobian of SO(3), I + a [w] + b [w]^2.
+        template <class T>
+        Eigen::Matrix<T, 3, 3> so3LeftJacobian(const Eigen::Matrix<T, 3, 3> &w, const ScrewCoefficients<T> &k)
+        {
+            return Eigen::Matrix<T, 3, 3>::Identity() + k.a * w + k.b * w * w;
+        }
+
+        /// The coupling block Q(rho, phi) of the SE(3) left Jacobian (Barfoot and Furgale, IEEE T-RO 2014).
+        template <class T>
+        Eigen::Matrix<T, 3, 3> se3Coupling(const Eigen::Matrix<T, 3, 3> &r, const Eigen::Matrix<T, 3, 3> &w, const ScrewCoefficients<T> &k)
+        {
+            const Eigen::Matrix<T, 3, 3> wr = w * r;
+            const Eigen::Matrix<T, 3, 3> rw = r * w;
+            const Eigen::Matrix<T, 3, 3> wrw = wr * w;
+            return T(0.5) * r + k.b * (wr + rw + wrw) + k.q2 * (w * wr + rw * w - T(3) * wrw) + k.q3 * (wrw * w + w * wrw);
+        }
+
+        /// Generator coordinates (e12, e13, e23, e1i, e2i, e3i) to twist coordinates (v, w).
+        template <class T>
+        Eigen::Matrix<T, 6, 6> generatorToTwist()
+        {
+            Eigen::Matrix<T, 6, 6> p = Eigen::Matrix<T, 6, 6>::Zero();
+            p(0, 3) = p(1, 4) = p(2, 5) = T(1);
+            p(3, 2) = T(1);
+            p(4, 1) = T(-1);
+            p(5, 0) = T(1);
+            return p;
+        }
+    }  // namespace detail
+
+    template <class T>
+    Motor<T>::Generator::Generator(const T &e12, const T &e13, const T &e23, const T &e1i, const T &e2i, const T &e3i)
+      : GBase((typename GBase::Parameters() << e12, e13, e23, e1i, e2i, e3i).finished())
+    {}
+
+    template <class T>
+    Motor<T>::Motor() : Base((typename Base::Parameters() << T(1), T(0), T(0), T(0), T(0), T(0), T(0), T(0)).finished())
+    {}
+
+    template <class T>
+    Motor<T>::Motor(const Translator<T> &translator, const Rotor<T> &rotor) : Base(translator * rotor)
+    {}
+
+    template <class T>
+    Motor<T>::Motor(const Rotor<T> &rotor) : Base(rotor)
+    {}
+
+    template <class T>
+    Motor<T>::Motor(const Translator<T> &translator) : Base(translator)
+    {}
+
+    template <class T>
+    Motor<T>::Motor(const Eigen::Transform<T, 3, Eigen::Isometry> &transform)
+      : Motor(Translator<T>(Eigen::Matrix<T, 3, 1>(transform.translation())), Rotor<T>(Eigen::Quaternion<T>(transform.linear())))
+    {}
+
+    template <class T>
+    Motor<T>::Motor(const Eigen::Matrix<T, 4, 4> &matrix)
+    {
+        using std::abs;
+        const Eigen::Matrix<T, 3, 3> r = matrix.template topLeftCorner<3, 3>();
+        const auto error = valueOf(T((r.transpose() * r - Eigen::Matrix<T, 3, 3>::Identity()).cwiseAbs().maxCoeff()));
+        const auto row = valueOf(T((matrix.template bottomRows<1>() - Eigen::Matrix<T, 1, 4>(T(0), T(0), T(0), T(1))).cwiseAbs().maxCoeff()));
+        const auto tolerance = Tolerance<T>::degenerate();
+        if (error > tolerance || valueOf(T(r.determinant())) < 0 || row > tolerance)
+        {
+            throw std::invalid_argument("Motor(Matrix4): not a rigid transformation (|R^T R - I| = " + std::to_string(error) +
+                                        ", det R = " + std::to_string(valueOf(T(r.determinant()))) +
+                                        ", last row off (0, 0, 0, 1) by " + std::to_string(row) + ")");
+        }
+        *this = Motor(Translator<T>(Eigen::Matrix<T, 3, 1>(matrix.template topRightCorner<3, 1>())),
+                      Rotor<T>(Eigen::Quaternion<T>(r)));
+    }
+
+    template <class T>
+    Rotor<T> Motor<T>::getRotor() const
+    {
+        return Rotor<T>(typename Rotor<T>::Parameters(this->vector().template head<4>()));
+    }
+
+    template <class T>
+    Eigen::Matrix<T, 3, 1> Motor<T>::getTranslation() const
+    {
+        // M = R + U ei with U = -0.5 t R, so t = -2 U ~R.
+        const auto &m = this->vector();
+        const Multivector<T, blades::e1, blades::e2, blades::e3, blades::e123> u(
+          typename Multivector<T, blades::e1, blades::e2, blades::e3, blades::e123>::Parameters(m(4), m(5), m(6), m(7)));
+        const Multivector<T, blades::e1, blades::e2, blades::e3> t = selectGrade<1>(u * reverse(getRotor()));
+        return T(-2) * t.vector();
+    }
+
+    template <class T>
+    Translator<T> Motor<T>::getTranslator() const
+    {
+        return Translator<T>(getTranslation());
+    }
+
+    template <class T>
+    Eigen::Matrix<T, 4, 4> Motor<T>::toTransformationMatrix() const
+    {
+        Eigen::Matrix<T, 4, 4> m = Eigen::Matrix<T, 4, 4>::Identity();
+        m.template topLeftCorner<3, 3>() = getRotor().toRotationMatrix();
+        m.template topRightCorner<3, 1>() = getTranslation();
+        return m;
+    }
+
+    template <class T>
+    Eigen::Transform<T, 3, Eigen::Isometry> Motor<T>::toIsometry() const
+    {
+        return Eigen::Transform<T, 3, Eigen::Isometry>(toTransformationMatrix());
+    }
+
+    template <class T>
+    Motor<T> Motor<T>::exp(const Generator &generator)
+    {
+        const auto &g = generator.vector();
+        const Eigen::Matrix<T, 3, 1> w(g(2), -g(1), g(0));
+        const Eigen::Matrix<T, 3, 1> v = g.template tail<3>();
+        const detail::ScrewCoefficients<T> k(w.squaredNorm());
+        const Eigen::Matrix<T, 3, 1> wv = w.cross(v);
+        const Eigen::Matrix<T, 3, 1> t = v + k.a * wv + k.b * w.cross(wv);
+        const Rotor<T> rotor = Rotor<T>::exp(typename Rotor<T>::Generator(g(0), g(1), g(2)));
+        return Motor(Translator<T>(t), rotor);
+    }
+
+    template <class T>
+    auto Motor<T>::log() const -> Generator
+    {
+        typename Rotor<T>::Parameters r = this->vector().template head<4>();
+        const T scale = r.norm();
+        const T sign = valueOf(r(0)) < 0 ? T(-1) : T(1);
+        const Motor unit(typename Base::Parameters(this->vector() * (sign / scale)));
+        const typename Rotor<T>::Generator b = unit.getRotor().log();
+        const Eigen::Matrix<T, 3, 1> w(b.vector()(2), -b.vector()(1), b.vector()(0));
+        const Eigen::Matrix<T, 3, 1> t = unit.getTranslation();
+        const detail::ScrewCoefficients<T> k(w.squaredNorm());
+        const Eigen::Matrix<T, 3, 1> wt = w.cross(t);
+        const Eigen::Matrix<T, 3, 1> v = t - T(0.5) * wt + k.c * w.cross(wt);
+        return Generator(b.vector()(0), b.vector()(1), b.vector()(2), v.x(), v.y(), v.z());
+    }
+
+    template <class T>
+    auto Motor<T>::expJacobian(const Generator &generator) -> Jacobian
+    {
+        const Eigen::Matrix<T, 6, 6> p = detail::generatorToTwist<T>();
+        const Eigen::Matrix<T, 6, 1> xi = p * generator.vector();
+        // Right Jacobian J_r(xi) = J_l(-xi).
+        const Eigen::Matrix<T, 3, 3> r = detail::hat<T>(-xi.template head<3>());
+        const Eigen::Matrix<T, 3, 3> w = detail::hat<T>(-xi.template tail<3>());
+        const detail::ScrewCoefficients<T> k(xi.template tail<3>().squaredNorm());
+        Jacobian j = Jacobian::Zero();
+        j.template topLeftCorner<3, 3>() = detail::so3LeftJacobian(w, k);
+        j.template bottomRightCorner<3, 3>() = j.template topLeftCorner<3, 3>();
+        j.template topRightCorner<3, 3>() = detail::se3Coupling(r, w, k);
+        return p.transpose() * j * p;
+    }
+
+    template <class T>
+    auto Motor<T>::logJacobian() const -> Jacobian
+    {
+        const Eigen::Matrix<T, 6, 6> p = detail::generatorToTwist<T>();
+        const Eigen::Matrix<T, 6, 1> xi = p * log().vector();
+        const Eigen::Matrix<T, 3, 3> r = detail::hat<T>(-xi.template head<3>());
+        const Eigen::Matrix<T, 3, 3> w = detail::hat<T>(-xi.template tail<3>());
+        const detail::ScrewCoefficients<T> k(xi.template tail<3>().squaredNorm());
+        // Inverse of the SO(3) left Jacobian: I - [w] / 2 + c [w]^2.
+        const Eigen::Matrix<T, 3, 3> inverse = Eigen::Matrix<T, 3, 3>::Identity() - T(0.5) * w + k.c * w * w;
+        Jacobian j = Jacobian::Zero();
+        j.template topLeftCorner<3, 3>() = inverse;
+        j.template bottomRightCorner<3, 3>() = inverse;
+        j.template topRightCorner<3, 3>() = -inverse * detail::se3Coupling(r, w, k) * inverse;
+        return p.transpose() * j * p;
+    }
+
+    template <class T>
+    Motor<T> Motor<T>::inverse() const
+    {
+        return Motor(this->reverse());
+    }
+
+    template <class T>
+    template <class X>
+        requires std::is_base_of_v<detail::MultivectorTag, X>
+    X Motor<T>::apply(const X &object) const
+    {
+        if constexpr (X::blade_mask == Point<T>::blade_mask)
+        {
+            // Y = w e0 + y + h ei. R Y ~R = w e0 + R y ~R + h ei, then the translation by t gives
+            // w e0 + (y' + w t) + (h + y'.t + 0.5 w t^2) ei.
+            const auto &m = this->vector();
+            const auto &x = object.vector();
+            const T &s = m(0);
+            const Eigen::Matrix<T, 3, 1> q(-m(3), m(2), -m(1));  // quaternion vector part
+            const Eigen::Matrix<T, 3, 1> y = x.template segment<3>(1);
+            const Eigen::Matrix<T, 3, 1> c = T(2) * q.cross(y);
+            const Eigen::Matrix<T, 3, 1> rotated = y + s * c + q.cross(c);
+            const Eigen::Matrix<T, 3, 1> t = getTranslation();
+            const T &w = x(0);
+            typename X::Parameters out;
+            out(0) = w;
+            out.template segment<3>(1) = rotated + w * t;
+            out(4) = x(4) + rotated.dot(t) + T(0.5) * w * t.squaredNorm();
+            return X(out);
+        }
+        else
+        {
+            return Base::apply(object);
+        }
+    }
+
+}  // namespace gafro
