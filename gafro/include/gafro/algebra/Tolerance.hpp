@@ -75,13 +75,13 @@ namespace gafro
         }
 
         /// Angle below which exp, log and their Jacobians switch to Taylor series, which are kept to the
-        /// fourth power: their truncation error (angle^6) is then below epsilon, while the closed forms
-        /// lose at most about epsilon / angle^4 = epsilon^(1/3) of relative accuracy above it.
+        /// sixth power. At epsilon^(1/8) the truncation error (angle^8 times a small coefficient) is below
+        /// epsilon, and the closed forms above it lose at most epsilon / angle^4 = sqrt(epsilon) of relative
+        /// accuracy in their most cancelling coefficient, which multiplies a term of order angle^3.
         static Real seriesAngle()
         {
-            using std::cbrt;
             using std::sqrt;
-            return sqrt(cbrt(epsilon()));
+            return sqrt(sqrt(sqrt(epsilon())));
         }
     };
 

@@ -16,6 +16,9 @@ namespace gafro
         using Base = Multivector<T, blades::e012, blades::e013, blades::e023, blades::e123, blades::e01i, blades::e02i, blades::e12i,
                                  blades::e03i, blades::e13i, blades::e23i>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        Circle(const Base &other) : Base(other)
+        {}
 
         Circle() = default;
         Circle(const Point<T> &p1, const Point<T> &p2, const Point<T> &p3);

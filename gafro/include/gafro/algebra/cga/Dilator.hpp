@@ -13,6 +13,9 @@ namespace gafro
       public:
         using Base = Versor<Dilator<T>, T, blades::scalar, blades::e0i>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        Dilator(const Base &other) : Base(other)
+        {}
 
         /// The identity.
         Dilator();

@@ -33,9 +33,10 @@ namespace gafro
     template <class T>
     T Dilator<T>::log() const
     {
-        using std::atanh;
+        using std::log;
         const auto &v = this->vector();
-        return T(2) * atanh(v(1) / v(0));
+        const T x = v(1) / v(0);  // tanh(l / 2)
+        return log((T(1) + x) / (T(1) - x));
     }
 
     template <class T>

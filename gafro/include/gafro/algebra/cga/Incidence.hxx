@@ -109,7 +109,7 @@ namespace gafro
         const Eigen::Matrix<T, 3, 1> c = sphere.getCenter();
         const Eigen::Matrix<T, 3, 1> offset = point.getEuclideanPoint() - c;
         const T n = offset.norm();
-        detail::requireWeight(n, sphere.getRadius() + T(1), "project(Point, Sphere)");
+        detail::requireWeight(n, valueOf(T(sphere.getRadius() + T(1))), "project(Point, Sphere)");
         return Point<T>(Eigen::Matrix<T, 3, 1>(c + offset * (sphere.getRadius() / n)));
     }
 

@@ -14,6 +14,9 @@ namespace gafro
       public:
         using Base = Multivector<T, blades::e01i, blades::e02i, blades::e12i, blades::e03i, blades::e13i, blades::e23i>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        Line(const Base &other) : Base(other)
+        {}
 
         Line() = default;
         Line(const Point<T> &p1, const Point<T> &p2);

@@ -25,12 +25,18 @@ namespace gafro
         using Base = Versor<Motor<T>, T, blades::scalar, blades::e12, blades::e13, blades::e23, blades::e1i, blades::e2i, blades::e3i,
                             blades::e123i>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        Motor(const Base &other) : Base(other)
+        {}
 
         class Generator : public Multivector<T, blades::e12, blades::e13, blades::e23, blades::e1i, blades::e2i, blades::e3i>
         {
           public:
             using GBase = Multivector<T, blades::e12, blades::e13, blades::e23, blades::e1i, blades::e2i, blades::e3i>;
             using GBase::GBase;
+            /// From the Multivector of the same blades (inherited constructors do not cover it).
+            Generator(const GBase &other) : GBase(other)
+            {}
             Generator() = default;
             Generator(const T &e12, const T &e13, const T &e23, const T &e1i, const T &e2i, const T &e3i);
         };

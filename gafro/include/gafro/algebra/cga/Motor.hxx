@@ -36,11 +36,12 @@ namespace gafro
                 if (valueOf(theta2) < Tolerance<T>::seriesAngle() * Tolerance<T>::seriesAngle())
                 {
                     const T t4 = theta2 * theta2;
-                    a = T(1) / T(2) - theta2 / T(24) + t4 / T(720);
-                    b = T(1) / T(6) - theta2 / T(120) + t4 / T(5040);
-                    c = T(1) / T(12) + theta2 / T(720) + t4 / T(30240);
-                    q2 = T(1) / T(24) - theta2 / T(720) + t4 / T(40320);
-                    q3 = T(1) / T(120) - theta2 / T(2520) + t4 / T(120960);
+                    const T t6 = t4 * theta2;
+                    a = T(1) / T(2) - theta2 / T(24) + t4 / T(720) - t6 / T(40320);
+                    b = T(1) / T(6) - theta2 / T(120) + t4 / T(5040) - t6 / T(362880);
+                    c = T(1) / T(12) + theta2 / T(720) + t4 / T(30240) + t6 / T(1209600);
+                    q2 = T(1) / T(24) - theta2 / T(720) + t4 / T(40320) - t6 / T(3628800);
+                    q3 = T(1) / T(120) - theta2 / T(2520) + t4 / T(120960) - t6 / T(9979200);
                 }
                 else
                 {

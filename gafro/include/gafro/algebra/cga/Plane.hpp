@@ -14,6 +14,9 @@ namespace gafro
       public:
         using Base = Multivector<T, blades::e012i, blades::e013i, blades::e023i, blades::e123i>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        Plane(const Base &other) : Base(other)
+        {}
 
         Plane() = default;
         Plane(const Point<T> &p1, const Point<T> &p2, const Point<T> &p3);

@@ -18,6 +18,9 @@ namespace gafro
       public:
         using Base = Multivector<T, blades::e0, blades::e1, blades::e2, blades::e3, blades::ei>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        Point(const Base &other) : Base(other)
+        {}
 
         /// The origin e0.
         Point();
@@ -32,6 +35,11 @@ namespace gafro
 
         /// The same point with weight one (differs from Multivector::normalized: a point's reverse norm is 0).
         Point normalized() const;
+
+      private:
+        /// Largest of |e0|, |e1|, |e2|, |e3|: the weight is degenerate when small against these (a flat or
+        /// infinite point), not against the ei coefficient, which grows with the squared distance.
+        typename ScalarTraits<T>::Real euclideanScale() const;
     };
 
     namespace detail

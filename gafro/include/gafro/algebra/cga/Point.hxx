@@ -49,16 +49,28 @@ namespace gafro
     }
 
     template <class T>
+    typename ScalarTraits<T>::Real Point<T>::euclideanScale() const
+    {
+        using std::abs;
+        typename ScalarTraits<T>::Real m = 0;
+        for (int k = 0; k < 4; ++k)
+        {
+            m = std::max(m, static_cast<typename ScalarTraits<T>::Real>(abs(valueOf(this->vector()(k)))));
+        }
+        return m;
+    }
+
+    template <class T>
     Eigen::Matrix<T, 3, 1> Point<T>::getEuclideanPoint() const
     {
-        detail::requireWeight(weight(), this->maxAbsCoefficient(), "Point::getEuclideanPoint");
+        detail::requireWeight(weight(), euclideanScale(), "Point::getEuclideanPoint");
         return this->vector().template segment<3>(1) / weight();
     }
 
     template <class T>
     Point<T> Point<T>::normalized() const
     {
-        detail::requireWeight(weight(), this->maxAbsCoefficient(), "Point::normalized");
+        detail::requireWeight(weight(), euclideanScale(), "Point::normalized");
         return Point(typename Base::Parameters(this->vector() / weight()));
     }
 

@@ -16,6 +16,9 @@ namespace gafro
         using Base = Multivector<T, blades::e01, blades::e02, blades::e12, blades::e03, blades::e13, blades::e23, blades::e0i,
                                  blades::e1i, blades::e2i, blades::e3i>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        PointPair(const Base &other) : Base(other)
+        {}
 
         PointPair() = default;
         PointPair(const Point<T> &p1, const Point<T> &p2);

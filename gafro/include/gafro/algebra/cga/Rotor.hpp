@@ -15,6 +15,9 @@ namespace gafro
       public:
         using Base = Versor<Rotor<T>, T, blades::scalar, blades::e12, blades::e13, blades::e23>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        Rotor(const Base &other) : Base(other)
+        {}
 
         /// The Euclidean bivector b12 e12 + b13 e13 + b23 e23 of a rotation. As an argument of exp its
         /// norm is the angle.
@@ -23,6 +26,9 @@ namespace gafro
           public:
             using GBase = Multivector<T, blades::e12, blades::e13, blades::e23>;
             using GBase::GBase;
+            /// From the Multivector of the same blades (inherited constructors do not cover it).
+            Generator(const GBase &other) : GBase(other)
+            {}
             Generator() = default;
             Generator(const T &e12, const T &e13, const T &e23);
         };

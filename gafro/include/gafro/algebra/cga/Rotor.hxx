@@ -49,8 +49,9 @@ namespace gafro
         T c, s;  // cos(theta / 2), sin(theta / 2) / theta
         if (valueOf(theta2) < Tolerance<T>::seriesAngle() * Tolerance<T>::seriesAngle())
         {
-            c = T(1) - theta2 / T(8) + theta2 * theta2 / T(384);
-            s = T(0.5) - theta2 / T(48) + theta2 * theta2 / T(3840);
+            const T t4 = theta2 * theta2;
+            c = T(1) - theta2 / T(8) + t4 / T(384) - t4 * theta2 / T(46080);
+            s = T(0.5) - theta2 / T(48) + t4 / T(3840) - t4 * theta2 / T(645120);
         }
         else
         {
@@ -76,7 +77,7 @@ namespace gafro
         T factor;  // theta / s with s = sin(theta / 2)
         if (valueOf(s2) < Tolerance<T>::seriesAngle() * Tolerance<T>::seriesAngle())
         {
-            factor = T(2) * (T(1) + s2 / T(6) + T(3) * s2 * s2 / T(40));
+            factor = T(2) * (T(1) + s2 / T(6) + T(3) * s2 * s2 / T(40) + T(5) * s2 * s2 * s2 / T(112));
         }
         else
         {

@@ -13,6 +13,9 @@ namespace gafro
       public:
         using Base = Multivector<T, blades::e0123, blades::e012i, blades::e013i, blades::e023i, blades::e123i>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        Sphere(const Base &other) : Base(other)
+        {}
 
         Sphere() = default;
         Sphere(const Point<T> &p1, const Point<T> &p2, const Point<T> &p3, const Point<T> &p4);

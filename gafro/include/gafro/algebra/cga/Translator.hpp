@@ -12,6 +12,9 @@ namespace gafro
       public:
         using Base = Versor<Translator<T>, T, blades::scalar, blades::e1i, blades::e2i, blades::e3i>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        Translator(const Base &other) : Base(other)
+        {}
 
         /// The translation t as x e1i + y e2i + z e3i.
         class Generator : public Multivector<T, blades::e1i, blades::e2i, blades::e3i>
@@ -19,6 +22,9 @@ namespace gafro
           public:
             using GBase = Multivector<T, blades::e1i, blades::e2i, blades::e3i>;
             using GBase::GBase;
+            /// From the Multivector of the same blades (inherited constructors do not cover it).
+            Generator(const GBase &other) : GBase(other)
+            {}
             Generator() = default;
             Generator(const T &x, const T &y, const T &z);
         };

@@ -13,6 +13,9 @@ namespace gafro
       public:
         using Base = Multivector<T, blades::e1, blades::e2, blades::e3>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        Vector(const Base &other) : Base(other)
+        {}
 
         Vector() = default;
         Vector(const T &x, const T &y, const T &z);
@@ -29,6 +32,9 @@ namespace gafro
       public:
         using Base = Multivector<T, blades::e1i, blades::e2i, blades::e3i>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        DirectionVector(const Base &other) : Base(other)
+        {}
 
         DirectionVector() = default;
         DirectionVector(const T &x, const T &y, const T &z);
@@ -44,6 +50,9 @@ namespace gafro
       public:
         using Base = Multivector<T, blades::e01, blades::e02, blades::e03>;
         using Base::Base;
+        /// From the Multivector of the same blades (inherited constructors do not cover it).
+        TangentVector(const Base &other) : Base(other)
+        {}
 
         TangentVector() = default;
         TangentVector(const T &x, const T &y, const T &z);

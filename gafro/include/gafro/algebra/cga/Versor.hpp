@@ -17,6 +17,10 @@ namespace gafro
 
         Versor() = default;
 
+        /// From the Multivector of the same blades; inherited by the derived versors.
+        Versor(const Base &other) : Base(other)
+        {}
+
         template <class X>
             requires std::is_base_of_v<detail::MultivectorTag, X>
         X apply(const X &object) const

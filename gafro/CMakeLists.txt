@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.16)
+project(gafro VERSION 0.1.0 LANGUAGES CXX)
+
+# gafro is header-only. It builds standalone (cmake -S gafro -B build) and as a catkin package.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+find_package(catkin QUIET)
+if(catkin_FOUND AND DEFINED CATKIN_DEVEL_PREFIX)
+  set(GAFRO_CATKIN ON)
+else()
+  set(GAFRO_CATKIN OFF)
+endif()
+
+add_library(gafro INTERFACE)
+add_library(gafro::gafro ALIAS gafro)
+target_include_directories(gafro INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(gafro INTERFACE Eigen3::Eigen)
+# Only the language level is required of users; no optimisation or architecture flags.
+target_compile_features(gafro INTERFACE cxx_std_20)
+
+if(GAFRO_CATKIN)
+  catkin_package(INCLUDE_DIRS include DEPENDS EIGEN3)
+endif()
+
+include(CMakePackageConfigHelpers)
+include(GNUInstallDirs)
+install(TARGETS gafro EXPORT gafroTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT gafroTargets NAMESPACE gafro:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gafro)
+configure_package_config_file(cmake/gafroConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/gafroConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gafro)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gafroConfigVersion.cmake COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gafroConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/gafroConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gafro)
+
+option(GAFRO_BUILD_TESTS "Build the gafro tests" ON)
+option(GAFRO_BUILD_BENCHMARKS "Build the gafro benchmarks (needs Google Benchmark)" ON)
+
+if(GAFRO_BUILD_TESTS AND (NOT GAFRO_CATKIN OR CATKIN_ENABLE_TESTING))
+  if(NOT GAFRO_CATKIN)
+    enable_testing()
+  endif()
+  add_subdirectory(tests)
+endif()
+
+if(GAFRO_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(benchmark)
+  else()
+    message(STATUS "gafro: Google Benchmark not found, benchmarks not built")
+  endif()
+endif()

@@ -1,0 +1,44 @@
+# gafro tests. Under catkin the GoogleTest programs are catkin gtests (run by `catkin_make run_tests`);
+# standalone they are CTest tests. The compile-fail tests are CTest tests in both cases.
+
+if(NOT GAFRO_CATKIN)
+  find_package(GTest REQUIRED)
+endif()
+
+function(gafro_add_gtest name)
+  if(GAFRO_CATKIN)
+    catkin_add_gtest(${name} ${ARGN})
+    if(NOT TARGET ${name})
+      message(FATAL_ERROR "gafro: GoogleTest not found (install libgtest-dev); the test ${name} cannot be built")
+    endif()
+    target_link_libraries(${name} gafro::gafro GTest::gtest_main)
+  else()
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} gafro::gafro GTest::gtest GTest::gtest_main)
+    add_test(NAME ${name} COMMAND ${name})
+  endif()
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+
+gafro_add_gtest(gafro_test_reference_algebra test_reference_algebra.cpp)
+gafro_add_gtest(gafro_test_multivector test_multivector.cpp)
+gafro_add_gtest(gafro_test_primitives test_primitives.cpp)
+gafro_add_gtest(gafro_test_versors test_versors.cpp)
+
+# Compile-fail tests: each source must fail to compile with the stated diagnostic when
+# GAFRO_EXPECT_COMPILE_ERROR is defined, and compile cleanly without it (the control, which shows the
+# failure comes from the checked line and not from something else in the file).
+function(gafro_add_compile_fail_test name source regex)
+  add_library(${name}_control OBJECT EXCLUDE_FROM_ALL compile_fail/${source})
+  target_link_libraries(${name}_control PRIVATE gafro::gafro)
+  add_library(${name} OBJECT EXCLUDE_FROM_ALL compile_fail/${source})
+  target_link_libraries(${name} PRIVATE gafro::gafro)
+  target_compile_definitions(${name} PRIVATE GAFRO_EXPECT_COMPILE_ERROR)
+  add_test(NAME ${name}_control COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${name}_control)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${name})
+  set_tests_properties(${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+
+gafro_add_compile_fail_test(gafro_compile_fail_missing_blade missing_blade.cpp "has\\(blade\\)")
+gafro_add_compile_fail_test(gafro_compile_fail_bivector_to_point bivector_to_point.cpp "BladesFitInto")
+gafro_add_compile_fail_test(gafro_compile_fail_unordered_blades unordered_blades.cpp "blades must be listed in strictly ascending order")

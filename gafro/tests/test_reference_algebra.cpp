@@ -1,0 +1,299 @@
+// The library's products against an independent brute-force algebra.
+//
+// The reference works with dense 32-component multivectors in the orthonormal basis e1, e2, e3, e+, e-
+// (e+^2 = 1, e-^2 = -1), where the geometric product of basis blades is the classic bitmask rule: the
+// XOR of the masks, the sign of the reordering, and the metric signs of the shared vectors. The null
+// basis enters only through e0 = (e- - e+) / 2 and ei = e- + e+. No table or code of the library is used.
+#include <Eigen/Dense>
+#include <bit>
+#include <gafro/gafro.hpp>
+#include <gtest/gtest.h>
+#include <random>
+
+namespace
+{
+    using Dense = Eigen::Matrix<double, 32, 1>;
+
+    // Orthonormal basis bits: 0 = e1, 1 = e2, 2 = e3, 3 = e+, 4 = e-.
+    double orthonormalSquare(int bit)
+    {
+        return bit == 4 ? -1.0 : 1.0;
+    }
+
+    // Sign of reordering the product of two ascending bitmask blades into ascending order.
+    double reorderingSign(unsigned a, unsigned b)
+    {
+        int swaps = 0;
+        a >>= 1;
+        while (a != 0)
+        {
+            swaps += std::popcount(a & b);
+            a >>= 1;
+        }
+        return (swaps % 2 == 0) ? 1.0 : -1.0;
+    }
+
+    Dense referenceProduct(const Dense &x, const Dense &y, int kind)  // kind: 0 geometric, 1 outer, 2 inner, 3 left, 4 right
+    {
+        Dense out = Dense::Zero();
+        for (unsigned a = 0; a < 32; ++a)
+        {
+            for (unsigned b = 0; b < 32; ++b)
+            {
+                if (x(a) == 0.0 || y(b) == 0.0)
+                {
+                    continue;
+                }
+                double s = reorderingSign(a, b);
+                for (int bit = 0; bit < 5; ++bit)
+                {
+                    if ((a & b) & (1u << bit))
+                    {
+                        s *= orthonormalSquare(bit);
+                    }
+                }
+                const unsigned k = a ^ b;
+                const int r = std::popcount(a), t = std::popcount(b), g = std::popcount(k);
+                bool keep = true;
+                switch (kind)
+                {
+                    case 1:
+                        keep = g == r + t;
+                        break;
+                    case 2:
+                        keep = g == std::abs(r - t);
+                        break;
+                    case 3:
+                        keep = t >= r && g == t - r;
+                        break;
+                    case 4:
+                        keep = r >= t && g == r - t;
+                        break;
+                    default:
+                        break;
+                }
+                if (keep)
+                {
+                    out(k) += s * x(a) * y(b);
+                }
+            }
+        }
+        return out;
+    }
+
+    // Null basis vector (bit 0 = e0, 1..3 = e1..e3, 4 = ei) in the orthonormal basis.
+    Dense nullVector(int bit)
+    {
+        Dense v = Dense::Zero();
+        switch (bit)
+        {
+            case 0:
+                v(1u << 4) = 0.5;
+                v(1u << 3) = -0.5;
+                break;
+            case 4:
+                v(1u << 4) = 1.0;
+                v(1u << 3) = 1.0;
+                break;
+            default:
+                v(1u << (bit - 1)) = 1.0;
+        }
+        return v;
+    }
+
+    struct BasisChange
+    {
+        Eigen::Matrix<double, 32, 32> to_orthonormal;  // column m: the null blade m
+        Eigen::Matrix<double, 32, 32> to_null;
+
+        BasisChange()
+        {
+            for (unsigned m = 0; m < 32; ++m)
+            {
+                Dense blade = Dense::Zero();
+                blade(0) = 1.0;
+                for (int bit = 0; bit < 5; ++bit)
+                {
+                    if (m & (1u << bit))
+                    {
+                        blade = referenceProduct(blade, nullVector(bit), 1);
+                    }
+                }
+                to_orthonormal.col(m) = blade;
+            }
+            to_null = to_orthonormal.fullPivLu().inverse();
+            // The entries are dyadic rationals; rounding removes the LU's rounding residue, and the check below
+            // proves the rounded matrix is the exact inverse.
+            to_null = (to_null * 64.0).array().round().matrix() / 64.0;
+        }
+    };
+
+    const BasisChange &basis()
+    {
+        static const BasisChange b;
+        return b;
+    }
+
+    Dense referenceNullProduct(const Dense &x, const Dense &y, int kind)
+    {
+        return basis().to_null * referenceProduct(basis().to_orthonormal * x, basis().to_orthonormal * y, kind);
+    }
+
+    using Full = gafro::MultivectorFromMask<double, 0xFFFFFFFFu>;
+
+    Full fromDense(const Dense &d)
+    {
+        return Full(d);
+    }
+
+    Dense toDense(const Full &f)
+    {
+        return f.vector();
+    }
+
+    template <class E>
+    Dense denseOf(const E &expression)
+    {
+        return toDense(Full(expression));
+    }
+
+    Dense randomIntegerMultivector(std::mt19937 &rng)
+    {
+        std::uniform_int_distribution<int> d(-4, 4);
+        Dense x;
+        for (int k = 0; k < 32; ++k)
+        {
+            x(k) = d(rng);
+        }
+        return x;
+    }
+}  // namespace
+
+TEST(ReferenceAlgebra, BasisChangeIsExact)
+{
+    EXPECT_EQ(basis().to_null * basis().to_orthonormal, (Eigen::Matrix<double, 32, 32>::Identity()));
+}
+
+TEST(ReferenceAlgebra, MetricOfTheNullBasis)
+{
+    const auto dot = [](int a, int b) { return referenceProduct(nullVector(a), nullVector(b), 2)(0); };
+    EXPECT_EQ(dot(0, 0), 0.0);
+    EXPECT_EQ(dot(4, 4), 0.0);
+    EXPECT_EQ(dot(0, 4), -1.0);
+    EXPECT_EQ(dot(1, 1), 1.0);
+    EXPECT_EQ(dot(1, 2), 0.0);
+}
+
+TEST(ReferenceAlgebra, EveryBasisBladePairAgreesForEveryProduct)
+{
+    int compared = 0;
+    for (int a = 0; a < 32; ++a)
+    {
+        for (int b = 0; b < 32; ++b)
+        {
+            Dense x = Dense::Zero(), y = Dense::Zero();
+            x(a) = 1.0;
+            y(b) = 1.0;
+            const Full fx = fromDense(x), fy = fromDense(y);
+            const std::string where = gafro::bladeName(a) + " with " + gafro::bladeName(b);
+            EXPECT_EQ(denseOf(fx * fy), referenceNullProduct(x, y, 0)) << "geometric product of " << where;
+            EXPECT_EQ(denseOf(fx ^ fy), referenceNullProduct(x, y, 1)) << "outer product of " << where;
+            EXPECT_EQ(denseOf(fx | fy), referenceNullProduct(x, y, 2)) << "inner product of " << where;
+            EXPECT_EQ(denseOf(gafro::leftContraction(fx, fy)), referenceNullProduct(x, y, 3)) << "left contraction of " << where;
+            EXPECT_EQ(denseOf(gafro::rightContraction(fx, fy)), referenceNullProduct(x, y, 4)) << "right contraction of " << where;
+            ++compared;
+        }
+    }
+    EXPECT_EQ(compared, 1024);
+}
+
+TEST(ReferenceAlgebra, DenseProductsOfRandomIntegerMultivectors)
+{
+    std::mt19937 rng(7);
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        const Dense x = randomIntegerMultivector(rng), y = randomIntegerMultivector(rng);
+        const Full fx = fromDense(x), fy = fromDense(y);
+        EXPECT_EQ(denseOf(fx * fy), referenceNullProduct(x, y, 0));
+        EXPECT_EQ(denseOf(fx ^ fy), referenceNullProduct(x, y, 1));
+        EXPECT_EQ(denseOf(fx | fy), referenceNullProduct(x, y, 2));
+        // Nested expressions: (x y) z and x + y z - z.
+        const Dense z = randomIntegerMultivector(rng);
+        const Full fz = fromDense(z);
+        EXPECT_EQ(denseOf(fx * fy * fz), referenceNullProduct(referenceNullProduct(x, y, 0), z, 0));
+        EXPECT_EQ(denseOf(fx + fy * fz - fz), Dense(x + referenceNullProduct(y, z, 0) - z));
+    }
+}
+
+TEST(ReferenceAlgebra, SparseTypesAgreeWithTheDenseReference)
+{
+    using namespace gafro;
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> d(-4, 4);
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        Motor<double> m;
+        Point<double> p;
+        Line<double> l;
+        for (int k = 0; k < 8; ++k)
+        {
+            m.vector()(k) = d(rng);
+        }
+        for (int k = 0; k < 5; ++k)
+        {
+            p.vector()(k) = d(rng);
+        }
+        for (int k = 0; k < 6; ++k)
+        {
+            l.vector()(k) = d(rng);
+        }
+        const Dense dm = toDense(Full(m)), dp = toDense(Full(p)), dl = toDense(Full(l));
+        EXPECT_EQ(denseOf(m * p), referenceNullProduct(dm, dp, 0));
+        EXPECT_EQ(denseOf(p ^ l), referenceNullProduct(dp, dl, 1));
+        EXPECT_EQ(denseOf(p | l), referenceNullProduct(dp, dl, 2));
+        EXPECT_EQ(denseOf(sandwich(m, l)), referenceNullProduct(referenceNullProduct(dm, dl, 0), toDense(Full(m.reverse())), 0));
+        // Evaluating a single blade of a nested product gives the same value as evaluating the whole.
+        const auto expression = m * l * m.reverse();
+        EXPECT_EQ(expression.get<blades::e12i>(), denseOf(expression)(blades::e12i));
+    }
+}
+
+TEST(ReferenceAlgebra, UnaryOperations)
+{
+    std::mt19937 rng(3);
+    Dense pseudoscalar = Dense::Zero();
+    pseudoscalar(31) = 1.0;
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        const Dense x = randomIntegerMultivector(rng);
+        const Full fx = fromDense(x);
+
+        // Reverse: in the orthonormal basis, each blade of grade g times (-1)^(g(g-1)/2).
+        Dense reversed = basis().to_orthonormal * x;
+        for (int k = 0; k < 32; ++k)
+        {
+            const int g = std::popcount(static_cast<unsigned>(k));
+            reversed(k) *= ((g * (g - 1) / 2) % 2 == 0) ? 1.0 : -1.0;
+        }
+        EXPECT_EQ(toDense(fx.reverse()), Dense(basis().to_null * reversed));
+
+        // Dual X I^-1 with I^-1 computed in the reference: I I^-1 = 1 and I^2 = -1, so I^-1 = -I.
+        const Dense i2 = referenceNullProduct(pseudoscalar, pseudoscalar, 0);
+        EXPECT_EQ(i2(0), -1.0);
+        EXPECT_EQ(toDense(Full(fx.dual())), referenceNullProduct(x, Dense(-pseudoscalar), 0));
+
+        // Grade selection.
+        const Dense g2 = toDense(Full(fx.grade<2>()));
+        for (int k = 0; k < 32; ++k)
+        {
+            EXPECT_EQ(g2(k), std::popcount(static_cast<unsigned>(k)) == 2 ? x(k) : 0.0);
+        }
+
+        // Inverse of a general multivector (the linear-solve path): X X^-1 = 1 in the reference.
+        const Dense inverse = toDense(fx.inverse());
+        Dense one = Dense::Zero();
+        one(0) = 1.0;
+        EXPECT_LT((referenceNullProduct(x, inverse, 0) - one).cwiseAbs().maxCoeff(), 1e-12);
+        EXPECT_LT((referenceNullProduct(inverse, x, 0) - one).cwiseAbs().maxCoeff(), 1e-12);
+    }
+}
