@@ -40,5 +40,5 @@ function(gafro_add_compile_fail_test name source regex)
 endfunction()
 
 gafro_add_compile_fail_test(gafro_compile_fail_missing_blade missing_blade.cpp "has\\(blade\\)")
-gafro_add_compile_fail_test(gafro_compile_fail_bivector_to_point bivector_to_point.cpp "BladesFitInto")
+gafro_add_compile_fail_test(gafro_compile_fail_bivector_to_point bivector_to_point.cpp "conversion from .+gafro::Product<.+ProductKind::outer>.+ to non-scalar type .+gafro::Point<double>.+ requested")
 gafro_add_compile_fail_test(gafro_compile_fail_unordered_blades unordered_blades.cpp "blades must be listed in strictly ascending order")

@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.16)
+project(gafro_examples LANGUAGES CXX)
+
+# The tutorial programs of the paper, built by catkin (or standalone against an installed gafro).
+find_package(catkin QUIET)
+if(catkin_FOUND AND DEFINED CATKIN_DEVEL_PREFIX)
+  find_package(catkin REQUIRED COMPONENTS gafro)
+  catkin_package(CATKIN_DEPENDS gafro)
+endif()
+if(NOT TARGET gafro::gafro)
+  find_package(gafro REQUIRED)
+endif()
+
+set(GAFRO_EXAMPLES
+  demo
+  multivector
+  geometric_primitives
+  geometric_primitives_incidence
+  versor_log_exp_map
+  versors_transforming_geometric_primitives)
+
+foreach(example IN LISTS GAFRO_EXAMPLES)
+  add_executable(${example} src/${example}.cpp)
+  target_link_libraries(${example} PRIVATE gafro::gafro)
+  install(TARGETS ${example} RUNTIME DESTINATION lib/gafro_examples)
+endforeach()
+
+# Each example is run by a test that requires exit code 0 and its closing check line.
+if(NOT DEFINED CATKIN_ENABLE_TESTING OR CATKIN_ENABLE_TESTING)
+  enable_testing()
+  foreach(example IN LISTS GAFRO_EXAMPLES)
+    add_test(NAME gafro_example_${example}
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${example}> "-DEXPECT=check ${example}: max error"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_output.cmake)
+  endforeach()
+endif()

@@ -1,0 +1,10 @@
+# Runs PROGRAM and fails unless it exits with 0 and prints a line starting with EXPECT.
+execute_process(COMMAND ${PROGRAM} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+message("${out}${err}")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${PROGRAM} exited with ${rc}")
+endif()
+string(FIND "${out}" "${EXPECT}" position)
+if(position EQUAL -1)
+  message(FATAL_ERROR "${PROGRAM} did not print '${EXPECT}'")
+endif()

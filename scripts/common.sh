@@ -1,0 +1,14 @@
+# Shared settings of the gafro scripts (sourced, not run).
+set -euo pipefail
+
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# The catkin workspace: its src is a link to this repository, so build output stays out of the tree.
+WORKSPACE="${GAFRO_WORKSPACE:-$REPO/.ws}"
+JOBS="${GAFRO_JOBS:-$(nproc)}"
+
+# Debian's ROS needs Debian's python3 (catkin_pkg, rospkg); a python3 earlier on PATH breaks catkin.
+export PATH="/usr/bin:/bin:/usr/sbin:/sbin:$PATH"
+
+CATKIN_ARGS=(-DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3)
+
+log() { printf '\n==> %s\n' "$*"; }

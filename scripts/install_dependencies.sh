@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian packages gafro needs; does nothing when all are present.
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+
+PACKAGES=(
+  g++ cmake make
+  catkin ros-core-dev python3-rostest
+  libeigen3-dev libyaml-cpp-dev
+  libgtest-dev libbenchmark-dev
+  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libmujoco-dev
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  log "all Debian packages present"
+  exit 0
+fi
+
+log "installing: ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update
+$SUDO apt-get install -y --no-install-recommends "${missing[@]}"
