@@ -4,9 +4,11 @@ project(gafro VERSION 0.1.0 LANGUAGES CXX)
 # gafro is header-only. It builds standalone (cmake -S gafro -B build) and as a catkin package.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
-find_package(catkin QUIET)
-if(catkin_FOUND AND DEFINED CATKIN_DEVEL_PREFIX)
+# Inside a catkin workspace the toplevel has defined CATKIN_DEVEL_PREFIX before this file runs; test
+# it before find_package(catkin), which defines it too.
+if(DEFINED CATKIN_DEVEL_PREFIX)
   set(GAFRO_CATKIN ON)
+  find_package(catkin REQUIRED)
 else()
   set(GAFRO_CATKIN OFF)
 endif()

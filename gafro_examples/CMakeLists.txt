@@ -2,8 +2,8 @@ cmake_minimum_required(VERSION 3.16)
 project(gafro_examples LANGUAGES CXX)
 
 # The tutorial programs of the paper, built by catkin (or standalone against an installed gafro).
-find_package(catkin QUIET)
-if(catkin_FOUND AND DEFINED CATKIN_DEVEL_PREFIX)
+# Inside a catkin workspace the toplevel has defined CATKIN_DEVEL_PREFIX before this file runs.
+if(DEFINED CATKIN_DEVEL_PREFIX)
   find_package(catkin REQUIRED COMPONENTS gafro)
   catkin_package(CATKIN_DEPENDS gafro)
 endif()
