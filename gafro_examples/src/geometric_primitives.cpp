@@ -16,6 +16,8 @@
 // reads back the Euclidean parameters with the accessors, comparing them with closed forms computed
 // with Eigen.
 
+#include "example_support.hpp"
+
 #include <gafro/gafro.hpp>
 
 #include <Eigen/Geometry>
@@ -26,33 +28,12 @@
 #include <string>
 
 using namespace gafro;
+using examples::ErrorLog;
+using examples::maxAbsDiff;
 
 namespace
 {
-    /// Collects the numerical discrepancies of the independent checks and prints each one.
-    struct ErrorLog
-    {
-        double max_error = 0.0;
 
-        void add(const std::string &label, double error)
-        {
-            std::cout << "  verify " << label << ": " << error << "\n";
-            if (std::isnan(max_error))
-            {
-                return;
-            }
-            if (std::isnan(error) || error > max_error)
-            {
-                max_error = error;
-            }
-        }
-    };
-
-    template <class A, class B>
-    double maxAbsDiff(const A &a, const B &b)
-    {
-        return (a - b).cwiseAbs().maxCoeff();
-    }
 
     /// The outer-product definitions and the constructors are the same formula, so their difference
     /// shows the equality but is not an independent numerical check: it is printed, not logged.

@@ -12,6 +12,8 @@
 // gafro offers these as meet, intersect, reflect, project and distance (Incidence.hpp). This program
 // applies each of them and compares the result with the Euclidean closed form computed with Eigen.
 
+#include "example_support.hpp"
+
 #include <gafro/gafro.hpp>
 
 #include <Eigen/Geometry>
@@ -22,33 +24,12 @@
 #include <string>
 
 using namespace gafro;
+using examples::ErrorLog;
+using examples::maxAbsDiff;
 
 namespace
 {
-    /// Collects the numerical discrepancies of the independent checks and prints each one.
-    struct ErrorLog
-    {
-        double max_error = 0.0;
 
-        void add(const std::string &label, double error)
-        {
-            std::cout << "  verify " << label << ": " << error << "\n";
-            if (std::isnan(max_error))
-            {
-                return;
-            }
-            if (std::isnan(error) || error > max_error)
-            {
-                max_error = error;
-            }
-        }
-    };
-
-    template <class A, class B>
-    double maxAbsDiff(const A &a, const B &b)
-    {
-        return (a - b).cwiseAbs().maxCoeff();
-    }
 
     std::string str(const Eigen::Vector3d &v)
     {

@@ -14,6 +14,8 @@
 // sum and difference, outer (^), inner (|) and geometric (*) products, reverse, inverse, dual, grade
 // selection and norm. Each result is compared with a closed form computed with plain Eigen.
 
+#include "example_support.hpp"
+
 #include <gafro/gafro.hpp>
 
 #include <Eigen/Geometry>
@@ -24,34 +26,13 @@
 #include <string>
 
 using namespace gafro;
+using examples::ErrorLog;
+using examples::maxAbsDiff;
 
 namespace
 {
-    /// Collects the numerical discrepancies of the independent checks and prints each one.
-    struct ErrorLog
-    {
-        double max_error = 0.0;
-
-        void add(const std::string &label, double error)
-        {
-            std::cout << "  verify " << label << ": " << error << "\n";
-            if (std::isnan(max_error))
-            {
-                return;
-            }
-            if (std::isnan(error) || error > max_error)
-            {
-                max_error = error;
-            }
-        }
-    };
 
     /// Largest absolute entry of a difference of Eigen vectors.
-    template <class A, class B>
-    double maxAbsDiff(const A &a, const B &b)
-    {
-        return (a - b).cwiseAbs().maxCoeff();
-    }
 }  // namespace
 
 int main()

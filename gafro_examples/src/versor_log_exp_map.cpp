@@ -15,6 +15,8 @@
 // Each exponential is compared with the rotation matrix or the matrix exponential of the twist
 // computed by Eigen.
 
+#include "example_support.hpp"
+
 #include <gafro/gafro.hpp>
 
 #include <Eigen/Geometry>
@@ -28,33 +30,12 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 using namespace gafro;
+using examples::ErrorLog;
+using examples::maxAbsDiff;
 
 namespace
 {
-    /// Collects the numerical discrepancies of the independent checks and prints each one.
-    struct ErrorLog
-    {
-        double max_error = 0.0;
 
-        void add(const std::string &label, double error)
-        {
-            std::cout << "  verify " << label << ": " << error << "\n";
-            if (std::isnan(max_error))
-            {
-                return;
-            }
-            if (std::isnan(error) || error > max_error)
-            {
-                max_error = error;
-            }
-        }
-    };
-
-    template <class A, class B>
-    double maxAbsDiff(const A &a, const B &b)
-    {
-        return (a - b).cwiseAbs().maxCoeff();
-    }
 
     /// The 4x4 twist matrix [[w]x, v; 0, 0] of se(3) that corresponds to a motor generator: angular part
     /// w = (g23, -g13, g12), linear part v = (g1i, g2i, g3i).

@@ -10,6 +10,8 @@
 // and spheres, and compares each result with the primitive built from the points moved by the
 // corresponding Euclidean map computed with Eigen (for the motor, Eigen::Isometry3d).
 
+#include "example_support.hpp"
+
 #include <gafro/gafro.hpp>
 
 #include <Eigen/Geometry>
@@ -21,33 +23,12 @@
 #include <string>
 
 using namespace gafro;
+using examples::ErrorLog;
+using examples::maxAbsDiff;
 
 namespace
 {
-    /// Collects the numerical discrepancies of the independent checks and prints each one.
-    struct ErrorLog
-    {
-        double max_error = 0.0;
 
-        void add(const std::string &label, double error)
-        {
-            std::cout << "  verify " << label << ": " << error << "\n";
-            if (std::isnan(max_error))
-            {
-                return;
-            }
-            if (std::isnan(error) || error > max_error)
-            {
-                max_error = error;
-            }
-        }
-    };
-
-    template <class A, class B>
-    double maxAbsDiff(const A &a, const B &b)
-    {
-        return (a - b).cwiseAbs().maxCoeff();
-    }
 
     std::string str(const Eigen::Vector3d &v)
     {
