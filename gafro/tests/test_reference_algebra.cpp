@@ -252,6 +252,14 @@ TEST(ReferenceAlgebra, SparseTypesAgreeWithTheDenseReference)
         EXPECT_EQ(denseOf(p ^ l), referenceNullProduct(dp, dl, 1));
         EXPECT_EQ(denseOf(p | l), referenceNullProduct(dp, dl, 2));
         EXPECT_EQ(denseOf(sandwich(m, l)), referenceNullProduct(referenceNullProduct(dm, dl, 0), toDense(Full(m.reverse())), 0));
+        // Motor * motor into a Motor takes the vectorised kernel where there is one; it must agree too.
+        Motor<double> m2;
+        for (int k = 0; k < 8; ++k)
+        {
+            m2.vector()(k) = d(rng);
+        }
+        const Motor<double> mm = m * m2;
+        EXPECT_EQ(toDense(Full(mm)), referenceNullProduct(dm, toDense(Full(m2)), 0));
         // Evaluating a single blade of a nested product gives the same value as evaluating the whole.
         const auto expression = m * l * m.reverse();
         EXPECT_EQ(expression.get<blades::e12i>(), denseOf(expression)(blades::e12i));

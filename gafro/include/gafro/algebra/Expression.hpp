@@ -15,6 +15,14 @@
 #include <type_traits>
 #include <utility>
 
+/// Forces inlining of small kernels whose results otherwise make a round trip through memory (a returned
+/// multivector written with scalar stores and read back with vector loads stalls store forwarding).
+#if defined(__GNUC__)
+#define GAFRO_ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define GAFRO_ALWAYS_INLINE inline
+#endif
+
 namespace gafro
 {
     template <class T, int... blades>

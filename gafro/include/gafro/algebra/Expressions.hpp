@@ -4,6 +4,7 @@
 
 #include <gafro/algebra/CayleyTable.hpp>
 #include <gafro/algebra/Multivector.hpp>
+#include <gafro/algebra/ProductKernels.hpp>
 
 namespace gafro
 {
@@ -112,6 +113,19 @@ namespace gafro
         Vtype get() const
         {
             return sum<blade, 0, Structure::template count<blade>>();
+        }
+
+        /// True when a hand-written kernel evaluates this product whole (see ProductKernels.hpp).
+        static constexpr bool has_kernel =
+          detail::ProductKernel<kind, std::remove_cvref_t<L>::blade_mask, std::remove_cvref_t<R>::blade_mask, Vtype>::available &&
+          std::is_base_of_v<detail::MultivectorTag, std::remove_cvref_t<L>> && std::is_base_of_v<detail::MultivectorTag, std::remove_cvref_t<R>>;
+
+        /// Writes all blades of the product, in ascending order, through the kernel.
+        void evaluateKernel(Vtype *out) const
+            requires has_kernel
+        {
+            detail::ProductKernel<kind, std::remove_cvref_t<L>::blade_mask, std::remove_cvref_t<R>::blade_mask, Vtype>::evaluate(
+              lhs_.vector().data(), rhs_.vector().data(), out);
         }
 
         auto prepared() const

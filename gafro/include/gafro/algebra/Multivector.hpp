@@ -71,6 +71,7 @@ namespace gafro
 
         /// From the coefficient vector (any Eigen expression of size `size`), in storage order.
         template <class D>
+            requires(D::SizeAtCompileTime == size || D::SizeAtCompileTime == Eigen::Dynamic)
         explicit Multivector(const Eigen::MatrixBase<D> &parameters) : data_(parameters)
         {}
 
@@ -80,6 +81,15 @@ namespace gafro
         Multivector(const E &expression)
         {
             decltype(auto) prepared = detail::prepare(expression);
+            using Prepared = std::remove_cvref_t<decltype(prepared)>;
+            if constexpr (requires { Prepared::has_kernel; })
+            {
+                if constexpr (Prepared::has_kernel && Prepared::blade_mask == blade_mask)
+                {
+                    prepared.evaluateKernel(data_.data());
+                    return;
+                }
+            }
             ((data_.coeffRef(index<blades>()) = prepared.template value<blades>()), ...);
         }
 

@@ -83,7 +83,7 @@ namespace gafro
         /// by the rotor, then translate (about 60 flops instead of a general double product).
         template <class X>
             requires std::is_base_of_v<detail::MultivectorTag, X>
-        X apply(const X &object) const;
+        GAFRO_ALWAYS_INLINE X apply(const X &object) const;
     };
 
 }  // namespace gafro

@@ -74,6 +74,32 @@ namespace gafro
             return T(0.5) * r + k.b * (wr + rw + wrw) + k.q2 * (w * wr + rw * w - T(3) * wrw) + k.q3 * (wrw * w + w * wrw);
         }
 
+        /// The translation t = -2 U ~R of a unit motor M = R + U ei with coefficients m = (s, b12, b13, b23,
+        /// u1, u2, u3, u0): the vector part of U ~R written out (scalar code: no temporaries in memory).
+        template <class T>
+        GAFRO_ALWAYS_INLINE void motorTranslation(const T *m, T &x, T &y, T &z)
+        {
+            const T &s = m[0], &b12 = m[1], &b13 = m[2], &b23 = m[3], &u1 = m[4], &u2 = m[5], &u3 = m[6], &u0 = m[7];
+            x = T(-2) * (s * u1 + b12 * u2 + b13 * u3 + b23 * u0);
+            y = T(-2) * (s * u2 - b12 * u1 + b23 * u3 - b13 * u0);
+            z = T(-2) * (s * u3 - b13 * u1 - b23 * u2 + b12 * u0);
+        }
+
+        /// atan for floating-point scalars; Eigen's AutoDiffScalar offers only atan2.
+        template <class T>
+        T arctan(const T &x)
+        {
+            if constexpr (std::is_floating_point_v<T>)
+            {
+                return std::atan(x);
+            }
+            else
+            {
+                using std::atan2;
+                return atan2(x, T(1));
+            }
+        }
+
         /// Generator coordinates (e12, e13, e23, e1i, e2i, e3i) to twist coordinates (v, w).
         template <class T>
         Eigen::Matrix<T, 6, 6> generatorToTwist()
@@ -141,11 +167,9 @@ namespace gafro
     Eigen::Matrix<T, 3, 1> Motor<T>::getTranslation() const
     {
         // M = R + U ei with U = -0.5 t R, so t = -2 U ~R.
-        const auto &m = this->vector();
-        const Multivector<T, blades::e1, blades::e2, blades::e3, blades::e123> u(
-          typename Multivector<T, blades::e1, blades::e2, blades::e3, blades::e123>::Parameters(m(4), m(5), m(6), m(7)));
-        const Multivector<T, blades::e1, blades::e2, blades::e3> t = selectGrade<1>(u * reverse(getRotor()));
-        return T(-2) * t.vector();
+        Eigen::Matrix<T, 3, 1> t;
+        detail::motorTranslation(this->vector().data(), t.x(), t.y(), t.z());
+        return t;
     }
 
     template <class T>
@@ -185,17 +209,56 @@ namespace gafro
     template <class T>
     auto Motor<T>::log() const -> Generator
     {
-        typename Rotor<T>::Parameters r = this->vector().template head<4>();
-        const T scale = r.norm();
-        const T sign = valueOf(r(0)) < 0 ? T(-1) : T(1);
-        const Motor unit(typename Base::Parameters(this->vector() * (sign / scale)));
-        const typename Rotor<T>::Generator b = unit.getRotor().log();
-        const Eigen::Matrix<T, 3, 1> w(b.vector()(2), -b.vector()(1), b.vector()(0));
-        const Eigen::Matrix<T, 3, 1> t = unit.getTranslation();
-        const detail::ScrewCoefficients<T> k(w.squaredNorm());
-        const Eigen::Matrix<T, 3, 1> wt = w.cross(t);
-        const Eigen::Matrix<T, 3, 1> v = t - T(0.5) * wt + k.c * w.cross(wt);
-        return Generator(b.vector()(0), b.vector()(1), b.vector()(2), v.x(), v.y(), v.z());
+        using std::sqrt;
+        // Normalise to a unit motor with a non-negative scalar part (M and -M are the same motion).
+        // Scalar locals throughout: an Eigen copy scaled in place stalls store forwarding.
+        T m[8];
+        for (int k = 0; k < 8; ++k)
+        {
+            m[k] = this->vector()(k);
+        }
+        const T n2 = m[0] * m[0] + m[1] * m[1] + m[2] * m[2] + m[3] * m[3];
+        using std::abs;
+        // For an (almost) unit motor, 1 / sqrt(n2) = 1.5 - 0.5 n2 up to (n2 - 1)^2: saves a square root
+        // and a division on the common path.
+        T inverse = abs(valueOf(n2) - 1) < Tolerance<T>::degenerate() * 1e-1 ? T(T(1.5) - T(0.5) * n2) : T(T(1) / sqrt(n2));
+        if (valueOf(m[0]) < 0)
+        {
+            inverse = -inverse;
+        }
+        for (int k = 0; k < 8; ++k)
+        {
+            m[k] *= inverse;
+        }
+        const T &w = m[0];
+        const T s2 = m[1] * m[1] + m[2] * m[2] + m[3] * m[3];  // sin^2(theta / 2)
+        T factor;                                              // theta / sin(theta / 2)
+        T c;                                                   // (1 - (theta / 2) cot(theta / 2)) / theta^2
+        const T limit = Tolerance<T>::seriesAngle() * T(0.5);
+        if (valueOf(s2) < valueOf(T(limit * limit)))
+        {
+            factor = T(2) * (T(1) + s2 / T(6) + T(3) * s2 * s2 / T(40) + T(5) * s2 * s2 * s2 / T(112));
+            const T theta2 = factor * factor * s2;
+            c = T(1) / T(12) + theta2 / T(720) + theta2 * theta2 / T(30240) + theta2 * theta2 * theta2 / T(1209600);
+        }
+        else
+        {
+            const T s = sqrt(s2);
+            const T inverse_s = T(1) / s;
+            // theta / 2 = atan2(s, w) with w >= 0; glibc's atan is several times faster than its atan2.
+            const T theta = T(2) * (valueOf(s) < valueOf(w) ? detail::arctan(T(s / w)) : T(M_PI / 2) - detail::arctan(T(w * inverse_s)));
+            factor = theta * inverse_s;
+            // cot(theta / 2) = w / s: no trigonometric call beyond the arctangent.
+            c = (T(1) - T(0.5) * factor * w) / (theta * theta);
+        }
+        const T g12 = -factor * m[1], g13 = -factor * m[2], g23 = -factor * m[3];
+        const T wx = g23, wy = -g13, wz = g12;  // rotation vector
+        T tx, ty, tz;
+        detail::motorTranslation(m, tx, ty, tz);
+        // v = t - 0.5 w x t + c w x (w x t)
+        const T ax = wy * tz - wz * ty, ay = wz * tx - wx * tz, az = wx * ty - wy * tx;
+        const T bx = wy * az - wz * ay, by = wz * ax - wx * az, bz = wx * ay - wy * ax;
+        return Generator(g12, g13, g23, tx - T(0.5) * ax + c * bx, ty - T(0.5) * ay + c * by, tz - T(0.5) * az + c * bz);
     }
 
     template <class T>
@@ -240,26 +303,35 @@ namespace gafro
     template <class T>
     template <class X>
         requires std::is_base_of_v<detail::MultivectorTag, X>
-    X Motor<T>::apply(const X &object) const
+    GAFRO_ALWAYS_INLINE X Motor<T>::apply(const X &object) const
     {
         if constexpr (X::blade_mask == Point<T>::blade_mask)
         {
             // Y = w e0 + y + h ei. R Y ~R = w e0 + R y ~R + h ei, then the translation by t gives
-            // w e0 + (y' + w t) + (h + y'.t + 0.5 w t^2) ei.
+            // w e0 + (y' + w t) + (h + y'.t + 0.5 w t^2) ei. Written in scalars: Eigen temporaries here
+            // cost store-forwarding stalls that triple the time.
             const auto &m = this->vector();
-            const auto &x = object.vector();
+            const auto &p = object.vector();
             const T &s = m(0);
-            const Eigen::Matrix<T, 3, 1> q(-m(3), m(2), -m(1));  // quaternion vector part
-            const Eigen::Matrix<T, 3, 1> y = x.template segment<3>(1);
-            const Eigen::Matrix<T, 3, 1> c = T(2) * q.cross(y);
-            const Eigen::Matrix<T, 3, 1> rotated = y + s * c + q.cross(c);
-            const Eigen::Matrix<T, 3, 1> t = getTranslation();
-            const T &w = x(0);
-            typename X::Parameters out;
+            const T qx = -m(3), qy = m(2), qz = -m(1);  // quaternion vector part of the rotor
+            const T &yx = p(1), &yy = p(2), &yz = p(3);
+            const T cx = T(2) * (qy * yz - qz * yy);
+            const T cy = T(2) * (qz * yx - qx * yz);
+            const T cz = T(2) * (qx * yy - qy * yx);
+            const T rx = yx + s * cx + (qy * cz - qz * cy);
+            const T ry = yy + s * cy + (qz * cx - qx * cz);
+            const T rz = yz + s * cz + (qx * cy - qy * cx);
+            T tx, ty, tz;
+            detail::motorTranslation(m.data(), tx, ty, tz);
+            const T &w = p(0);
+            X result;  // written in place: a copy from a temporary vector would stall store forwarding
+            auto &out = result.vector();
             out(0) = w;
-            out.template segment<3>(1) = rotated + w * t;
-            out(4) = x(4) + rotated.dot(t) + T(0.5) * w * t.squaredNorm();
-            return X(out);
+            out(1) = rx + w * tx;
+            out(2) = ry + w * ty;
+            out(3) = rz + w * tz;
+            out(4) = p(4) + (rx * tx + ry * ty + rz * tz) + T(0.5) * w * (tx * tx + ty * ty + tz * tz);
+            return result;
         }
         else
         {
