@@ -255,3 +255,26 @@ TYPED_TEST(Primitives, IntersectionsProjectionsReflectionsAndDistances)
     const Line<T> parallel(Point<T>(T(0), T(0), T(2)), Point<T>(T(1), T(0), T(2)));
     EXPECT_FALSE(intersect(parallel, p0).has_value());
 }
+
+TEST(PrimitivesFarFromTheOrigin, AccessorsAndIntersectionsWorkTenThousandUnitsAway)
+{
+    // Weights are compared with the blades that do not grow with the distance from the origin, so far
+    // primitives are not mistaken for degenerate ones.
+    const Eigen::Vector3d o(1.2e4, -0.8e4, 0.5e4);
+    const Point<double> a(o), b(Eigen::Vector3d(o + Eigen::Vector3d(1, 0, 0))), c(Eigen::Vector3d(o + Eigen::Vector3d(0, 1, 0)));
+    EXPECT_NEAR(distance(a, b), 1.0, 1e-6);
+    EXPECT_LT((Circle<double>(a, b, c).getCenter() - (o + Eigen::Vector3d(0.5, 0.5, 0))).norm(), 1e-4);
+    EXPECT_LT((Sphere<double>(a, 1.0).getCenter() - o).norm(), 1e-6);
+    EXPECT_NEAR(Sphere<double>(a, 1.0).getRadius(), 1.0, 1e-4);
+    const Line<double> line(a, Point<double>(Eigen::Vector3d(o + Eigen::Vector3d(0, 0, 1))));
+    const Plane<double> plane = Plane<double>::fromNormalAndDistance(Eigen::Vector3d::UnitZ(), o.z() + 2.0);
+    const auto hit = intersect(line, plane);
+    ASSERT_TRUE(hit.has_value());
+    EXPECT_LT((hit->getEuclideanPoint() - (o + Eigen::Vector3d(0, 0, 2))).norm(), 1e-6);
+    const auto both = intersect(plane, Plane<double>::fromNormalAndDistance(Eigen::Vector3d::UnitX(), o.x()));
+    ASSERT_TRUE(both.has_value());
+    EXPECT_NEAR(both->getClosestPointToOrigin().x(), o.x(), 1e-6);
+    const auto circle = intersect(Sphere<double>(a, 1.0), Sphere<double>(b, 1.0));
+    ASSERT_TRUE(circle.has_value());
+    EXPECT_NEAR(circle->getRadius(), std::sqrt(0.75), 1e-4);
+}

@@ -15,8 +15,7 @@ namespace gafro
     {
         const Multivector<T, blades::ei> ei(Eigen::Matrix<T, 1, 1>(T(1)));
         const Point<T> center = selectGrade<1>(*this * ei * *this);
-        detail::requireWeight(center.weight(), center.maxAbsCoefficient(), "Circle::getCenter");
-        return center.getEuclideanPoint();
+        return center.getEuclideanPoint();  // throws for a flat circle (weight zero)
     }
 
     template <class T>
@@ -27,7 +26,7 @@ namespace gafro
         const T c2 = (carrier * carrier).template value<blades::scalar>();
         using std::abs;
         using std::sqrt;
-        detail::requireWeight(T(sqrt(abs(c2))), this->maxAbsCoefficient(), "Circle::getSquaredRadius");
+        detail::requireWeight(T(sqrt(abs(c2))), carrier.maxAbsCoefficient(), "Circle::getSquaredRadius");
         return -(*this * *this).template value<blades::scalar>() / c2;
     }
 

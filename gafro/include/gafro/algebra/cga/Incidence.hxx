@@ -6,6 +6,29 @@
 
 namespace gafro
 {
+    namespace detail
+    {
+        template <class T>
+        typename ScalarTraits<T>::Real directionScale(const Line<T> &line)
+        {
+            using std::sqrt;
+            const T d2 = line.template get<blades::e01i>() * line.template get<blades::e01i>() +
+                         line.template get<blades::e02i>() * line.template get<blades::e02i>() +
+                         line.template get<blades::e03i>() * line.template get<blades::e03i>();
+            return sqrt(valueOf(d2));
+        }
+
+        template <class T>
+        typename ScalarTraits<T>::Real normalScale(const Plane<T> &plane)
+        {
+            using std::sqrt;
+            const T n2 = plane.template get<blades::e012i>() * plane.template get<blades::e012i>() +
+                         plane.template get<blades::e013i>() * plane.template get<blades::e013i>() +
+                         plane.template get<blades::e023i>() * plane.template get<blades::e023i>();
+            return sqrt(valueOf(n2));
+        }
+    }  // namespace detail
+
     template <MultivectorExpression E>
     auto undual(const E &x)
     {
@@ -25,7 +48,9 @@ namespace gafro
         using std::abs;
         const auto flat = meet(line, plane);  // w (e0 + x) ^ ei
         const T w = flat.template value<blades::e0i>();
-        if (!(abs(valueOf(w)) > Tolerance<T>::degenerate() * line.maxAbsCoefficient() * plane.maxAbsCoefficient()))
+        // Parallel when the weight d.n is small against |d| |n| (the direction and normal blades, which do
+        // not grow with the distance from the origin as the moment and offset blades do).
+        if (!(abs(valueOf(w)) > Tolerance<T>::degenerate() * detail::directionScale(line) * detail::normalScale(plane)))
         {
             return std::nullopt;
         }
@@ -38,7 +63,7 @@ namespace gafro
     {
         const Line<T> line = selectBlades<Line<T>::blade_mask>(meet(a, b));
         const Eigen::Matrix<T, 3, 1> d(line.template get<blades::e01i>(), line.template get<blades::e02i>(), line.template get<blades::e03i>());
-        if (!(valueOf(T(d.norm())) > Tolerance<T>::degenerate() * a.maxAbsCoefficient() * b.maxAbsCoefficient()))
+        if (!(valueOf(T(d.norm())) > Tolerance<T>::degenerate() * detail::normalScale(a) * detail::normalScale(b)))
         {
             return std::nullopt;
         }
@@ -119,8 +144,8 @@ namespace gafro
         using std::abs;
         using std::sqrt;
         const T ab = (a | b).template value<blades::scalar>();
-        detail::requireWeight(a.weight(), a.maxAbsCoefficient(), "distance(Point, Point)");
-        detail::requireWeight(b.weight(), b.maxAbsCoefficient(), "distance(Point, Point)");
+        detail::requireWeight(a.weight(), a.euclideanScale(), "distance(Point, Point)");
+        detail::requireWeight(b.weight(), b.euclideanScale(), "distance(Point, Point)");
         return sqrt(abs(T(-2) * ab / (a.weight() * b.weight())));
     }
 

@@ -36,7 +36,6 @@ namespace gafro
         /// The same point with weight one (differs from Multivector::normalized: a point's reverse norm is 0).
         Point normalized() const;
 
-      private:
         /// Largest of |e0|, |e1|, |e2|, |e3|: the weight is degenerate when small against these (a flat or
         /// infinite point), not against the ei coefficient, which grows with the squared distance.
         typename ScalarTraits<T>::Real euclideanScale() const;

@@ -21,7 +21,8 @@ namespace gafro
         detail::requireNonDegenerate(direction.maxAbsCoefficient(), scale, Tolerance<T>::degenerate(), "PointPair::getPoints");
         if (!(valueOf(square) > Tolerance<T>::roundoff() * scale * scale))
         {
-            throw std::domain_error("PointPair::getPoints: the point pair is imaginary or its points coincide (PP^2 <= 0)");
+            throw std::domain_error("PointPair::getPoints: PP^2 is not positive beyond rounding: the pair is imaginary, its points "
+                                    "coincide, or they are too close for their distance from the origin");
         }
         const T root = sqrt(square);
         const Multivector<T, blades::scalar> s(root);
@@ -35,8 +36,7 @@ namespace gafro
     {
         const Multivector<T, blades::ei> ei(Eigen::Matrix<T, 1, 1>(T(1)));
         const Point<T> center = selectGrade<1>(*this * ei * *this);
-        detail::requireWeight(center.weight(), center.maxAbsCoefficient(), "PointPair::getCenter");
-        return center.getEuclideanPoint();
+        return center.getEuclideanPoint();  // throws for a flat pair (weight zero)
     }
 
     template <class T>

@@ -29,16 +29,14 @@ namespace gafro
     template <class T>
     Eigen::Matrix<T, 3, 1> Sphere<T>::getCenter() const
     {
-        const Point<T> d = getDual();
-        detail::requireWeight(d.weight(), d.maxAbsCoefficient(), "Sphere::getCenter");
-        return d.getEuclideanPoint();
+        return getDual().getEuclideanPoint();  // throws for a flat sphere (a plane: weight zero)
     }
 
     template <class T>
     T Sphere<T>::getSquaredRadius() const
     {
         const Point<T> d = getDual();
-        detail::requireWeight(d.weight(), d.maxAbsCoefficient(), "Sphere::getSquaredRadius");
+        detail::requireWeight(d.weight(), d.euclideanScale(), "Sphere::getSquaredRadius");
         // For d = w (C - 0.5 r^2 ei): d.d = w^2 r^2 and d.ei = -w.
         return (d | d).template value<blades::scalar>() / (d.weight() * d.weight());
     }
