@@ -19,6 +19,18 @@ target_include_directories(gafro INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(gafro INTERFACE Eigen3::Eigen)
+
+# Robot files (YAML, with yaml-cpp): loadSystem, FrankaEmikaRobot, UR5. The shipped files are found through
+# GAFRO_ROBOT_DIRECTORY, the source tree when built, the install tree when installed.
+find_package(yaml-cpp QUIET)
+if(yaml-cpp_FOUND)
+  target_link_libraries(gafro INTERFACE yaml-cpp)
+  set(GAFRO_HAS_YAML ON)
+endif()
+include(GNUInstallDirs)
+target_compile_definitions(gafro INTERFACE
+  $<BUILD_INTERFACE:GAFRO_ROBOT_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/robots">
+  $<INSTALL_INTERFACE:GAFRO_ROBOT_DIRECTORY="${CMAKE_INSTALL_FULL_DATADIR}/gafro/robots">)
 # Only the language level is required of users; no optimisation or architecture flags.
 target_compile_features(gafro INTERFACE cxx_std_20)
 
@@ -27,9 +39,9 @@ if(GAFRO_CATKIN)
 endif()
 
 include(CMakePackageConfigHelpers)
-include(GNUInstallDirs)
 install(TARGETS gafro EXPORT gafroTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gafro/robots)
 install(EXPORT gafroTargets NAMESPACE gafro:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gafro)
 configure_package_config_file(cmake/gafroConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/gafroConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gafro)

@@ -25,6 +25,21 @@ gafro_add_gtest(gafro_test_multivector test_multivector.cpp)
 gafro_add_gtest(gafro_test_primitives test_primitives.cpp)
 gafro_add_gtest(gafro_test_versors test_versors.cpp)
 
+# Robots against Orocos KDL, built from the same URDF files. This test must not be compiled with
+# -march=native: the prebuilt KDL then crashes in its destructors (Eigen alignment mismatch).
+find_package(orocos_kdl QUIET)
+find_package(kdl_parser QUIET)
+if(GAFRO_HAS_YAML)
+  gafro_add_gtest(gafro_test_robot_model test_robot_model.cpp)
+  if(orocos_kdl_FOUND AND kdl_parser_FOUND)
+    gafro_add_gtest(gafro_test_robot_kdl test_robot_kdl.cpp)
+    target_include_directories(gafro_test_robot_kdl PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS})
+    target_link_libraries(gafro_test_robot_kdl ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
+  else()
+    message(FATAL_ERROR "gafro: Orocos KDL and kdl_parser are needed for the robot tests (liborocos-kdl-dev, libkdl-parser-dev)")
+  endif()
+endif()
+
 # Compile-fail tests: each source must fail to compile with the stated diagnostic when
 # GAFRO_EXPECT_COMPILE_ERROR is defined, and compile cleanly without it (the control, which shows the
 # failure comes from the checked line and not from something else in the file).

@@ -1,0 +1,126 @@
+#pragma once
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <gafro/physics/Inertia.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace gafro
+{
+    template <class T>
+    Inertia<T>::Inertia() : mass_(T(0)), center_(Vector3::Zero()), tensor_(Matrix3::Zero())
+    {}
+
+    template <class T>
+    Inertia<T>::Inertia(const T &mass, const Vector3 &center, const Matrix3 &tensor) : mass_(mass), center_(center), tensor_(tensor)
+    {}
+
+    template <class T>
+    const T &Inertia<T>::mass() const
+    {
+        return mass_;
+    }
+
+    template <class T>
+    auto Inertia<T>::centerOfMass() const -> const Vector3 &
+    {
+        return center_;
+    }
+
+    template <class T>
+    auto Inertia<T>::tensorAboutCenterOfMass() const -> const Matrix3 &
+    {
+        return tensor_;
+    }
+
+    template <class T>
+    auto Inertia<T>::tensorAboutOrigin() const -> Matrix3
+    {
+        return tensor_ + mass_ * (center_.squaredNorm() * Matrix3::Identity() - center_ * center_.transpose());
+    }
+
+    template <class T>
+    Inertia<T> Inertia<T>::transformed(const Motor<T> &pose) const
+    {
+        const Matrix3 r = pose.getRotor().toRotationMatrix();
+        return Inertia(mass_, Vector3(r * center_ + pose.getTranslation()), Matrix3(r * tensor_ * r.transpose()));
+    }
+
+    template <class T>
+    Inertia<T> Inertia<T>::operator+(const Inertia &other) const
+    {
+        const T m = mass_ + other.mass_;
+        if (!(valueOf(m) > 0))
+        {
+            return Inertia(m, Vector3::Zero(), Matrix3(tensor_ + other.tensor_));
+        }
+        const Vector3 c = (mass_ * center_ + other.mass_ * other.center_) / m;
+        const auto shift = [&c](const T &mass, const Vector3 &x) {
+            const Vector3 d = x - c;
+            return Matrix3(mass * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose()));
+        };
+        return Inertia(m, c, Matrix3(tensor_ + shift(mass_, center_) + other.tensor_ + shift(other.mass_, other.center_)));
+    }
+
+    template <class T>
+    Eigen::Matrix<T, 6, 6> Inertia<T>::spatialMatrix() const
+    {
+        Eigen::Matrix<T, 3, 3> cx;
+        cx << T(0), -center_.z(), center_.y(), center_.z(), T(0), -center_.x(), -center_.y(), center_.x(), T(0);
+        Eigen::Matrix<T, 6, 6> s;
+        s.template topLeftCorner<3, 3>() = tensorAboutOrigin();
+        s.template topRightCorner<3, 3>() = mass_ * cx;
+        s.template bottomLeftCorner<3, 3>() = -mass_ * cx;
+        s.template bottomRightCorner<3, 3>() = mass_ * Matrix3::Identity();
+        return s;
+    }
+
+    template <class T>
+    void Inertia<T>::validate(const std::string &owner) const
+    {
+        using std::abs;
+        using std::isfinite;
+        const auto m = valueOf(mass_);
+        std::ostringstream problem;
+        Eigen::Matrix3d t;
+        for (int i = 0; i < 3; ++i)
+        {
+            for (int j = 0; j < 3; ++j)
+            {
+                t(i, j) = static_cast<double>(valueOf(tensor_(i, j)));
+            }
+        }
+        const double scale = std::max(1e-12, t.cwiseAbs().maxCoeff());
+        if (!isfinite(m) || m < 0)
+        {
+            problem << "mass must be a finite number >= 0, got " << m;
+        }
+        else if (!t.allFinite())
+        {
+            problem << "the inertia tensor has a non-finite entry";
+        }
+        else if ((t - t.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
+        {
+            problem << "the inertia tensor is not symmetric";
+        }
+        else
+        {
+            const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(t).eigenvalues();
+            const double tolerance = 1e-9 * scale;
+            if (e.minCoeff() < -tolerance)
+            {
+                problem << "the inertia tensor is not positive semi-definite (principal moments " << e.transpose() << ")";
+            }
+            else if (e(0) + e(1) < e(2) - tolerance)
+            {
+                problem << "the principal moments " << e.transpose() << " break the triangle inequality I1 + I2 >= I3";
+            }
+        }
+        if (!problem.str().empty())
+        {
+            throw std::invalid_argument(owner + ": " + problem.str());
+        }
+    }
+
+}  // namespace gafro

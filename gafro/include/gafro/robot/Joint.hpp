@@ -1,0 +1,103 @@
+// Joints: the connections of links. Value types; the joint type is data, not a virtual function.
+#pragma once
+
+#include <gafro/algebra/cga/Motor.hpp>
+#include <limits>
+#include <string>
+
+namespace gafro
+{
+    enum class JointType
+    {
+        fixed,
+        revolute,
+        continuous,
+        prismatic
+    };
+
+    const char *toString(JointType type);
+
+    template <class T>
+    struct JointLimits
+    {
+        T lower = -std::numeric_limits<T>::infinity();
+        T upper = std::numeric_limits<T>::infinity();
+        T velocity = std::numeric_limits<T>::infinity();
+        T effort = std::numeric_limits<T>::infinity();
+    };
+
+    /// A joint between a parent and a child link. Its frame is the pose of the joint (and of the child
+    /// link at q = 0) in the parent link's frame; a moving joint turns about (revolute, continuous) or
+    /// slides along (prismatic) its unit axis, given in the joint frame, like a URDF joint.
+    template <class T>
+    class Joint
+    {
+      public:
+        using Vector3 = Eigen::Matrix<T, 3, 1>;
+
+        Joint(std::string name, JointType type);
+
+        const std::string &getName() const;
+        JointType getType() const;
+        bool isMoving() const;
+
+        void setFrame(const Motor<T> &frame);
+        const Motor<T> &getFrame() const;
+
+        void setAxis(const Vector3 &axis);
+        const Vector3 &getAxis() const;
+
+        void setLimits(const JointLimits<T> &limits);
+        const JointLimits<T> &getLimits() const;
+
+        void setParentLink(std::string link);
+        void setChildLink(std::string link);
+        const std::string &getParentLink() const;
+        const std::string &getChildLink() const;
+
+        /// The pose of the child link frame in the parent link frame at joint position q.
+        Motor<T> getMotor(const T &q) const;
+
+      private:
+        std::string name_;
+        JointType type_;
+        Motor<T> frame_;
+        Vector3 axis_ = Vector3::UnitX();
+        JointLimits<T> limits_;
+        std::string parent_;
+        std::string child_;
+    };
+
+    template <class T>
+    class FixedJoint : public Joint<T>
+    {
+      public:
+        explicit FixedJoint(std::string name) : Joint<T>(std::move(name), JointType::fixed)
+        {}
+    };
+
+    template <class T>
+    class RevoluteJoint : public Joint<T>
+    {
+      public:
+        explicit RevoluteJoint(std::string name) : Joint<T>(std::move(name), JointType::revolute)
+        {}
+    };
+
+    template <class T>
+    class ContinuousJoint : public Joint<T>
+    {
+      public:
+        explicit ContinuousJoint(std::string name) : Joint<T>(std::move(name), JointType::continuous)
+        {}
+    };
+
+    template <class T>
+    class PrismaticJoint : public Joint<T>
+    {
+      public:
+        explicit PrismaticJoint(std::string name) : Joint<T>(std::move(name), JointType::prismatic)
+        {}
+    };
+
+}  // namespace gafro

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <gafro/robot/Link.hpp>
+
+namespace gafro
+{
+    template <class T>
+    Link<T>::Link(std::string name) : name_(std::move(name))
+    {}
+
+    template <class T>
+    const std::string &Link<T>::getName() const
+    {
+        return name_;
+    }
+
+    template <class T>
+    void Link<T>::setInertia(const Inertia<T> &inertia)
+    {
+        inertia_ = inertia;
+    }
+
+    template <class T>
+    const Inertia<T> &Link<T>::getInertia() const
+    {
+        return inertia_;
+    }
+
+    template <class T>
+    void Link<T>::setVisual(const LinkVisual<T> &visual)
+    {
+        visual_ = visual;
+    }
+
+    template <class T>
+    const std::optional<LinkVisual<T>> &Link<T>::getVisual() const
+    {
+        return visual_;
+    }
+
+}  // namespace gafro

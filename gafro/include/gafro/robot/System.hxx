@@ -1,0 +1,453 @@
+#pragma once
+
+#include <cmath>
+#include <deque>
+#include <gafro/physics/Inertia.hxx>
+#include <gafro/physics/Twist.hxx>
+#include <gafro/robot/Joint.hxx>
+#include <gafro/robot/Link.hxx>
+#include <gafro/robot/System.hpp>
+#include <gafro/robot/algorithm/RigidBodyModel.hxx>
+#include <set>
+#include <sstream>
+
+namespace gafro
+{
+    template <class T>
+    System<T>::System(std::string name) : name_(std::move(name))
+    {}
+
+    template <class T>
+    const std::string &System<T>::getName() const
+    {
+        return name_;
+    }
+
+    template <class T>
+    void System<T>::addLink(const Link<T> &link)
+    {
+        if (link_index_.count(link.getName()))
+        {
+            throw SystemError("System::addLink: a link named '" + link.getName() + "' exists already");
+        }
+        link_index_[link.getName()] = static_cast<int>(links_.size());
+        links_.push_back(link);
+        finalized_ = false;
+    }
+
+    template <class T>
+    void System<T>::addJoint(const Joint<T> &joint)
+    {
+        if (joint_index_.count(joint.getName()))
+        {
+            throw SystemError("System::addJoint: a joint named '" + joint.getName() + "' exists already");
+        }
+        joint_index_[joint.getName()] = static_cast<int>(joints_.size());
+        joints_.push_back(joint);
+        finalized_ = false;
+    }
+
+    template <class T>
+    void System<T>::setJointParent(const std::string &joint, const std::string &link)
+    {
+        if (!joint_index_.count(joint))
+        {
+            throw SystemError("System::setJointParent: no joint named '" + joint + "'");
+        }
+        joints_[joint_index_.at(joint)].setParentLink(link);
+        finalized_ = false;
+    }
+
+    template <class T>
+    void System<T>::setJointChild(const std::string &joint, const std::string &link)
+    {
+        if (!joint_index_.count(joint))
+        {
+            throw SystemError("System::setJointChild: no joint named '" + joint + "'");
+        }
+        joints_[joint_index_.at(joint)].setChildLink(link);
+        finalized_ = false;
+    }
+
+    template <class T>
+    void System<T>::finalize()
+    {
+        using std::abs;
+        finalized_ = false;
+        if (links_.empty())
+        {
+            throw SystemError("System '" + name_ + "': it has no links");
+        }
+        // Joints: existing parent and child, moving joints with unit axes and ordered limits.
+        std::map<std::string, std::string> parent_joint;  // child link -> joint
+        for (const Joint<T> &j : joints_)
+        {
+            const std::string where = "joint '" + j.getName() + "'";
+            if (j.getParentLink().empty() || j.getChildLink().empty())
+            {
+                throw SystemError(where + ": parent and child links must both be set");
+            }
+            if (!link_index_.count(j.getParentLink()))
+            {
+                throw SystemError(where + ": its parent link '" + j.getParentLink() + "' does not exist");
+            }
+            if (!link_index_.count(j.getChildLink()))
+            {
+                throw SystemError(where + ": its child link '" + j.getChildLink() + "' does not exist");
+            }
+            if (j.getParentLink() == j.getChildLink())
+            {
+                throw SystemError(where + ": it connects link '" + j.getParentLink() + "' to itself");
+            }
+            if (parent_joint.count(j.getChildLink()))
+            {
+                throw SystemError(where + ": link '" + j.getChildLink() + "' is already the child of joint '" + parent_joint[j.getChildLink()] +
+                                  "' (a link has one parent joint)");
+            }
+            parent_joint[j.getChildLink()] = j.getName();
+            if (j.isMoving())
+            {
+                const auto norm = valueOf(T(j.getAxis().norm()));
+                if (!(abs(norm - 1) < 1e-6))
+                {
+                    std::ostringstream s;
+                    s << where << ": the axis must be a unit vector, got (" << valueOf(j.getAxis().x()) << ", " << valueOf(j.getAxis().y()) << ", "
+                      << valueOf(j.getAxis().z()) << ") of norm " << norm;
+                    throw SystemError(s.str());
+                }
+                if (valueOf(j.getLimits().lower) > valueOf(j.getLimits().upper))
+                {
+                    std::ostringstream s;
+                    s << where << ": lower limit " << valueOf(j.getLimits().lower) << " is above upper limit " << valueOf(j.getLimits().upper);
+                    throw SystemError(s.str());
+                }
+            }
+        }
+        for (const Link<T> &l : links_)
+        {
+            try
+            {
+                l.getInertia().validate("link '" + l.getName() + "'");
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw SystemError(e.what());
+            }
+        }
+        // One root; every link reachable from it (otherwise a cycle, since each link has one parent).
+        std::vector<std::string> roots;
+        for (const Link<T> &l : links_)
+        {
+            if (!parent_joint.count(l.getName()))
+            {
+                roots.push_back(l.getName());
+            }
+        }
+        if (roots.empty())
+        {
+            throw SystemError("System '" + name_ + "': no root link (every link has a parent joint, so the joints form a cycle)");
+        }
+        if (roots.size() > 1)
+        {
+            std::string list;
+            for (const auto &r : roots)
+            {
+                list += (list.empty() ? "'" : ", '") + r + "'";
+            }
+            throw SystemError("System '" + name_ + "': several root links (" + list + "); a system is one tree");
+        }
+        root_ = roots.front();
+
+        std::map<std::string, std::vector<int>> children;  // link -> joints
+        for (int k = 0; k < static_cast<int>(joints_.size()); ++k)
+        {
+            children[joints_[k].getParentLink()].push_back(k);
+        }
+        link_body_.assign(links_.size(), -1);
+        link_offset_.assign(links_.size(), Motor<T>());
+        model_.bodies.clear();
+        joint_names_.clear();
+        std::vector<bool> visited(links_.size(), false);
+        std::deque<std::string> queue{ root_ };
+        visited[link_index_.at(root_)] = true;
+        while (!queue.empty())
+        {
+            const std::string link = queue.front();
+            queue.pop_front();
+            const int li = link_index_.at(link);
+            for (int k : children[link])
+            {
+                const Joint<T> &j = joints_[k];
+                const int ci = link_index_.at(j.getChildLink());
+                if (visited[ci])
+                {
+                    throw SystemError("joint '" + j.getName() + "': it closes a cycle at link '" + j.getChildLink() + "'");
+                }
+                visited[ci] = true;
+                const Motor<T> frame(link_offset_[li] * j.getFrame());
+                if (j.isMoving())
+                {
+                    detail::Body<T> body;
+                    body.parent = link_body_[li];
+                    body.type = j.getType();
+                    body.axis = j.getAxis();
+                    body.origin = frame;
+                    link_body_[ci] = static_cast<int>(model_.bodies.size());
+                    link_offset_[ci] = Motor<T>();
+                    model_.bodies.push_back(body);
+                    joint_names_.push_back(j.getName());
+                }
+                else
+                {
+                    link_body_[ci] = link_body_[li];
+                    link_offset_[ci] = frame;
+                }
+                queue.push_back(j.getChildLink());
+            }
+        }
+        for (int li = 0; li < static_cast<int>(links_.size()); ++li)
+        {
+            if (!visited[li])
+            {
+                throw SystemError("link '" + links_[li].getName() + "': not connected to the root '" + root_ + "' (the joints above it form a cycle)");
+            }
+            if (link_body_[li] >= 0)
+            {
+                detail::Body<T> &body = model_.bodies[link_body_[li]];
+                body.inertia = body.inertia + links_[li].getInertia().transformed(link_offset_[li]);
+            }
+        }
+        model_.prepare();
+        finalized_ = true;
+    }
+
+    template <class T>
+    bool System<T>::isFinalized() const
+    {
+        return finalized_;
+    }
+
+    template <class T>
+    void System<T>::addKinematicChain(const std::string &name, const std::string &tip_joint)
+    {
+        requireFinalized("System::addKinematicChain");
+        if (!joint_index_.count(tip_joint))
+        {
+            throw SystemError("System::addKinematicChain: no joint named '" + tip_joint + "'");
+        }
+        std::map<std::string, int> parent_joint;
+        for (int k = 0; k < static_cast<int>(joints_.size()); ++k)
+        {
+            parent_joint[joints_[k].getChildLink()] = k;
+        }
+        std::vector<std::string> all, moving;
+        int k = joint_index_.at(tip_joint);
+        for (std::size_t guard = 0; guard <= joints_.size(); ++guard)
+        {
+            all.insert(all.begin(), joints_[k].getName());
+            if (joints_[k].isMoving())
+            {
+                moving.insert(moving.begin(), joints_[k].getName());
+            }
+            const auto up = parent_joint.find(joints_[k].getParentLink());
+            if (up == parent_joint.end())
+            {
+                break;
+            }
+            k = up->second;
+        }
+        chains_[name] = KinematicChain<T>(tip_joint, all, moving);
+    }
+
+    template <class T>
+    const KinematicChain<T> &System<T>::getKinematicChain(const std::string &name) const
+    {
+        const auto c = chains_.find(name);
+        if (c == chains_.end())
+        {
+            throw SystemError("System::getKinematicChain: no chain named '" + name + "'");
+        }
+        return c->second;
+    }
+
+    template <class T>
+    const std::vector<Link<T>> &System<T>::getLinks() const
+    {
+        return links_;
+    }
+
+    template <class T>
+    const std::vector<Joint<T>> &System<T>::getJoints() const
+    {
+        return joints_;
+    }
+
+    template <class T>
+    const Link<T> &System<T>::getLink(const std::string &name) const
+    {
+        if (!link_index_.count(name))
+        {
+            throw SystemError("System::getLink: no link named '" + name + "'");
+        }
+        return links_[link_index_.at(name)];
+    }
+
+    template <class T>
+    const Joint<T> &System<T>::getJoint(const std::string &name) const
+    {
+        if (!joint_index_.count(name))
+        {
+            throw SystemError("System::getJoint: no joint named '" + name + "'");
+        }
+        return joints_[joint_index_.at(name)];
+    }
+
+    template <class T>
+    bool System<T>::hasLink(const std::string &name) const
+    {
+        return link_index_.count(name) > 0;
+    }
+
+    template <class T>
+    bool System<T>::hasJoint(const std::string &name) const
+    {
+        return joint_index_.count(name) > 0;
+    }
+
+    template <class T>
+    const std::string &System<T>::getRootLink() const
+    {
+        requireFinalized("System::getRootLink");
+        return root_;
+    }
+
+    template <class T>
+    int System<T>::getDoF() const
+    {
+        requireFinalized("System::getDoF");
+        return static_cast<int>(joint_names_.size());
+    }
+
+    template <class T>
+    const std::vector<std::string> &System<T>::getJointNames() const
+    {
+        requireFinalized("System::getJointNames");
+        return joint_names_;
+    }
+
+    template <class T>
+    void System<T>::requireFinalized(const char *what) const
+    {
+        if (!finalized_)
+        {
+            throw SystemError(std::string(what) + ": call finalize() on system '" + name_ + "' first");
+        }
+    }
+
+    template <class T>
+    void System<T>::checkSize(const Vector &v, const char *what, const char *argument) const
+    {
+        if (v.size() != getDoF())
+        {
+            throw std::invalid_argument(std::string(what) + ": " + argument + " has size " + std::to_string(v.size()) + ", expected " +
+                                        std::to_string(getDoF()) + " (the degrees of freedom of '" + name_ + "')");
+        }
+    }
+
+    template <class T>
+    std::pair<int, Motor<T>> System<T>::getLinkPlacement(const std::string &link) const
+    {
+        requireFinalized("System::getLinkPlacement");
+        const int li = link_index_.at(getLink(link).getName());
+        return { link_body_[li], link_offset_[li] };
+    }
+
+    template <class T>
+    Motor<T> System<T>::computeLinkMotor(const std::string &link, const Vector &q) const
+    {
+        checkSize(q, "System::computeLinkMotor", "q");
+        const auto [body, offset] = getLinkPlacement(link);
+        if (body < 0)
+        {
+            return offset;
+        }
+        return Motor<T>(model_.bodyMotors(q)[body] * offset);
+    }
+
+    template <class T>
+    std::vector<Motor<T>> System<T>::computeLinkMotors(const Vector &q) const
+    {
+        checkSize(q, "System::computeLinkMotors", "q");
+        const auto bodies = model_.bodyMotors(q);
+        std::vector<Motor<T>> out;
+        for (std::size_t li = 0; li < links_.size(); ++li)
+        {
+            out.push_back(link_body_[li] < 0 ? link_offset_[li] : Motor<T>(bodies[link_body_[li]] * link_offset_[li]));
+        }
+        return out;
+    }
+
+    template <class T>
+    detail::BodyArray<detail::Vector6<T>, Eigen::Dynamic> System<T>::externalForces(const std::map<std::string, Wrench<T>> &wrenches) const
+    {
+        auto forces = model_.makeForces();
+        for (const auto &[link, wrench] : wrenches)
+        {
+            const auto [body, offset] = getLinkPlacement(link);
+            if (body < 0)
+            {
+                continue;  // a wrench on the fixed base does not move the system
+            }
+            // The wrench in the body frame: the link frame's pose in the body frame is `offset`.
+            const Motor<T> inverse = offset.inverse();
+            const Wrench<T> w = wrench.expressedIn(inverse);
+            forces[body] += w.toEigen();
+        }
+        return forces;
+    }
+
+    template <class T>
+    auto System<T>::computeJointTorques(const Vector &q, const Vector &dq, const Vector &ddq, const Vector3 &gravity,
+                                        const std::map<std::string, Wrench<T>> &wrenches) const -> Vector
+    {
+        checkSize(q, "System::computeJointTorques", "q");
+        checkSize(dq, "System::computeJointTorques", "dq");
+        checkSize(ddq, "System::computeJointTorques", "ddq");
+        if (wrenches.empty())
+        {
+            return model_.inverseDynamics(q, dq, ddq, gravity, nullptr);
+        }
+        const auto forces = externalForces(wrenches);
+        return model_.inverseDynamics(q, dq, ddq, gravity, &forces);
+    }
+
+    template <class T>
+    auto System<T>::computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity,
+                                              const std::map<std::string, Wrench<T>> &wrenches) const -> Vector
+    {
+        checkSize(q, "System::computeJointAccelerations", "q");
+        checkSize(dq, "System::computeJointAccelerations", "dq");
+        checkSize(tau, "System::computeJointAccelerations", "tau");
+        if (wrenches.empty())
+        {
+            return model_.forwardDynamics(q, dq, tau, gravity, nullptr);
+        }
+        const auto forces = externalForces(wrenches);
+        return model_.forwardDynamics(q, dq, tau, gravity, &forces);
+    }
+
+    template <class T>
+    auto System<T>::getMassMatrix(const Vector &q) const -> Matrix
+    {
+        checkSize(q, "System::getMassMatrix", "q");
+        return model_.massMatrix(q);
+    }
+
+    template <class T>
+    const detail::RigidBodyModel<T, Eigen::Dynamic> &System<T>::getModel() const
+    {
+        requireFinalized("System::getModel");
+        return model_;
+    }
+
+}  // namespace gafro

@@ -1,0 +1,29 @@
+// Loading systems from YAML robot files (schema: gafro/robots/README.md).
+#pragma once
+
+#include <gafro/robot/System.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace gafro
+{
+    /// A robot file that cannot be used. The message names the file, the line and the key, and what was
+    /// expected.
+    class RobotFileError : public std::runtime_error
+    {
+      public:
+        using std::runtime_error::runtime_error;
+    };
+
+    /// Reads and finalizes the system described by a YAML robot file. Throws RobotFileError.
+    template <class T>
+    System<T> loadSystem(const std::string &path);
+
+    /// The same from YAML text; `source` names it in error messages.
+    template <class T>
+    System<T> loadSystemFromString(const std::string &yaml, const std::string &source = "<string>");
+
+    /// The directory of the robot files installed with gafro (panda.yaml, ur5.yaml, and their URDFs).
+    std::string robotDirectory();
+
+}  // namespace gafro

@@ -1,0 +1,105 @@
+// The rigid-body model the kinematics and dynamics algorithms run on, and its per-call workspace.
+//
+// A model is a tree of bodies, one per moving joint: body i is the child link of moving joint i together
+// with every link rigidly attached to it by fixed joints. Bodies are ordered so that a parent comes before
+// its children; parent -1 is the fixed base. N is the number of bodies at compile time, or Eigen::Dynamic.
+//
+// The algorithms (RNEA, ABA, CRBA) use Featherstone's spatial vectors in body coordinates, angular part
+// first: a motion (w; v) and a force (n; f). A body's transform from its parent is stored as
+// (E, r): E rotates parent coordinates into body coordinates and r is the body origin in parent
+// coordinates. Everything is fixed-size for fixed N; the workspace lives on the caller's stack.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <gafro/algebra/cga/Motor.hpp>
+#include <gafro/physics/Inertia.hpp>
+#include <gafro/physics/Twist.hpp>
+#include <gafro/robot/Joint.hpp>
+#include <vector>
+
+namespace gafro::detail
+{
+    template <class X, int N>
+    using BodyArray = std::conditional_t<N == Eigen::Dynamic, std::vector<X>, std::array<X, static_cast<std::size_t>(N == Eigen::Dynamic ? 0 : N)>>;
+
+    template <class T>
+    using Vector6 = Eigen::Matrix<T, 6, 1>;
+
+    template <class T>
+    using Matrix6 = Eigen::Matrix<T, 6, 6>;
+
+    template <class T>
+    struct SpatialTransform
+    {
+        Eigen::Matrix<T, 3, 3> E;
+        Eigen::Matrix<T, 3, 1> r;
+
+        Vector6<T> applyMotion(const Vector6<T> &m) const;
+        /// X^T f: a force on the child, expressed on the parent.
+        Vector6<T> applyTransposeForce(const Vector6<T> &f) const;
+        /// X^T I X: a child inertia expressed on the parent.
+        Matrix6<T> applyTransposeInertia(const Matrix6<T> &inertia) const;
+    };
+
+    template <class T>
+    Vector6<T> crossMotion(const Vector6<T> &v, const Vector6<T> &m);
+
+    template <class T>
+    Vector6<T> crossForce(const Vector6<T> &v, const Vector6<T> &f);
+
+    template <class T>
+    struct Body
+    {
+        int parent = -1;
+        JointType type = JointType::revolute;
+        Eigen::Matrix<T, 3, 1> axis = Eigen::Matrix<T, 3, 1>::UnitZ();  // in the joint frame
+        Motor<T> origin;                                                   // joint frame in the parent body frame at q = 0
+        Eigen::Matrix<T, 3, 3> origin_rotation = Eigen::Matrix<T, 3, 3>::Identity();
+        Eigen::Matrix<T, 3, 1> origin_translation = Eigen::Matrix<T, 3, 1>::Zero();
+        Motor<T> rotation_generator;  // -(B / 2)-free form: joint motor = cos(q/2) origin + sin(q/2) rotation_generator
+        Inertia<T> inertia;           // of the body and its rigid attachments, in the joint frame
+        Matrix6<T> spatial_inertia = Matrix6<T>::Zero();
+    };
+
+    template <class T, int N>
+    struct RigidBodyModel
+    {
+        using Vector = Eigen::Matrix<T, N, 1>;
+        using Matrix = Eigen::Matrix<T, N, N>;
+
+        BodyArray<Body<T>, N> bodies;
+
+        int size() const
+        {
+            return static_cast<int>(bodies.size());
+        }
+
+        /// Fills the derived fields of every body (rotation matrices, spatial inertias, joint generators).
+        void prepare();
+
+        SpatialTransform<T> jointTransform(int i, const T &q) const;
+
+        /// Pose of the body-i joint frame relative to its parent body frame.
+        Motor<T> jointMotor(int i, const T &q) const;
+
+        /// Recursive Newton-Euler: tau = M(q) ddq + C(q, dq) dq + g(q) - sum_i J_i^T f_ext_i. `gravity` is the
+        /// gravity vector in base coordinates; `external` (optional) holds, per body, the wrench (n; f) the
+        /// environment applies to it, in body coordinates about the body origin.
+        Vector inverseDynamics(const Vector &q, const Vector &dq, const Vector &ddq, const Eigen::Matrix<T, 3, 1> &gravity,
+                               const BodyArray<Vector6<T>, N> *external) const;
+
+        /// Articulated-body algorithm, O(n): ddq for the torques tau.
+        Vector forwardDynamics(const Vector &q, const Vector &dq, const Vector &tau, const Eigen::Matrix<T, 3, 1> &gravity,
+                               const BodyArray<Vector6<T>, N> *external) const;
+
+        /// Composite-rigid-body algorithm: the joint-space inertia matrix.
+        Matrix massMatrix(const Vector &q) const;
+
+        /// Poses of the body frames in the base frame.
+        BodyArray<Motor<T>, N> bodyMotors(const Vector &q) const;
+
+        BodyArray<Vector6<T>, N> makeForces() const;
+    };
+
+}  // namespace gafro::detail
