@@ -17,7 +17,13 @@ set(GAFRO_EXAMPLES
   geometric_primitives
   geometric_primitives_incidence
   versor_log_exp_map
-  versors_transforming_geometric_primitives)
+  versors_transforming_geometric_primitives
+  create_system_from_code
+  create_system_from_file
+  create_manipulator_from_code
+  create_manipulator_from_file
+  franka_emika_kinematics_and_dynamics
+  franka_emika_geometric_primitives)
 
 foreach(example IN LISTS GAFRO_EXAMPLES)
   add_executable(${example} src/${example}.cpp)

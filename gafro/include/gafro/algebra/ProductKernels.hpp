@@ -18,12 +18,13 @@ namespace gafro::detail
     inline constexpr BladeMask motor_mask = (1u << blades::scalar) | (1u << blades::e12) | (1u << blades::e13) | (1u << blades::e23) |
                                             (1u << blades::e1i) | (1u << blades::e2i) | (1u << blades::e3i) | (1u << blades::e123i);
 
-#if defined(__GNUC__) && !defined(__clang__)
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
     /// Motor * motor in double precision. With a = (r, d), r = (s, e12, e13, e23), d = (e1i, e2i, e3i, e123i):
     ///   r' = a0 Br + a1 P1(Br) + a2 P2(Br) + a3 P3(Br)
     ///   d' = a0 Bd - a1 P1(Bd) - a2 P2(Bd) + a3 P3(Bd) + a4 Br + a5 P1(Br) + a6 P2(Br) + a7 P3(Br)
     /// with the signed permutations P1 v = (-v1, v0, v3, -v2), P2 v = (-v2, -v3, v0, v1), P3 v = (-v3, v2, -v1, v0):
-    /// twelve 4-wide multiply-adds instead of 48 scalar products.
+    /// twelve 4-wide multiply-adds instead of 48 scalar products. Only where AVX is enabled: 32-byte vector
+    /// values have another calling convention without it.
     template <>
     struct ProductKernel<ProductKind::geometric, motor_mask, motor_mask, double>
     {

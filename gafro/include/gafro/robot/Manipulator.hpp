@@ -52,6 +52,7 @@ namespace gafro
 
         /// A configuration drawn uniformly within the limits (joints without finite limits in [-pi, pi]).
         template <class Generator>
+            requires std::uniform_random_bit_generator<std::remove_cvref_t<Generator>>
         Vector getRandomConfiguration(Generator &generator) const;
         Vector getRandomConfiguration(std::uint64_t seed) const;
 

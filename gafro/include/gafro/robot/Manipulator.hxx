@@ -158,6 +158,7 @@ namespace gafro
 
     template <class T, int N>
     template <class Generator>
+        requires std::uniform_random_bit_generator<std::remove_cvref_t<Generator>>
     auto Manipulator<T, N>::getRandomConfiguration(Generator &generator) const -> Vector
     {
         using std::isfinite;

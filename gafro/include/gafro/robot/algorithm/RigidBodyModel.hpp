@@ -60,6 +60,26 @@ namespace gafro::detail
         Motor<T> rotation_generator;  // -(B / 2)-free form: joint motor = cos(q/2) origin + sin(q/2) rotation_generator
         Inertia<T> inertia;           // of the body and its rigid attachments, in the joint frame
         Matrix6<T> spatial_inertia = Matrix6<T>::Zero();
+        // The same inertia as (m, h = m c, I about the origin): products with it cost 30 flops, not 36 * 2.
+        T mass = T(0);
+        Eigen::Matrix<T, 3, 1> first_moment = Eigen::Matrix<T, 3, 1>::Zero();
+        Eigen::Matrix<T, 3, 3> rotational = Eigen::Matrix<T, 3, 3>::Zero();
+        // 0, 1, 2 when the axis is +x, +y, +z (closed-form joint rotations), -1 otherwise.
+        int axis_index = -1;
+    };
+
+    /// A rigid-body inertia (m, h, I about the origin) and its spatial products.
+    template <class T>
+    struct RigidInertia
+    {
+        T mass = T(0);
+        Eigen::Matrix<T, 3, 1> h = Eigen::Matrix<T, 3, 1>::Zero();
+        Eigen::Matrix<T, 3, 3> rotational = Eigen::Matrix<T, 3, 3>::Zero();
+
+        Vector6<T> operator*(const Vector6<T> &v) const;
+        /// This inertia, given in child coordinates, in the parent coordinates of the transform x (X^T I X).
+        RigidInertia toParent(const SpatialTransform<T> &x) const;
+        RigidInertia &operator+=(const RigidInertia &other);
     };
 
     template <class T, int N>

@@ -64,6 +64,67 @@ namespace gafro::detail
     }
 
     template <class T>
+    Vector6<T> RigidInertia<T>::operator*(const Vector6<T> &v) const
+    {
+        const Eigen::Matrix<T, 3, 1> w = v.template head<3>(), u = v.template tail<3>();
+        Vector6<T> f;
+        f.template head<3>() = rotational * w + h.cross(u);
+        f.template tail<3>() = mass * u - h.cross(w);
+        return f;
+    }
+
+    template <class T>
+    RigidInertia<T> RigidInertia<T>::toParent(const SpatialTransform<T> &x) const
+    {
+        // Child origin at p = r in the parent, child axes R = E^T: I' = R I R^T - m [p]^2 - [p][Rh] - [Rh][p].
+        const Eigen::Matrix<T, 3, 3> r = x.E.transpose();
+        const Eigen::Matrix<T, 3, 1> rh = r * h;
+        const Eigen::Matrix<T, 3, 3> px = skew<T>(x.r), rhx = skew<T>(rh);
+        RigidInertia out;
+        out.mass = mass;
+        out.h = rh + mass * x.r;
+        out.rotational = r * rotational * x.E - mass * px * px - px * rhx - rhx * px;
+        return out;
+    }
+
+    template <class T>
+    RigidInertia<T> &RigidInertia<T>::operator+=(const RigidInertia &other)
+    {
+        mass += other.mass;
+        h += other.h;
+        rotational += other.rotational;
+        return *this;
+    }
+
+    template <class T>
+    RigidInertia<T> rigidInertiaOf(const Body<T> &b)
+    {
+        RigidInertia<T> i;
+        i.mass = b.mass;
+        i.h = b.first_moment;
+        i.rotational = b.rotational;
+        return i;
+    }
+
+    /// X^T I X for a general symmetric 6x6 I = [A B; B^T C], by 3x3 blocks: X = diag(E, E) [1 0; -[r] 1], so with
+    /// A', B', C' the blocks rotated by E the result is [A' - B'[r] + [r](B'^T - C'[r]), B' + [r]C'; B'^T - C'[r], C'].
+    template <class T>
+    Matrix6<T> articulatedToParent(const SpatialTransform<T> &x, const Matrix6<T> &i)
+    {
+        const Eigen::Matrix<T, 3, 3> a = x.E.transpose() * i.template topLeftCorner<3, 3>() * x.E;
+        const Eigen::Matrix<T, 3, 3> b = x.E.transpose() * i.template topRightCorner<3, 3>() * x.E;
+        const Eigen::Matrix<T, 3, 3> c = x.E.transpose() * i.template bottomRightCorner<3, 3>() * x.E;
+        const Eigen::Matrix<T, 3, 3> rx = skew<T>(x.r);
+        const Eigen::Matrix<T, 3, 3> lower = b.transpose() - c * rx;
+        Matrix6<T> out;
+        out.template topLeftCorner<3, 3>() = a - b * rx + rx * lower;
+        out.template topRightCorner<3, 3>() = b + rx * c;
+        out.template bottomLeftCorner<3, 3>() = lower;
+        out.template bottomRightCorner<3, 3>() = c;
+        return out;
+    }
+
+    template <class T>
     Vector6<T> motionSubspace(const Body<T> &body)
     {
         Vector6<T> s = Vector6<T>::Zero();
@@ -86,6 +147,17 @@ namespace gafro::detail
             b.origin_rotation = b.origin.getRotor().toRotationMatrix();
             b.origin_translation = b.origin.getTranslation();
             b.spatial_inertia = b.inertia.spatialMatrix();
+            b.mass = b.inertia.mass();
+            b.first_moment = b.inertia.mass() * b.inertia.centerOfMass();
+            b.rotational = b.inertia.tensorAboutOrigin();
+            b.axis_index = -1;
+            for (int k = 0; k < 3; ++k)
+            {
+                if (b.type != JointType::prismatic && valueOf(b.axis(k)) == 1 && valueOf(T(b.axis.squaredNorm())) == 1)
+                {
+                    b.axis_index = k;
+                }
+            }
             // origin * Rotor(axis, q) = cos(q/2) origin + sin(q/2) origin * (-B) for the axis bivector B.
             const typename Rotor<T>::Generator generator(b.axis.z(), -b.axis.y(), b.axis.x());
             const Motor<T> minus_b(Multivector<T, blades::scalar, blades::e12, blades::e13, blades::e23>(
@@ -107,6 +179,18 @@ namespace gafro::detail
         {
             x.E = b.origin_rotation.transpose();
             x.r = b.origin_translation + b.origin_rotation * (b.axis * q);
+        }
+        else if (b.axis_index >= 0)
+        {
+            // Rotation about a coordinate axis: two columns of the origin rotation mix, one stays.
+            const T c = cos(q), s = sin(q);
+            const int i = (b.axis_index + 1) % 3, j = (b.axis_index + 2) % 3;
+            Eigen::Matrix<T, 3, 3> rotation;
+            rotation.col(b.axis_index) = b.origin_rotation.col(b.axis_index);
+            rotation.col(i) = c * b.origin_rotation.col(i) + s * b.origin_rotation.col(j);
+            rotation.col(j) = c * b.origin_rotation.col(j) - s * b.origin_rotation.col(i);
+            x.E = rotation.transpose();
+            x.r = b.origin_translation;
         }
         else
         {
@@ -180,7 +264,8 @@ namespace gafro::detail
                 v[i] = x[i].applyMotion(v[b.parent]) + vj;
                 a[i] = x[i].applyMotion(a[b.parent]) + s * ddq(i) + crossMotion(v[i], vj);
             }
-            f[i] = b.spatial_inertia * a[i] + crossForce(v[i], Vector6<T>(b.spatial_inertia * v[i]));
+            const RigidInertia<T> inertia = rigidInertiaOf(b);
+            f[i] = inertia * a[i] + crossForce(v[i], Vector6<T>(inertia * v[i]));
             if (external)
             {
                 f[i] -= (*external)[i];
@@ -236,7 +321,7 @@ namespace gafro::detail
                 c[i] = crossMotion(v[i], vj);
             }
             ia[i] = b.spatial_inertia;
-            pa[i] = crossForce(v[i], Vector6<T>(b.spatial_inertia * v[i]));
+            pa[i] = crossForce(v[i], Vector6<T>(rigidInertiaOf(b) * v[i]));
             if (external)
             {
                 pa[i] -= (*external)[i];
@@ -253,7 +338,7 @@ namespace gafro::detail
             {
                 const Matrix6<T> articulated = ia[i] - u6[i] * u6[i].transpose() / d[i];
                 const Vector6<T> bias = pa[i] + articulated * c[i] + u6[i] * (u[i] / d[i]);
-                ia[b.parent] += x[i].applyTransposeInertia(articulated);
+                ia[b.parent] += articulatedToParent(x[i], articulated);
                 pa[b.parent] += x[i].applyTransposeForce(bias);
             }
         }
@@ -276,7 +361,7 @@ namespace gafro::detail
     {
         const int n = size();
         BodyArray<SpatialTransform<T>, N> x;
-        BodyArray<Matrix6<T>, N> ic;
+        BodyArray<RigidInertia<T>, N> ic;
         if constexpr (N == Eigen::Dynamic)
         {
             x.resize(n);
@@ -285,13 +370,13 @@ namespace gafro::detail
         for (int i = 0; i < n; ++i)
         {
             x[i] = jointTransform(i, q(i));
-            ic[i] = bodies[i].spatial_inertia;
+            ic[i] = rigidInertiaOf(bodies[i]);
         }
         for (int i = n - 1; i >= 0; --i)
         {
             if (bodies[i].parent >= 0)
             {
-                ic[bodies[i].parent] += x[i].applyTransposeInertia(ic[i]);
+                ic[bodies[i].parent] += ic[i].toParent(x[i]);
             }
         }
         Matrix h(n, n);
