@@ -71,31 +71,27 @@ namespace gafro
         return m * ee_offset_;
     }
 
-    namespace detail
-    {
-        /// The unit screw of a body's joint in its own joint frame: B for rotation about the axis, the
-        /// translation generator for sliding along it.
-        template <class T>
-        typename Motor<T>::Generator jointScrew(const Body<T> &b)
-        {
-            if (b.type == JointType::prismatic)
-            {
-                return typename Motor<T>::Generator(T(0), T(0), T(0), b.axis.x(), b.axis.y(), b.axis.z());
-            }
-            return typename Motor<T>::Generator(b.axis.z(), -b.axis.y(), b.axis.x(), T(0), T(0), T(0));
-        }
-    }  // namespace detail
 
     template <class T, int N>
     auto Manipulator<T, N>::getEEGeometricJacobian(const Vector &q) const -> GeometricJacobian
     {
+        // Column i is M_i B_i ~M_i. Written out: a revolute joint's axis a turned by the joint frame's rotation is
+        // w = R a, and its screw is (w; p x w) for the frame origin p; a prismatic joint's is (0; R a).
         GeometricJacobian j;
         Motor<T> m;
         for (int i = 0; i < N; ++i)
         {
             m = i == 0 ? chain_.jointMotor(0, q(0)) : Motor<T>(m * chain_.jointMotor(i, q(i)));
-            const typename Motor<T>::Generator screw = detail::jointScrew(chain_.bodies[i]);
-            j.col(i) = typename Motor<T>::Generator(m.apply(screw)).vector();
+            const Vector3 axis = m.getRotor().quaternion() * chain_.bodies[i].axis;
+            if (chain_.bodies[i].type == JointType::prismatic)
+            {
+                j.col(i) << T(0), T(0), T(0), axis;
+            }
+            else
+            {
+                const Vector3 moment = m.getTranslation().cross(axis);
+                j.col(i) << axis.z(), -axis.y(), axis.x(), moment;
+            }
         }
         return j;
     }

@@ -35,18 +35,18 @@ namespace gafro::detail
         Eigen::Matrix<T, 3, 3> E;
         Eigen::Matrix<T, 3, 1> r;
 
-        Vector6<T> applyMotion(const Vector6<T> &m) const;
+        GAFRO_ALWAYS_INLINE Vector6<T> applyMotion(const Vector6<T> &m) const;
         /// X^T f: a force on the child, expressed on the parent.
-        Vector6<T> applyTransposeForce(const Vector6<T> &f) const;
+        GAFRO_ALWAYS_INLINE Vector6<T> applyTransposeForce(const Vector6<T> &f) const;
         /// X^T I X: a child inertia expressed on the parent.
         Matrix6<T> applyTransposeInertia(const Matrix6<T> &inertia) const;
     };
 
     template <class T>
-    Vector6<T> crossMotion(const Vector6<T> &v, const Vector6<T> &m);
+    GAFRO_ALWAYS_INLINE Vector6<T> crossMotion(const Vector6<T> &v, const Vector6<T> &m);
 
     template <class T>
-    Vector6<T> crossForce(const Vector6<T> &v, const Vector6<T> &f);
+    GAFRO_ALWAYS_INLINE Vector6<T> crossForce(const Vector6<T> &v, const Vector6<T> &f);
 
     template <class T>
     struct Body
@@ -76,9 +76,9 @@ namespace gafro::detail
         Eigen::Matrix<T, 3, 1> h = Eigen::Matrix<T, 3, 1>::Zero();
         Eigen::Matrix<T, 3, 3> rotational = Eigen::Matrix<T, 3, 3>::Zero();
 
-        Vector6<T> operator*(const Vector6<T> &v) const;
+        GAFRO_ALWAYS_INLINE Vector6<T> operator*(const Vector6<T> &v) const;
         /// This inertia, given in child coordinates, in the parent coordinates of the transform x (X^T I X).
-        RigidInertia toParent(const SpatialTransform<T> &x) const;
+        GAFRO_ALWAYS_INLINE RigidInertia toParent(const SpatialTransform<T> &x) const;
         RigidInertia &operator+=(const RigidInertia &other);
     };
 
@@ -98,10 +98,10 @@ namespace gafro::detail
         /// Fills the derived fields of every body (rotation matrices, spatial inertias, joint generators).
         void prepare();
 
-        SpatialTransform<T> jointTransform(int i, const T &q) const;
+        GAFRO_ALWAYS_INLINE SpatialTransform<T> jointTransform(int i, const T &q) const;
 
         /// Pose of the body-i joint frame relative to its parent body frame.
-        Motor<T> jointMotor(int i, const T &q) const;
+        GAFRO_ALWAYS_INLINE Motor<T> jointMotor(int i, const T &q) const;
 
         /// Recursive Newton-Euler: tau = M(q) ddq + C(q, dq) dq + g(q) - sum_i J_i^T f_ext_i. `gravity` is the
         /// gravity vector in base coordinates; `external` (optional) holds, per body, the wrench (n; f) the

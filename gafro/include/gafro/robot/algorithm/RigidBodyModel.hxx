@@ -14,7 +14,7 @@ namespace gafro::detail
     }
 
     template <class T>
-    Vector6<T> SpatialTransform<T>::applyMotion(const Vector6<T> &m) const
+    GAFRO_ALWAYS_INLINE Vector6<T> SpatialTransform<T>::applyMotion(const Vector6<T> &m) const
     {
         Vector6<T> out;
         const Eigen::Matrix<T, 3, 1> w = m.template head<3>();
@@ -24,7 +24,7 @@ namespace gafro::detail
     }
 
     template <class T>
-    Vector6<T> SpatialTransform<T>::applyTransposeForce(const Vector6<T> &f) const
+    GAFRO_ALWAYS_INLINE Vector6<T> SpatialTransform<T>::applyTransposeForce(const Vector6<T> &f) const
     {
         Vector6<T> out;
         const Eigen::Matrix<T, 3, 1> force = E.transpose() * f.template tail<3>();
@@ -44,7 +44,7 @@ namespace gafro::detail
     }
 
     template <class T>
-    Vector6<T> crossMotion(const Vector6<T> &v, const Vector6<T> &m)
+    GAFRO_ALWAYS_INLINE Vector6<T> crossMotion(const Vector6<T> &v, const Vector6<T> &m)
     {
         const Eigen::Matrix<T, 3, 1> w = v.template head<3>(), u = v.template tail<3>();
         Vector6<T> out;
@@ -54,7 +54,7 @@ namespace gafro::detail
     }
 
     template <class T>
-    Vector6<T> crossForce(const Vector6<T> &v, const Vector6<T> &f)
+    GAFRO_ALWAYS_INLINE Vector6<T> crossForce(const Vector6<T> &v, const Vector6<T> &f)
     {
         const Eigen::Matrix<T, 3, 1> w = v.template head<3>(), u = v.template tail<3>();
         Vector6<T> out;
@@ -64,7 +64,7 @@ namespace gafro::detail
     }
 
     template <class T>
-    Vector6<T> RigidInertia<T>::operator*(const Vector6<T> &v) const
+    GAFRO_ALWAYS_INLINE Vector6<T> RigidInertia<T>::operator*(const Vector6<T> &v) const
     {
         const Eigen::Matrix<T, 3, 1> w = v.template head<3>(), u = v.template tail<3>();
         Vector6<T> f;
@@ -74,7 +74,7 @@ namespace gafro::detail
     }
 
     template <class T>
-    RigidInertia<T> RigidInertia<T>::toParent(const SpatialTransform<T> &x) const
+    GAFRO_ALWAYS_INLINE RigidInertia<T> RigidInertia<T>::toParent(const SpatialTransform<T> &x) const
     {
         // Child origin at p = r in the parent, child axes R = E^T: I' = R I R^T - m [p]^2 - [p][Rh] - [Rh][p].
         const Eigen::Matrix<T, 3, 3> r = x.E.transpose();
@@ -97,7 +97,7 @@ namespace gafro::detail
     }
 
     template <class T>
-    RigidInertia<T> rigidInertiaOf(const Body<T> &b)
+    GAFRO_ALWAYS_INLINE RigidInertia<T> rigidInertiaOf(const Body<T> &b)
     {
         RigidInertia<T> i;
         i.mass = b.mass;
@@ -125,7 +125,7 @@ namespace gafro::detail
     }
 
     template <class T>
-    Vector6<T> motionSubspace(const Body<T> &body)
+    GAFRO_ALWAYS_INLINE Vector6<T> motionSubspace(const Body<T> &body)
     {
         Vector6<T> s = Vector6<T>::Zero();
         if (body.type == JointType::prismatic)
@@ -169,7 +169,7 @@ namespace gafro::detail
     }
 
     template <class T, int N>
-    SpatialTransform<T> RigidBodyModel<T, N>::jointTransform(int i, const T &q) const
+    GAFRO_ALWAYS_INLINE SpatialTransform<T> RigidBodyModel<T, N>::jointTransform(int i, const T &q) const
     {
         using std::cos;
         using std::sin;
@@ -204,7 +204,7 @@ namespace gafro::detail
     }
 
     template <class T, int N>
-    Motor<T> RigidBodyModel<T, N>::jointMotor(int i, const T &q) const
+    GAFRO_ALWAYS_INLINE Motor<T> RigidBodyModel<T, N>::jointMotor(int i, const T &q) const
     {
         using std::cos;
         using std::sin;
