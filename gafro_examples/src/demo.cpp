@@ -1,14 +1,37 @@
-// A short worked example of gafro: points, a sphere through four points, a motor moving a line, and the
-// exponential and logarithm of a motor.
+// The gafro demo: a short worked example of the algebra (points, a sphere through four points, a motor
+// moving a line, the exponential and logarithm of a motor), then inverse kinematics of the Franka Emika
+// Panda towards targets of different kinds.
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
-#include <gafro/gafro.hpp>
+#include <gafro/robot.hpp>
+#include <iomanip>
 #include <iostream>
+
+namespace
+{
+    template <class Cost>
+    double solveAndPrint(const char *kind, const gafro::FrankaEmikaRobot<double> &robot, const Cost &cost, const Eigen::Matrix<double, 7, 1> &q0)
+    {
+        gafro::InverseKinematicsOptions<double> options;
+        options.restarts = 20;
+        const auto start = std::chrono::steady_clock::now();
+        const auto result = gafro::solveInverseKinematics(robot, cost, q0, options);
+        const double microseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+        std::cout << std::left << std::setw(8) << kind << std::setw(12) << gafro::toString(result.status) << std::right << std::setw(6)
+                  << result.iterations << std::setw(10) << std::fixed << std::setprecision(1) << microseconds << " us" << std::setw(12)
+                  << std::scientific << std::setprecision(2) << result.residual << "   q = " << std::fixed << std::setprecision(4)
+                  << result.q.transpose() << "\n";
+        // The independent check: the residual recomputed at the returned configuration.
+        return result.converged() ? cost.getError(result.q).norm() : INFINITY;
+    }
+}  // namespace
 
 int main()
 {
     using namespace gafro;
+    using gafro::Circle;
     double error = 0.0;
 
     // Conformal points: P = e0 + x + 0.5 |x|^2 ei. P.Q is -1/2 of the squared distance.
@@ -44,6 +67,32 @@ int main()
     std::cout << "exp(log(motor))   = " << again << "\n";
     error = std::max(error, (again.vector() - motor.vector()).cwiseAbs().maxCoeff());
 
-    std::cout << "check demo: max error " << error << "\n";
+    // Inverse kinematics of the Panda: the tool centre point (and tool primitives attached to it) brought to
+    // targets of different kinds, from the same start.
+    const gafro::FrankaEmikaRobot<double> robot;
+    const Eigen::Matrix<double, 7, 1> q0 = 0.5 * (robot.getJointLimitsMin() + robot.getJointLimitsMax());
+    const Eigen::Matrix<double, 7, 1> reachable = robot.getRandomConfiguration(std::uint64_t(7));
+    const Motor<double> pose = robot.getEEMotor(reachable);
+    const Point<double> tcp(0.0, 0.0, 0.0);
+    const Line<double> approach(Point<double>(0.0, 0.0, 0.0), Point<double>(0.0, 0.0, 1.0));
+    const Point<double> goal(0.45, 0.1, 0.35);
+    const Line<double> rail(Point<double>(0.5, -0.3, 0.3), Point<double>(0.5, 0.3, 0.3));
+    const Plane<double> table = Plane<double>::fromNormalAndDistance(Eigen::Vector3d::UnitZ(), 0.2);
+    const Sphere<double> ball(Point<double>(0.4, 0.0, 0.5), 0.15);
+    const Circle<double> rim(Point<double>(0.55, 0.0, 0.4), Point<double>(0.45, 0.1, 0.4), Point<double>(0.45, -0.1, 0.4));
+    std::cout << "\nFranka Emika Panda inverse kinematics\n"
+              << "kind    status      iterations     time     residual\n";
+    const double ik_error = std::max({
+      solveAndPrint("pose", robot, gafro::SingleManipulatorMotorCost<double, 7>(robot, pose), q0),
+      solveAndPrint("point", robot, gafro::SingleManipulatorTarget<double, 7, Point<double>, Point<double>>(robot, tcp, goal), q0),
+      solveAndPrint("line", robot, gafro::SingleManipulatorTarget<double, 7, Point<double>, Line<double>>(robot, tcp, rail), q0),
+      solveAndPrint("plane", robot, gafro::SingleManipulatorTarget<double, 7, Point<double>, Plane<double>>(robot, tcp, table), q0),
+      solveAndPrint("sphere", robot, gafro::SingleManipulatorTarget<double, 7, Point<double>, Sphere<double>>(robot, tcp, ball), q0),
+      solveAndPrint("circle", robot, gafro::SingleManipulatorTarget<double, 7, Point<double>, Circle<double>>(robot, tcp, rim), q0),
+      solveAndPrint("axis", robot, gafro::SingleManipulatorTarget<double, 7, Line<double>, Point<double>>(robot, approach, goal), q0),
+    });
+    error = std::max(error, ik_error);
+
+    std::cout << "check demo: max error " << std::scientific << error << "\n";
     return error < 1e-9 ? 0 : 1;
 }

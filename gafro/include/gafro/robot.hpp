@@ -9,3 +9,5 @@
 #include <gafro/robot/System.hxx>
 #include <gafro/robot/SystemLoader.hxx>
 #include <gafro/robot/UR5.hpp>
+#include <gafro/optimization/InverseKinematics.hxx>
+#include <gafro/optimization/SingleManipulatorTarget.hxx>

@@ -43,6 +43,12 @@ namespace gafro
         /// The geometric Jacobian in the end-effector frame (body Jacobian): columns ~M_ee L_i M_ee.
         GeometricJacobian getEEFrameJacobian(const Vector &q) const;
 
+        /// The EE motor and the frame Jacobian from one pass of forward kinematics.
+        GeometricJacobian getEEFrameJacobian(const Vector &q, Motor<T> &end_effector) const;
+
+        /// The geometric Jacobian, and the EE motor from the same pass.
+        GeometricJacobian getEEGeometricJacobian(const Vector &q, Motor<T> &end_effector) const;
+
         /// The 6xN Jacobian [v of the EE origin; w] in base axes (KDL's ChainJntToJacSolver and Pinocchio's
         /// LOCAL_WORLD_ALIGNED convention).
         Eigen::Matrix<T, 6, N> getEEWorldAlignedJacobian(const Vector &q) const;

@@ -75,6 +75,13 @@ namespace gafro
     template <class T, int N>
     auto Manipulator<T, N>::getEEGeometricJacobian(const Vector &q) const -> GeometricJacobian
     {
+        Motor<T> ee;
+        return getEEGeometricJacobian(q, ee);
+    }
+
+    template <class T, int N>
+    auto Manipulator<T, N>::getEEGeometricJacobian(const Vector &q, Motor<T> &end_effector) const -> GeometricJacobian
+    {
         // Column i is M_i B_i ~M_i. Written out: a revolute joint's axis a turned by the joint frame's rotation is
         // w = R a, and its screw is (w; p x w) for the frame origin p; a prismatic joint's is (0; R a).
         GeometricJacobian j;
@@ -93,6 +100,7 @@ namespace gafro
                 j.col(i) << axis.z(), -axis.y(), axis.x(), moment;
             }
         }
+        end_effector = Motor<T>(m * ee_offset_);
         return j;
     }
 
@@ -113,13 +121,25 @@ namespace gafro
     template <class T, int N>
     auto Manipulator<T, N>::getEEFrameJacobian(const Vector &q) const -> GeometricJacobian
     {
-        const GeometricJacobian g = getEEGeometricJacobian(q);
-        const Motor<T> inverse = getEEMotor(q).inverse();
+        // ~M L M written out: the body twist of a spatial twist (w; v at the base origin) is
+        // (R^T w; R^T (v + w x p)) for the end-effector rotation R and position p.
+        Motor<T> ee;
+        return getEEFrameJacobian(q, ee);
+    }
+
+    template <class T, int N>
+    auto Manipulator<T, N>::getEEFrameJacobian(const Vector &q, Motor<T> &ee) const -> GeometricJacobian
+    {
+        const GeometricJacobian g = getEEGeometricJacobian(q, ee);
+        const Eigen::Matrix<T, 3, 3> rt = ee.getRotor().toRotationMatrix().transpose();
+        const Vector3 p = ee.getTranslation();
         GeometricJacobian j;
         for (int i = 0; i < N; ++i)
         {
-            const typename Motor<T>::Generator screw{ Eigen::Matrix<T, 6, 1>(g.col(i)) };
-            j.col(i) = typename Motor<T>::Generator(inverse.apply(screw)).vector();
+            const Vector3 w(g(2, i), -g(1, i), g(0, i));
+            const Vector3 v = g.col(i).template tail<3>();
+            const Vector3 wb = rt * w;
+            j.col(i) << wb.z(), -wb.y(), wb.x(), rt * (v + w.cross(p));
         }
         return j;
     }

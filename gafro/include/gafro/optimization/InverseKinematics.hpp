@@ -1,0 +1,66 @@
+// Inverse kinematics: bounded Levenberg-Marquardt over the joint vector.
+#pragma once
+
+#include <cstdint>
+#include <gafro/optimization/SingleManipulatorMotorCost.hpp>
+#include <gafro/optimization/SingleManipulatorTarget.hpp>
+
+namespace gafro
+{
+    enum class InverseKinematicsStatus
+    {
+        converged,        ///< |r| <= tolerance
+        iteration_limit,  ///< max_iterations reached
+        stalled,          ///< no step decreases the cost any more (a local minimum or an unreachable target)
+        invalid_input     ///< q0 not finite or outside the joint limits, or a non-finite residual
+    };
+
+    const char *toString(InverseKinematicsStatus status);
+
+    template <class T>
+    struct InverseKinematicsOptions
+    {
+        int max_iterations = 100;
+        /// Convergence: |r| <= tolerance.
+        T tolerance = T(1e-10);
+        /// Initial Levenberg-Marquardt damping (relative to the Gauss-Newton Hessian's largest diagonal entry).
+        T initial_damping = T(1e-2);
+        /// Largest change of any joint in one step (radians or metres): a trust region that keeps the
+        /// linearisation meaningful far from the solution.
+        T max_step = T(1.0);
+        /// Further starts from random configurations within the limits when a start does not converge.
+        int restarts = 0;
+        std::uint64_t seed = 1;
+    };
+
+    template <class T, int N>
+    struct InverseKinematicsResult
+    {
+        InverseKinematicsStatus status = InverseKinematicsStatus::invalid_input;
+        Eigen::Matrix<T, N, 1> q = Eigen::Matrix<T, N, 1>::Zero();
+        /// Iterations of all starts together.
+        int iterations = 0;
+        /// |r| at q.
+        T residual = T(0);
+        int restarts = 0;
+
+        bool converged() const
+        {
+            return status == InverseKinematicsStatus::converged;
+        }
+    };
+
+    /// Minimises 0.5 |r(q)|^2 of a cost (getErrorAndJacobian, residual_size, getManipulator) within the joint
+    /// limits. Each iteration solves the damped Gauss-Newton system on the joints that are free: a joint at a
+    /// limit whose gradient points out of the box is held there, and the step of the others is projected on
+    /// the box. The returned q always lies within the limits and is never NaN.
+    template <class T, int N, class Cost>
+    InverseKinematicsResult<T, N> solveInverseKinematics(const Manipulator<T, N> &manipulator, const Cost &cost, const Eigen::Matrix<T, N, 1> &q0,
+                                                         const InverseKinematicsOptions<T> &options = {});
+
+    /// The same towards a target pose, with SingleManipulatorMotorCost.
+    template <class T, int N>
+    InverseKinematicsResult<T, N> solveInverseKinematics(const Manipulator<T, N> &manipulator, const Motor<T> &target,
+                                                         const Eigen::Matrix<T, N, 1> &q0, const InverseKinematicsOptions<T> &options = {});
+
+}  // namespace gafro

@@ -1,0 +1,223 @@
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <gafro/optimization/InverseKinematics.hpp>
+#include <gafro/optimization/SingleManipulatorTarget.hxx>
+#include <random>
+
+namespace gafro
+{
+    inline const char *toString(InverseKinematicsStatus status)
+    {
+        switch (status)
+        {
+            case InverseKinematicsStatus::converged:
+                return "converged";
+            case InverseKinematicsStatus::iteration_limit:
+                return "iteration limit";
+            case InverseKinematicsStatus::stalled:
+                return "stalled";
+            case InverseKinematicsStatus::invalid_input:
+                return "invalid input";
+        }
+        return "unknown";
+    }
+
+    namespace detail
+    {
+        template <class T, int N, class Cost>
+        InverseKinematicsResult<T, N> solveFrom(const Cost &cost, const Eigen::Matrix<T, N, 1> &start, const Eigen::Matrix<T, N, 1> &lower,
+                                                const Eigen::Matrix<T, N, 1> &upper, const InverseKinematicsOptions<T> &options)
+        {
+            using std::isfinite;
+            using std::sqrt;
+            using Vector = Eigen::Matrix<T, N, 1>;
+            using Matrix = Eigen::Matrix<T, N, N>;
+            InverseKinematicsResult<T, N> result;
+            result.q = start;
+            typename Cost::Residual r;
+            typename Cost::Jacobian j;
+            cost.getErrorAndJacobian(result.q, r, j);
+            if (!r.allFinite() || !j.allFinite())
+            {
+                result.status = InverseKinematicsStatus::invalid_input;
+                result.residual = T(0);
+                return result;
+            }
+            T value = r.squaredNorm();
+            T damping = options.initial_damping;
+            T growth = T(2);  // Nielsen: the damping grows by 2, 4, 8, ... over consecutive rejections
+            const T boundary = T(1e-12);
+            result.status = InverseKinematicsStatus::iteration_limit;
+            for (result.iterations = 0; result.iterations < options.max_iterations; ++result.iterations)
+            {
+                if (valueOf(T(sqrt(value))) <= valueOf(options.tolerance))
+                {
+                    result.status = InverseKinematicsStatus::converged;
+                    break;
+                }
+                const Vector gradient = j.transpose() * r;
+                const Matrix hessian = j.transpose() * j;
+                // Joints held at a limit: their descent direction -gradient points out of the box.
+                Eigen::Matrix<bool, N, 1> free;
+                for (int i = 0; i < N; ++i)
+                {
+                    const bool at_lower = valueOf(T(result.q(i) - lower(i))) <= valueOf(boundary) && valueOf(gradient(i)) > 0;
+                    const bool at_upper = valueOf(T(upper(i) - result.q(i))) <= valueOf(boundary) && valueOf(gradient(i)) < 0;
+                    free(i) = !(at_lower || at_upper);
+                }
+                bool accepted = false;
+                while (!accepted)
+                {
+                    // Damped Gauss-Newton step on the free joints. A joint the step would take out of the box is
+                    // fixed at its limit and the others are solved again: at most N rounds.
+                    // Levenberg damping, uniform over the joints and relative to the Hessian's largest diagonal entry:
+                    // redundant directions, which the residual hardly sees, are damped like the others, so the
+                    // steps stay short in joint space (Marquardt's diagonal scaling makes them long there).
+                    Matrix damped = hessian;
+                    const T largest = hessian.diagonal().maxCoeff();
+                    for (int i = 0; i < N; ++i)
+                    {
+                        damped(i, i) += damping * largest + T(1e-12);
+                    }
+                    Eigen::Matrix<bool, N, 1> active = free.unaryExpr([](bool f) { return !f; });
+                    Vector step = Vector::Zero();
+                    for (int round = 0; round <= N; ++round)
+                    {
+                        Matrix system = damped;
+                        Vector rhs = -gradient - damped * step.cwiseProduct(active.template cast<T>());
+                        for (int i = 0; i < N; ++i)
+                        {
+                            if (active(i))
+                            {
+                                system.row(i).setZero();
+                                system.col(i).setZero();
+                                system(i, i) = T(1);
+                                rhs(i) = step(i);
+                            }
+                        }
+                        step = system.llt().solve(rhs);  // symmetric positive definite: damped, active rows unit
+                        const T longest = step.cwiseAbs().maxCoeff();
+                        if (valueOf(longest) > valueOf(options.max_step))
+                        {
+                            step *= options.max_step / longest;
+                        }
+                        bool clamped = false;
+                        for (int i = 0; i < N; ++i)
+                        {
+                            if (!active(i) && valueOf(T(result.q(i) + step(i))) > valueOf(upper(i)))
+                            {
+                                step(i) = upper(i) - result.q(i);
+                                active(i) = clamped = true;
+                            }
+                            else if (!active(i) && valueOf(T(result.q(i) + step(i))) < valueOf(lower(i)))
+                            {
+                                step(i) = lower(i) - result.q(i);
+                                active(i) = clamped = true;
+                            }
+                        }
+                        if (!clamped)
+                        {
+                            break;
+                        }
+                    }
+                    Vector candidate = (result.q + step).cwiseMax(lower).cwiseMin(upper);
+                    const typename Cost::Residual rc = cost.getError(candidate);
+                    const T candidate_value = rc.squaredNorm();
+                    if (rc.allFinite() && valueOf(candidate_value) < valueOf(value))
+                    {
+                        typename Cost::Jacobian jc;
+                        typename Cost::Residual again;
+                        cost.getErrorAndJacobian(candidate, again, jc);
+                        if (!jc.allFinite())
+                        {
+                            result.status = InverseKinematicsStatus::invalid_input;
+                            result.residual = sqrt(value);
+                            return result;
+                        }
+                        // Gain ratio of the actual to the predicted decrease (Nielsen's damping update).
+                        const T predicted = -(T(2) * step.dot(gradient) + step.dot(hessian * step));
+                        const T rho = valueOf(predicted) > 0 ? T((value - candidate_value) / predicted) : T(1);
+                        const T x = T(2) * rho - T(1);
+                        damping *= std::max(1.0 / 3.0, double(valueOf(T(T(1) - x * x * x))));
+                        damping = std::max(valueOf(damping), 1e-12);
+                        growth = T(2);
+                        result.q = candidate;
+                        r = rc;
+                        j = jc;
+                        value = candidate_value;
+                        accepted = true;
+                    }
+                    else
+                    {
+                        damping *= growth;
+                        growth *= T(2);
+                        if (valueOf(damping) > 1e12)
+                        {
+                            result.status = InverseKinematicsStatus::stalled;
+                            result.residual = sqrt(value);
+                            return result;
+                        }
+                    }
+                }
+            }
+            if (valueOf(T(sqrt(value))) <= valueOf(options.tolerance))
+            {
+                result.status = InverseKinematicsStatus::converged;
+            }
+            result.residual = sqrt(value);
+            return result;
+        }
+    }  // namespace detail
+
+    template <class T, int N, class Cost>
+    InverseKinematicsResult<T, N> solveInverseKinematics(const Manipulator<T, N> &manipulator, const Cost &cost, const Eigen::Matrix<T, N, 1> &q0,
+                                                         const InverseKinematicsOptions<T> &options)
+    {
+        const Eigen::Matrix<T, N, 1> &lower = manipulator.getJointLimitsMin();
+        const Eigen::Matrix<T, N, 1> &upper = manipulator.getJointLimitsMax();
+        InverseKinematicsResult<T, N> invalid;
+        invalid.q = q0.allFinite() ? Eigen::Matrix<T, N, 1>(q0.cwiseMax(lower).cwiseMin(upper)) : Eigen::Matrix<T, N, 1>(T(0.5) * (lower + upper));
+        for (int i = 0; i < N; ++i)
+        {
+            if (!std::isfinite(valueOf(invalid.q(i))))
+            {
+                invalid.q(i) = T(0);
+            }
+            if (!std::isfinite(valueOf(q0(i))) || valueOf(q0(i)) < valueOf(lower(i)) || valueOf(q0(i)) > valueOf(upper(i)))
+            {
+                invalid.status = InverseKinematicsStatus::invalid_input;
+                return invalid;
+            }
+        }
+        InverseKinematicsResult<T, N> best = detail::solveFrom<T, N>(cost, q0, lower, upper, options);
+        std::mt19937_64 generator(options.seed);
+        int iterations = best.iterations;
+        for (int restart = 1; restart <= options.restarts && !best.converged(); ++restart)
+        {
+            InverseKinematicsResult<T, N> attempt = detail::solveFrom<T, N>(cost, manipulator.getRandomConfiguration(generator), lower, upper, options);
+            iterations += attempt.iterations;
+            attempt.restarts = restart;
+            if (attempt.converged() || best.status == InverseKinematicsStatus::invalid_input || valueOf(attempt.residual) < valueOf(best.residual))
+            {
+                best = attempt;
+            }
+        }
+        best.iterations = iterations;
+        if (best.status == InverseKinematicsStatus::invalid_input)
+        {
+            invalid.iterations = iterations;
+            return invalid;
+        }
+        return best;
+    }
+
+    template <class T, int N>
+    InverseKinematicsResult<T, N> solveInverseKinematics(const Manipulator<T, N> &manipulator, const Motor<T> &target, const Eigen::Matrix<T, N, 1> &q0,
+                                                         const InverseKinematicsOptions<T> &options)
+    {
+        return solveInverseKinematics(manipulator, SingleManipulatorMotorCost<T, N>(manipulator, target), q0, options);
+    }
+
+}  // namespace gafro

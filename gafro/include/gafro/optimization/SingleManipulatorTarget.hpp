@@ -1,0 +1,148 @@
+// Costs that bring a primitive carried by the end effector onto a target primitive.
+#pragma once
+
+#include <gafro/robot/Manipulator.hxx>
+#include <type_traits>
+
+namespace gafro
+{
+    /// A tool primitive, given in the end-effector frame and moved by the forward kinematics, brought onto a
+    /// target primitive in the base frame. Each pair's residual is a Euclidean quantity that is zero exactly
+    /// when the incidence holds:
+    ///
+    /// | Tool  | Target    | residual                                             | size |
+    /// |-------|-----------|------------------------------------------------------|------|
+    /// | Point | Point     | p - x (metres)                                       | 3    |
+    /// | Point | Line      | p's offset from the line, (1 - d d^T)(p - a)         | 3    |
+    /// | Point | PointPair | p - (the nearer of the two points)                   | 3    |
+    /// | Point | Circle    | (height above the circle's plane, in-plane distance from the centre - radius) | 2 |
+    /// | Point | Plane     | signed distance n.p - delta                          | 1    |
+    /// | Point | Sphere    | signed distance |p - c| - r                          | 1    |
+    /// | Line  | Point     | the point's offset from the tool line                | 3    |
+    /// | Line  | Line      | (d - d*, m - m*): unit directions and moments (oriented lines coincide) | 6 |
+    /// | Plane | Plane     | (n - n*, delta - delta*): oriented planes coincide   | 4    |
+    /// | Line  | Plane     | (n.d, n.a - delta): the line lies in the plane       | 2    |
+    ///
+    /// Jacobians are analytic: a point moves with the spatial twist (w, v) of each joint as v + w x p, a
+    /// direction as w x d.
+    template <class T, int N, class Tool, class Target>
+    class SingleManipulatorTarget
+    {
+        template <template <class> class A, template <class> class B>
+        static constexpr bool is = std::is_same_v<Tool, A<T>> && std::is_same_v<Target, B<T>>;
+
+        static constexpr int computeSize()
+        {
+            if constexpr (is<Point, Point> || is<Point, Line> || is<Point, PointPair> || is<Line, Point>)
+            {
+                return 3;
+            }
+            else if constexpr (is<Point, Circle> || is<Line, Plane>)
+            {
+                return 2;
+            }
+            else if constexpr (is<Point, Plane> || is<Point, Sphere>)
+            {
+                return 1;
+            }
+            else if constexpr (is<Line, Line>)
+            {
+                return 6;
+            }
+            else if constexpr (is<Plane, Plane>)
+            {
+                return 4;
+            }
+            else
+            {
+                return 0;
+            }
+        }
+
+      public:
+        static constexpr int residual_size = computeSize();
+        static_assert(residual_size > 0, "SingleManipulatorTarget: this pair of tool and target primitives has no residual; see the table "
+                                         "in SingleManipulatorTarget.hpp for the supported pairs");
+
+        using Vector = Eigen::Matrix<T, N, 1>;
+        using Residual = Eigen::Matrix<T, residual_size, 1>;
+        using Jacobian = Eigen::Matrix<T, residual_size, N>;
+        using Vector3 = Eigen::Matrix<T, 3, 1>;
+
+        SingleManipulatorTarget(const Manipulator<T, N> &manipulator, const Tool &tool, const Target &target);
+
+        const Manipulator<T, N> &getManipulator() const;
+
+        Residual getError(const Vector &q) const;
+        Jacobian getJacobian(const Vector &q) const;
+        void getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const;
+
+        T getValue(const Vector &q) const;
+        Vector getGradient(const Vector &q) const;
+        Eigen::Matrix<T, N, N> getHessian(const Vector &q) const;
+
+      private:
+        /// The tool's Euclidean description in the end-effector frame: a point (p) or a line (point a = p,
+        /// direction d) or a plane (normal d, a point p on it).
+        Vector3 tool_point_, tool_direction_;
+        /// The target's: point / line (x, d) / plane (d = n, s = delta) / sphere (x = c, s = r) / circle (x = c,
+        /// d = n, s = r) / point pair (x, y).
+        Vector3 x_, y_, d_;
+        T s_ = T(0);
+        const Manipulator<T, N> *manipulator_;
+
+        template <bool with_jacobian>
+        void evaluate(const Vector &q, Residual &error, Jacobian *jacobian) const;
+    };
+
+    /// A residual stacked from two costs with weights: r = (sqrt(w1) r1, sqrt(w2) r2), so that the value
+    /// 0.5 |r|^2 is w1 f1 + w2 f2.
+    template <class First, class Second>
+    class WeightedCostSum
+    {
+      public:
+        static constexpr int residual_size = First::residual_size + Second::residual_size;
+        using Vector = typename First::Vector;
+        using Scalar = typename Vector::Scalar;
+        static constexpr int dof = Vector::RowsAtCompileTime;
+        using Residual = Eigen::Matrix<Scalar, residual_size, 1>;
+        using Jacobian = Eigen::Matrix<Scalar, residual_size, dof>;
+
+        WeightedCostSum(First first, const Scalar &first_weight, Second second, const Scalar &second_weight);
+
+        const auto &getManipulator() const
+        {
+            return first_.getManipulator();
+        }
+
+        Residual getError(const Vector &q) const;
+        void getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const;
+
+      private:
+        First first_;
+        Second second_;
+        Scalar w1_, w2_;
+    };
+
+    /// The posture cost r = q - q_reference, for redundancy resolution beside a task cost.
+    template <class T, int N>
+    class JointPostureCost
+    {
+      public:
+        static constexpr int residual_size = N;
+        using Vector = Eigen::Matrix<T, N, 1>;
+        using Residual = Vector;
+        using Jacobian = Eigen::Matrix<T, N, N>;
+
+        JointPostureCost(const Manipulator<T, N> &manipulator, const Vector &reference);
+
+        const Manipulator<T, N> &getManipulator() const;
+        Residual getError(const Vector &q) const;
+        void getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const;
+
+      private:
+        const Manipulator<T, N> *manipulator_;
+        Vector reference_;
+    };
+
+}  // namespace gafro

@@ -1,0 +1,233 @@
+// Inverse-kinematics costs against finite differences and automatic differentiation, their zeros at
+// incidence, and the bounded solver on reachable, singular, limit and unreachable targets.
+#include <gafro/robot.hpp>
+#include <gtest/gtest.h>
+#include <unsupported/Eigen/AutoDiff>
+
+using namespace gafro;
+
+namespace
+{
+    using Vector7 = Eigen::Matrix<double, 7, 1>;
+
+    const FrankaEmikaRobot<double> &robot()
+    {
+        static const FrankaEmikaRobot<double> r;
+        return r;
+    }
+
+    template <class Cost>
+    void expectJacobianMatchesCentralDifferences(const Cost &cost, const Vector7 &q, double tolerance = 1e-7)
+    {
+        typename Cost::Residual r;
+        typename Cost::Jacobian j;
+        cost.getErrorAndJacobian(q, r, j);
+        ASSERT_LT((r - cost.getError(q)).cwiseAbs().maxCoeff(), 1e-15);
+        const double h = 1e-6;
+        for (int i = 0; i < 7; ++i)
+        {
+            Vector7 dq = Vector7::Zero();
+            dq(i) = h;
+            const typename Cost::Residual fd = (cost.getError(q + dq) - cost.getError(q - dq)) / (2 * h);
+            ASSERT_LT((j.col(i) - fd).cwiseAbs().maxCoeff(), tolerance) << "column " << i << "\n" << j.col(i).transpose() << "\n" << fd.transpose();
+        }
+    }
+
+    /// A tool and a target in incidence at the configuration qt, and a copy of the target moved off it.
+    struct Scene
+    {
+        Point<double> tool_point{ 0.0, 0.0, 0.05 };
+        Line<double> tool_line{ Point<double>(0.0, 0.0, 0.0), Point<double>(0.0, 0.0, 1.0) };
+        Plane<double> tool_plane = Plane<double>::fromNormalAndDistance(Eigen::Vector3d::UnitZ(), 0.02);
+    };
+}  // namespace
+
+TEST(InverseKinematicsCosts, MotorCostJacobianIsExactIncludingAtTheSolution)
+{
+    std::mt19937 rng(1);
+    for (int k = 0; k < 50; ++k)
+    {
+        const Vector7 qt = robot().getRandomConfiguration(rng);
+        const Vector7 q = k == 0 ? qt : robot().getRandomConfiguration(rng);
+        const SingleManipulatorMotorCost<double, 7> cost(robot(), robot().getEEMotor(qt));
+        expectJacobianMatchesCentralDifferences(cost, q);
+        if (k == 0)
+        {
+            EXPECT_LT(cost.getError(q).norm(), 1e-12);
+            // At the solution the Gauss-Newton Hessian is J^T J with J the body Jacobian: rank 6.
+            const Eigen::Matrix<double, 7, 7> h = cost.getHessian(q);
+            const Eigen::FullPivLU<Eigen::Matrix<double, 7, 7>> lu(h);
+            EXPECT_EQ(lu.rank(), 6);
+        }
+        EXPECT_NEAR(cost.getValue(q), 0.5 * cost.getError(q).squaredNorm(), 1e-15);
+        EXPECT_LT((cost.getGradient(q) - cost.getJacobian(q).transpose() * cost.getError(q)).cwiseAbs().maxCoeff(), 1e-12);
+    }
+}
+
+TEST(InverseKinematicsCosts, MotorCostJacobianAgreesWithAutomaticDifferentiation)
+{
+    using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, 7, 1>>;
+    const FrankaEmikaRobot<AD> ad_robot;
+    std::mt19937 rng(2);
+    for (int k = 0; k < 5; ++k)
+    {
+        const Vector7 qt = robot().getRandomConfiguration(rng), q = robot().getRandomConfiguration(rng);
+        const Motor<double> target = robot().getEEMotor(qt);
+        Motor<AD> ad_target;
+        for (int c = 0; c < 8; ++c)
+        {
+            ad_target.vector()(c) = AD(target.vector()(c));
+        }
+        Eigen::Matrix<AD, 7, 1> qa;
+        for (int i = 0; i < 7; ++i)
+        {
+            qa(i) = AD(q(i), 7, i);
+        }
+        const auto r = SingleManipulatorMotorCost<AD, 7>(ad_robot, ad_target).getError(qa);
+        Eigen::Matrix<double, 6, 7> j;
+        for (int row = 0; row < 6; ++row)
+        {
+            j.row(row) = r(row).derivatives().transpose();
+        }
+        EXPECT_LT((j - SingleManipulatorMotorCost<double, 7>(robot(), target).getJacobian(q)).cwiseAbs().maxCoeff(), 1e-9);
+    }
+}
+
+TEST(InverseKinematicsCosts, EveryPrimitivePairIsZeroAtIncidenceAndHasAnExactJacobian)
+{
+    std::mt19937 rng(3);
+    const Scene s;
+    for (int k = 0; k < 20; ++k)
+    {
+        const Vector7 qt = robot().getRandomConfiguration(rng), q = robot().getRandomConfiguration(rng);
+        const Motor<double> m = robot().getEEMotor(qt);
+        const Point<double> p = m.apply(s.tool_point);
+        const Line<double> l = m.apply(s.tool_line);
+        const Plane<double> e = m.apply(s.tool_plane);
+        const Eigen::Vector3d x = p.getEuclideanPoint(), d = l.getDirection();
+        const Eigen::Vector3d u = d.unitOrthogonal(), w = d.cross(u);
+        // Targets through the moved tool.
+        const Line<double> line_through_p(p, Point<double>(Eigen::Vector3d(x + u)));
+        const PointPair<double> pair(p, Point<double>(Eigen::Vector3d(x + 0.3 * u)));
+        const Circle<double> circle(p, Point<double>(Eigen::Vector3d(x + 0.4 * u + 0.2 * w)), Point<double>(Eigen::Vector3d(x + 0.1 * u - 0.3 * w)));
+        const Plane<double> plane_through_p(p, Point<double>(Eigen::Vector3d(x + u)), Point<double>(Eigen::Vector3d(x + w)));
+        const Sphere<double> sphere(Point<double>(Eigen::Vector3d(x + 0.25 * u)), 0.25);
+        const Point<double> on_line(Eigen::Vector3d(l.getClosestPointToOrigin() + 0.7 * d));
+        const Plane<double> plane_with_line(Point<double>(Eigen::Vector3d(x)), Point<double>(Eigen::Vector3d(x + d)), Point<double>(Eigen::Vector3d(x + u)));
+
+        const auto check = [&](const auto &cost, const char *name) {
+            EXPECT_LT(cost.getError(qt).norm(), 1e-9) << name << ": not zero at incidence";
+            EXPECT_GT(cost.getError(q).norm(), 1e-6) << name << ": zero off incidence";
+            expectJacobianMatchesCentralDifferences(cost, q, 1e-6);
+        };
+        check(SingleManipulatorTarget<double, 7, Point<double>, Point<double>>(robot(), s.tool_point, p), "point-point");
+        check(SingleManipulatorTarget<double, 7, Point<double>, Line<double>>(robot(), s.tool_point, line_through_p), "point-line");
+        check(SingleManipulatorTarget<double, 7, Point<double>, PointPair<double>>(robot(), s.tool_point, pair), "point-pointpair");
+        check(SingleManipulatorTarget<double, 7, Point<double>, Circle<double>>(robot(), s.tool_point, circle), "point-circle");
+        check(SingleManipulatorTarget<double, 7, Point<double>, Plane<double>>(robot(), s.tool_point, plane_through_p), "point-plane");
+        check(SingleManipulatorTarget<double, 7, Point<double>, Sphere<double>>(robot(), s.tool_point, sphere), "point-sphere");
+        check(SingleManipulatorTarget<double, 7, Line<double>, Point<double>>(robot(), s.tool_line, on_line), "line-point");
+        check(SingleManipulatorTarget<double, 7, Line<double>, Line<double>>(robot(), s.tool_line, l), "line-line");
+        check(SingleManipulatorTarget<double, 7, Plane<double>, Plane<double>>(robot(), s.tool_plane, e), "plane-plane");
+        check(SingleManipulatorTarget<double, 7, Line<double>, Plane<double>>(robot(), s.tool_line, plane_with_line), "line-plane");
+        // The residuals are distances: the point-plane residual of a point moved 0.1 along the normal is 0.1.
+        const Plane<double> shifted = Plane<double>::fromNormalAndDistance(plane_through_p.getNormal(), plane_through_p.getDistance() - 0.1);
+        EXPECT_NEAR((SingleManipulatorTarget<double, 7, Point<double>, Plane<double>>(robot(), s.tool_point, shifted).getError(qt)(0)), 0.1, 1e-12);
+    }
+}
+
+TEST(InverseKinematicsSolver, ReachablePosesConvergeWithinTheLimits)
+{
+    std::mt19937 rng(4);
+    InverseKinematicsOptions<double> options;
+    options.restarts = 10;
+    int converged = 0;
+    const int trials = 300;
+    for (int k = 0; k < trials; ++k)
+    {
+        const Vector7 qt = robot().getRandomConfiguration(rng), q0 = robot().getRandomConfiguration(rng);
+        const Motor<double> target = robot().getEEMotor(qt);
+        const auto result = solveInverseKinematics(robot(), target, q0, options);
+        ASSERT_TRUE(result.q.allFinite());
+        ASSERT_TRUE((result.q.array() >= robot().getJointLimitsMin().array()).all());
+        ASSERT_TRUE((result.q.array() <= robot().getJointLimitsMax().array()).all());
+        if (result.converged())
+        {
+            ++converged;
+            const Eigen::Matrix4d error = robot().getEEMotor(result.q).toTransformationMatrix() - target.toTransformationMatrix();
+            ASSERT_LT(error.cwiseAbs().maxCoeff(), 1e-8);
+        }
+    }
+    EXPECT_GE(converged, trials - 3);
+}
+
+TEST(InverseKinematicsSolver, SingularConfigurationsAndTargetsAtTheLimits)
+{
+    InverseKinematicsOptions<double> options;
+    options.restarts = 10;
+    // The arm stretched upright (joints 2, 4, 6 at the straight configuration within their limits) and a
+    // target there: the Jacobian loses rank at the solution.
+    Vector7 straight;
+    straight << 0.0, 0.0, 0.0, -0.4, 0.0, 0.0, 0.0;  // joint 4 at its upper limit, joint 6 at zero
+    const Vector7 start = Vector7::Constant(0.1).cwiseMin(robot().getJointLimitsMax());
+    const auto near_singular = solveInverseKinematics(robot(), robot().getEEMotor(straight), start, options);
+    EXPECT_TRUE(near_singular.converged()) << toString(near_singular.status) << " residual " << near_singular.residual;
+    // Targets whose solution has joints at their limits.
+    std::mt19937 rng(5);
+    for (int k = 0; k < 20; ++k)
+    {
+        Vector7 qt = robot().getRandomConfiguration(rng);
+        qt(k % 7) = (k % 2 == 0) ? robot().getJointLimitsMin()(k % 7) : robot().getJointLimitsMax()(k % 7);
+        const auto result = solveInverseKinematics(robot(), robot().getEEMotor(qt), robot().getRandomConfiguration(rng), options);
+        EXPECT_TRUE(result.converged()) << "joint " << k % 7 << ": " << toString(result.status) << " residual " << result.residual;
+    }
+}
+
+TEST(InverseKinematicsSolver, UnreachableTargetsAndInvalidInputEndWithAStatus)
+{
+    const Motor<double> far(Translator<double>(Eigen::Vector3d(3.0, 0.0, 0.5)));
+    InverseKinematicsOptions<double> options;
+    options.restarts = 2;
+    const auto result = solveInverseKinematics(robot(), far, Vector7(robot().getRandomConfiguration(std::uint64_t(1))), options);
+    EXPECT_FALSE(result.converged());
+    EXPECT_TRUE(result.status == InverseKinematicsStatus::stalled || result.status == InverseKinematicsStatus::iteration_limit);
+    EXPECT_GT(result.residual, 1.0);
+    EXPECT_TRUE(result.q.allFinite());
+
+    Vector7 nan = Vector7::Zero();
+    nan(2) = std::nan("");
+    EXPECT_EQ(solveInverseKinematics(robot(), far, nan).status, InverseKinematicsStatus::invalid_input);
+    EXPECT_TRUE(solveInverseKinematics(robot(), far, nan).q.allFinite());
+    Vector7 outside = Vector7::Zero();
+    outside(3) = 1.0;  // joint 4 must stay below -0.4
+    EXPECT_EQ(solveInverseKinematics(robot(), far, outside).status, InverseKinematicsStatus::invalid_input);
+}
+
+TEST(InverseKinematicsSolver, PrimitiveTargetsAndWeightedCosts)
+{
+    std::mt19937 rng(6);
+    const Scene s;
+    InverseKinematicsOptions<double> options;
+    options.restarts = 5;
+    for (int k = 0; k < 20; ++k)
+    {
+        const Vector7 qt = robot().getRandomConfiguration(rng);
+        const Motor<double> m = robot().getEEMotor(qt);
+        const Point<double> goal = m.apply(s.tool_point);
+        const Sphere<double> sphere(goal, 0.1);
+        const auto point = solveInverseKinematics(robot(), SingleManipulatorTarget<double, 7, Point<double>, Point<double>>(robot(), s.tool_point, goal),
+                                                  robot().getRandomConfiguration(rng), options);
+        EXPECT_TRUE(point.converged());
+        EXPECT_LT((robot().getEEMotor(point.q).apply(s.tool_point).getEuclideanPoint() - goal.getEuclideanPoint()).norm(), 1e-9);
+        // A point on a sphere, plus a posture term: the posture pulls, the sphere residual still vanishes at the
+        // optimum only approximately, so check the weighted optimum is on the sphere to the weight's order.
+        const WeightedCostSum cost(SingleManipulatorTarget<double, 7, Point<double>, Sphere<double>>(robot(), s.tool_point, sphere), 1.0,
+                                   JointPostureCost<double, 7>(robot(), qt), 1e-8);
+        InverseKinematicsOptions<double> loose = options;
+        loose.tolerance = 1e-3;
+        const auto combined = solveInverseKinematics(robot(), cost, robot().getRandomConfiguration(rng), loose);
+        EXPECT_NE(combined.status, InverseKinematicsStatus::invalid_input);
+        EXPECT_LT(std::abs((robot().getEEMotor(combined.q).apply(s.tool_point).getEuclideanPoint() - goal.getEuclideanPoint()).norm() - 0.1), 1e-3)
+          << toString(combined.status) << " " << combined.residual << " " << combined.iterations;
+    }
+}
