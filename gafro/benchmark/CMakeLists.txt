@@ -25,3 +25,15 @@ if(GAFRO_HAS_YAML AND orocos_kdl_FOUND AND kdl_parser_FOUND AND GAFRO_MUJOCO_LIB
 else()
   message(STATUS "gafro: KDL, kdl_parser or MuJoCo not found, the robot benchmark is not built")
 endif()
+
+# Inverse kinematics beside KDL's ChainIkSolverPos_LMA (not a Google Benchmark: it reports success rates and
+# time distributions over many solves).
+if(GAFRO_HAS_YAML AND orocos_kdl_FOUND AND kdl_parser_FOUND)
+  add_library(gafro_benchmark_ik_peers OBJECT ik_benchmark_peers.cpp)
+  target_include_directories(gafro_benchmark_ik_peers PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS})
+  target_compile_options(gafro_benchmark_ik_peers PRIVATE -O3)
+  target_compile_features(gafro_benchmark_ik_peers PRIVATE cxx_std_20)
+  add_executable(gafro_benchmark_inverse_kinematics ik_benchmark.cpp $<TARGET_OBJECTS:gafro_benchmark_ik_peers>)
+  target_link_libraries(gafro_benchmark_inverse_kinematics PRIVATE gafro::gafro ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
+  target_compile_options(gafro_benchmark_inverse_kinematics PRIVATE -O3 -march=native -ffp-contract=fast)
+endif()
