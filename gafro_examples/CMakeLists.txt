@@ -23,7 +23,16 @@ set(GAFRO_EXAMPLES
   create_manipulator_from_code
   create_manipulator_from_file
   franka_emika_kinematics_and_dynamics
-  franka_emika_geometric_primitives)
+  franka_emika_geometric_primitives
+  inverse_kinematics
+  inverse_kinematics_point_point
+  inverse_kinematics_point_line
+  inverse_kinematics_point_pointpair
+  inverse_kinematics_point_circle
+  inverse_kinematics_point_plane
+  inverse_kinematics_point_sphere
+  inverse_kinematics_line_point
+  inverse_kinematics_line_line)
 
 foreach(example IN LISTS GAFRO_EXAMPLES)
   add_executable(${example} src/${example}.cpp)

@@ -34,24 +34,7 @@ namespace
 {
     using Robot = FrankaEmikaRobot<double>;
 
-    /// The Panda's TCP pose from its modified DH parameters (tutorial 10).
-    Eigen::Isometry3d dhPose(const Robot::Vector &q)
-    {
-        constexpr double h = 0.5 * std::numbers::pi;
-        const double a[7] = { 0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088 };
-        const double d[7] = { 0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0 };
-        const double alpha[7] = { 0.0, -h, h, h, -h, h, h };
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        for (int i = 0; i < 7; ++i)
-        {
-            t.rotate(Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()));
-            t.translate(Eigen::Vector3d(a[i], 0.0, 0.0));
-            t.rotate(Eigen::AngleAxisd(q(i), Eigen::Vector3d::UnitZ()));
-            t.translate(Eigen::Vector3d(0.0, 0.0, d[i]));
-        }
-        t.translate(Eigen::Vector3d(0.0, 0.0, 0.107 + 0.1034));
-        return t;
-    }
+    using examples::dhPose;
 
     std::string str(const Eigen::Vector3d &v)
     {

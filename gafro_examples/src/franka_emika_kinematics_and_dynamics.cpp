@@ -46,25 +46,7 @@ namespace
     using JointVector = Robot::Vector;
     using JointMatrix = Robot::Matrix;
 
-    /// The Panda in Craig's modified DH convention, T_i = Rx(alpha_i) Tx(a_i) Rz(q_i) Tz(d_i), followed by
-    /// the flange (0.107 m) and the tool centre point (0.1034 m) along z.
-    Eigen::Isometry3d dhPose(const JointVector &q)
-    {
-        constexpr double h = 0.5 * std::numbers::pi;
-        const double a[7] = { 0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088 };
-        const double d[7] = { 0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0 };
-        const double alpha[7] = { 0.0, -h, h, h, -h, h, h };
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        for (int i = 0; i < 7; ++i)
-        {
-            t.rotate(Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()));
-            t.translate(Eigen::Vector3d(a[i], 0.0, 0.0));
-            t.rotate(Eigen::AngleAxisd(q(i), Eigen::Vector3d::UnitZ()));
-            t.translate(Eigen::Vector3d(0.0, 0.0, d[i]));
-        }
-        t.translate(Eigen::Vector3d(0.0, 0.0, 0.107 + 0.1034));
-        return t;
-    }
+    using examples::dhPose;
 
     /// The angular velocity w with R(t + dt) R(t - dt)^T = exp(2 dt [w]x).
     Eigen::Vector3d angularVelocity(const Eigen::Matrix3d &plus, const Eigen::Matrix3d &minus, double dt)
