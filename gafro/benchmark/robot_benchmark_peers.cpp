@@ -1,6 +1,7 @@
 #include "robot_benchmark_peers.hpp"
 
 #include <benchmark/benchmark.h>
+#include <filesystem>
 #include <fstream>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfdsolver_recursive_newton_euler.hpp>
@@ -108,7 +109,7 @@ namespace peers
             text << in.rdbuf();
             std::string urdf = std::regex_replace(text.str(), std::regex("<visual>[\\s\\S]*?</visual>|<collision>[\\s\\S]*?</collision>"), "");
             urdf = std::regex_replace(urdf, std::regex("(<robot[^>]*>)"), "$1<mujoco><compiler discardvisual=\"true\" balanceinertia=\"false\"/></mujoco>");
-            const std::string path = "/tmp/gafro_benchmark_panda_mujoco.urdf";
+            const std::string path = (std::filesystem::temp_directory_path() / "gafro_benchmark_panda_mujoco.urdf").string();
             std::ofstream(path) << urdf;
             char error[1000] = "";
             model = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
