@@ -324,3 +324,83 @@ TEST(RobotFiles, ShippedRobotsLoad)
     EXPECT_EQ(ur5.getDoF(), 6);
     EXPECT_EQ(ur5.getJointNames().front(), "shoulder_pan_joint");
 }
+
+TEST(SystemFromCode, PrismaticAndContinuousJointsAreDifferentiableAndDynamicallyConsistent)
+{
+    // A turntable (continuous, about z), a slider (prismatic, along an oblique axis) and an elbow
+    // (revolute, about y), each link with an offset centre of mass.
+    System<double> s("mixed");
+    s.addLink(link("base", 0.0, Eigen::Vector3d::Zero(), 0.0));
+    s.addLink(link("turntable", 2.0, Eigen::Vector3d(0.1, 0.0, 0.05)));
+    s.addLink(link("slider", 1.5, Eigen::Vector3d(0.0, 0.2, 0.1)));
+    s.addLink(link("forearm", 1.0, Eigen::Vector3d(0.3, 0.0, 0.0)));
+    s.addLink(link("tool", 0.0, Eigen::Vector3d::Zero(), 0.0));
+    ContinuousJoint<double> turn("turn");
+    turn.setParentLink("base");
+    turn.setChildLink("turntable");
+    turn.setAxis(Eigen::Vector3d::UnitZ());
+    s.addJoint(turn);
+    PrismaticJoint<double> slide("slide");
+    slide.setParentLink("turntable");
+    slide.setChildLink("slider");
+    slide.setAxis(Eigen::Vector3d(1.0, 0.0, 1.0).normalized());
+    slide.setFrame(Motor<double>(Translator<double>(Eigen::Vector3d(0.2, 0.0, 0.3))));
+    slide.setLimits(JointLimits<double>{ -0.5, 0.5, 1.0, 1.0 });
+    s.addJoint(slide);
+    Joint<double> elbow = revolute("elbow", "slider", "forearm", Eigen::Vector3d(0.0, 0.1, 0.2));
+    elbow.setAxis(Eigen::Vector3d::UnitY());
+    s.addJoint(elbow);
+    FixedJoint<double> tool("tool_joint");
+    tool.setParentLink("forearm");
+    tool.setChildLink("tool");
+    tool.setFrame(Motor<double>(Translator<double>(Eigen::Vector3d(0.5, 0.0, 0.0))));
+    s.addJoint(tool);
+    const Manipulator<double, 3> arm(s, "tool_joint");
+
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const double h = 1e-6;
+    for (int k = 0; k < 100; ++k)
+    {
+        const Eigen::Vector3d q = arm.getRandomConfiguration(rng), dq(u(rng), u(rng), u(rng)), ddq(u(rng), u(rng), u(rng));
+        const Motor<double> m = arm.getEEMotor(q);
+        const auto geometric = arm.getEEGeometricJacobian(q);
+        for (int i = 0; i < 3; ++i)
+        {
+            Eigen::Vector3d step = Eigen::Vector3d::Zero();
+            step(i) = h;
+            const Eigen::Matrix<double, 6, 1> spatial =
+              (Motor<double>(arm.getEEMotor(q + step) * m.reverse()).log().vector() - Motor<double>(arm.getEEMotor(q - step) * m.reverse()).log().vector()) /
+              (2 * h);
+            ASSERT_LT((geometric.col(i) - spatial).cwiseAbs().maxCoeff(), 1e-8) << "joint " << i;
+        }
+        // The slider moves the tool along its axis, turned by the turntable.
+        Eigen::Vector3d slid = q;
+        slid(1) += 0.1;
+        const Eigen::Vector3d axis = Eigen::AngleAxisd(q(0), Eigen::Vector3d::UnitZ()) * Eigen::Vector3d(1.0, 0.0, 1.0).normalized();
+        ASSERT_LT((arm.getEEMotor(slid).getTranslation() - m.getTranslation() - 0.1 * axis).norm(), 1e-12);
+        // Dynamics: M symmetric positive definite, M ddq + b = tau, FD(ID(ddq)) = ddq.
+        const Eigen::Matrix3d mass = arm.getMassMatrix(q);
+        ASSERT_LT((mass - mass.transpose()).cwiseAbs().maxCoeff(), 1e-12);
+        ASSERT_EQ(Eigen::LLT<Eigen::Matrix3d>(mass).info(), Eigen::Success);
+        const Eigen::Vector3d tau = arm.computeJointTorques(q, dq, ddq);
+        ASSERT_LT((mass * ddq + arm.computeJointTorques(q, dq, Eigen::Vector3d::Zero()) - tau).cwiseAbs().maxCoeff(), 1e-10);
+        ASSERT_LT((arm.computeJointAccelerations(q, dq, tau) - ddq).cwiseAbs().maxCoeff(), 1e-10);
+        // Kinetic energy 0.5 dq^T M dq against the sum over links of 0.5 m |v_c|^2 + 0.5 w^T I w, from finite
+        // differences of the link poses.
+        double kinetic = 0.0;
+        for (const std::string name : { "turntable", "slider", "forearm" })
+        {
+            const Motor<double> now = arm.computeLinkMotor(name, Eigen::VectorXd(q));
+            const Motor<double> later = arm.computeLinkMotor(name, Eigen::VectorXd(q + h * dq));
+            const Motor<double> earlier = arm.computeLinkMotor(name, Eigen::VectorXd(q - h * dq));
+            const Inertia<double> &inertia = arm.getLink(name).getInertia();
+            const auto centre = [&](const Motor<double> &pose) { return Eigen::Vector3d(pose.getRotor().toRotationMatrix() * inertia.centerOfMass() + pose.getTranslation()); };
+            const Eigen::Vector3d vc = (centre(later) - centre(earlier)) / (2 * h);
+            const Eigen::Matrix<double, 6, 1> body = (Motor<double>(now.reverse() * later).log().vector() - Motor<double>(now.reverse() * earlier).log().vector()) / (2 * h);
+            const Eigen::Vector3d w(body(2), -body(1), body(0));  // body-frame angular velocity
+            kinetic += 0.5 * inertia.mass() * vc.squaredNorm() + 0.5 * w.dot(inertia.tensorAboutCenterOfMass() * w);
+        }
+        ASSERT_NEAR(0.5 * dq.dot(mass * dq), kinetic, 1e-7);
+    }
+}

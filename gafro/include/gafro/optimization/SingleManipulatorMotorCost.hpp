@@ -1,6 +1,7 @@
 // The pose cost of inverse kinematics: the logarithm of the relative motor.
 #pragma once
 
+#include <gafro/optimization/LeastSquaresCost.hpp>
 #include <gafro/robot/Manipulator.hxx>
 
 namespace gafro
@@ -13,27 +14,22 @@ namespace gafro
     /// The Jacobian is exact everywhere: with the body Jacobian Jb, dr/dq = Jlog(r) Jb, where Jlog is the
     /// right Jacobian of log (the identity at the solution, so the Gauss-Newton Hessian keeps full rank there).
     template <class T, int N>
-    class SingleManipulatorMotorCost
+    class SingleManipulatorMotorCost : public LeastSquaresCost<SingleManipulatorMotorCost<T, N>, T, N, 6>
     {
       public:
-        static constexpr int residual_size = 6;
-        using Vector = Eigen::Matrix<T, N, 1>;
-        using Residual = Eigen::Matrix<T, 6, 1>;
-        using Jacobian = Eigen::Matrix<T, 6, N>;
+        using Base = LeastSquaresCost<SingleManipulatorMotorCost<T, N>, T, N, 6>;
+        using typename Base::Jacobian;
+        using typename Base::Residual;
+        using typename Base::Vector;
 
         SingleManipulatorMotorCost(const Manipulator<T, N> &manipulator, const Motor<T> &target);
 
         const Manipulator<T, N> &getManipulator() const;
 
         Residual getError(const Vector &q) const;
-        Jacobian getJacobian(const Vector &q) const;
-        /// Residual and Jacobian at once (one forward kinematics).
+        /// Residual and Jacobian at once (one forward kinematics). getJacobian, getValue (0.5 |r|^2),
+        /// getGradient (J^T r) and getHessian (J^T J) come from LeastSquaresCost.
         void getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const;
-
-        /// 0.5 |r|^2, its gradient J^T r and the Gauss-Newton Hessian J^T J.
-        T getValue(const Vector &q) const;
-        Vector getGradient(const Vector &q) const;
-        Eigen::Matrix<T, N, N> getHessian(const Vector &q) const;
 
       private:
         const Manipulator<T, N> *manipulator_;
@@ -65,37 +61,6 @@ namespace gafro
         const Motor<T> relative(target_inverse_ * ee);
         error = relative.log().vector();
         jacobian = relative.logJacobian() * frame_jacobian;
-    }
-
-    template <class T, int N>
-    auto SingleManipulatorMotorCost<T, N>::getJacobian(const Vector &q) const -> Jacobian
-    {
-        Residual e;
-        Jacobian j;
-        getErrorAndJacobian(q, e, j);
-        return j;
-    }
-
-    template <class T, int N>
-    T SingleManipulatorMotorCost<T, N>::getValue(const Vector &q) const
-    {
-        return T(0.5) * getError(q).squaredNorm();
-    }
-
-    template <class T, int N>
-    auto SingleManipulatorMotorCost<T, N>::getGradient(const Vector &q) const -> Vector
-    {
-        Residual e;
-        Jacobian j;
-        getErrorAndJacobian(q, e, j);
-        return j.transpose() * e;
-    }
-
-    template <class T, int N>
-    Eigen::Matrix<T, N, N> SingleManipulatorMotorCost<T, N>::getHessian(const Vector &q) const
-    {
-        const Jacobian j = getJacobian(q);
-        return j.transpose() * j;
     }
 
 }  // namespace gafro

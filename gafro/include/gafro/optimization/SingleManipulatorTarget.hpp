@@ -1,6 +1,7 @@
 // Costs that bring a primitive carried by the end effector onto a target primitive.
 #pragma once
 
+#include <gafro/optimization/LeastSquaresCost.hpp>
 #include <gafro/robot/Manipulator.hxx>
 #include <type_traits>
 
@@ -25,42 +26,54 @@ namespace gafro
     ///
     /// Jacobians are analytic: a point moves with the spatial twist (w, v) of each joint as v + w x p, a
     /// direction as w x d.
+    namespace detail
+    {
+        /// The residual size of a tool/target pair, 0 for an unsupported pair.
+        template <class T, class Tool, class Target>
+        struct TargetResidual
+        {
+            template <template <class> class A, template <class> class B>
+            static constexpr bool is = std::is_same_v<Tool, A<T>> && std::is_same_v<Target, B<T>>;
+
+            static constexpr int size()
+            {
+                if constexpr (is<Point, Point> || is<Point, Line> || is<Point, PointPair> || is<Line, Point>)
+                {
+                    return 3;
+                }
+                else if constexpr (is<Point, Circle> || is<Line, Plane>)
+                {
+                    return 2;
+                }
+                else if constexpr (is<Point, Plane> || is<Point, Sphere>)
+                {
+                    return 1;
+                }
+                else if constexpr (is<Line, Line>)
+                {
+                    return 6;
+                }
+                else if constexpr (is<Plane, Plane>)
+                {
+                    return 4;
+                }
+                else
+                {
+                    return 0;
+                }
+            }
+        };
+    }  // namespace detail
+
     template <class T, int N, class Tool, class Target>
     class SingleManipulatorTarget
+      : public LeastSquaresCost<SingleManipulatorTarget<T, N, Tool, Target>, T, N, detail::TargetResidual<T, Tool, Target>::size()>
     {
         template <template <class> class A, template <class> class B>
         static constexpr bool is = std::is_same_v<Tool, A<T>> && std::is_same_v<Target, B<T>>;
 
-        static constexpr int computeSize()
-        {
-            if constexpr (is<Point, Point> || is<Point, Line> || is<Point, PointPair> || is<Line, Point>)
-            {
-                return 3;
-            }
-            else if constexpr (is<Point, Circle> || is<Line, Plane>)
-            {
-                return 2;
-            }
-            else if constexpr (is<Point, Plane> || is<Point, Sphere>)
-            {
-                return 1;
-            }
-            else if constexpr (is<Line, Line>)
-            {
-                return 6;
-            }
-            else if constexpr (is<Plane, Plane>)
-            {
-                return 4;
-            }
-            else
-            {
-                return 0;
-            }
-        }
-
       public:
-        static constexpr int residual_size = computeSize();
+        static constexpr int residual_size = detail::TargetResidual<T, Tool, Target>::size();
         static_assert(residual_size > 0, "SingleManipulatorTarget: this pair of tool and target primitives has no residual; see the table "
                                          "in SingleManipulatorTarget.hpp for the supported pairs");
 
@@ -74,12 +87,8 @@ namespace gafro
         const Manipulator<T, N> &getManipulator() const;
 
         Residual getError(const Vector &q) const;
-        Jacobian getJacobian(const Vector &q) const;
+        /// getJacobian, getValue, getGradient and getHessian come from LeastSquaresCost.
         void getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const;
-
-        T getValue(const Vector &q) const;
-        Vector getGradient(const Vector &q) const;
-        Eigen::Matrix<T, N, N> getHessian(const Vector &q) const;
 
       private:
         /// The tool's Euclidean description in the end-effector frame: a point (p) or a line (point a = p,

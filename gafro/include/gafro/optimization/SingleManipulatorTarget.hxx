@@ -248,37 +248,6 @@ namespace gafro
         evaluate<true>(q, error, &jacobian);
     }
 
-    template <class T, int N, class Tool, class Target>
-    auto SingleManipulatorTarget<T, N, Tool, Target>::getJacobian(const Vector &q) const -> Jacobian
-    {
-        Residual r;
-        Jacobian j;
-        evaluate<true>(q, r, &j);
-        return j;
-    }
-
-    template <class T, int N, class Tool, class Target>
-    T SingleManipulatorTarget<T, N, Tool, Target>::getValue(const Vector &q) const
-    {
-        return T(0.5) * getError(q).squaredNorm();
-    }
-
-    template <class T, int N, class Tool, class Target>
-    auto SingleManipulatorTarget<T, N, Tool, Target>::getGradient(const Vector &q) const -> Vector
-    {
-        Residual r;
-        Jacobian j;
-        evaluate<true>(q, r, &j);
-        return j.transpose() * r;
-    }
-
-    template <class T, int N, class Tool, class Target>
-    Eigen::Matrix<T, N, N> SingleManipulatorTarget<T, N, Tool, Target>::getHessian(const Vector &q) const
-    {
-        const Jacobian j = getJacobian(q);
-        return j.transpose() * j;
-    }
-
     template <class First, class Second>
     WeightedCostSum<First, Second>::WeightedCostSum(First first, const Scalar &w1, Second second, const Scalar &w2)
       : first_(std::move(first)), second_(std::move(second)), w1_(w1), w2_(w2)
