@@ -25,6 +25,14 @@ gafro_add_gtest(gafro_test_multivector test_multivector.cpp)
 gafro_add_gtest(gafro_test_primitives test_primitives.cpp)
 gafro_add_gtest(gafro_test_versors test_versors.cpp)
 
+# The vectorised kernels are taken only where the compiler targets AVX: this test is built for the host.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native GAFRO_COMPILER_HAS_MARCH_NATIVE)
+gafro_add_gtest(gafro_test_vector_kernels test_vector_kernels.cpp)
+if(GAFRO_COMPILER_HAS_MARCH_NATIVE)
+  target_compile_options(gafro_test_vector_kernels PRIVATE -march=native)
+endif()
+
 # Robots against Orocos KDL, built from the same URDF files. This test must not be compiled with
 # -march=native: the prebuilt KDL then crashes in its destructors (Eigen alignment mismatch).
 find_package(orocos_kdl QUIET)

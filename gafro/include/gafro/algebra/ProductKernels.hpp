@@ -56,6 +56,51 @@ namespace gafro::detail
             __builtin_memcpy(out + 4, &d, sizeof(d));
         }
     };
+
+    /// The sandwich M P ~M of a unit motor m = (s, e12, e13, e23, e1i, e2i, e3i, e123i) and a point
+    /// p = (w, y1, y2, y3, h) = w e0 + y + h ei, in double precision with AVX. The lanes are the point's own
+    /// first four, (w, x, y, z), so that the result leaves in one 4-wide store (a copy that reads back
+    /// several narrower stores stalls store forwarding). With the rotor's quaternion vector
+    /// q = (0, -e23, e13, -e12): c = 2 q x y, y' = y + s c + q x c; the translation
+    /// t = -2 (s u + e12 (u2, -u1, u0) + e13 (u3, -u0, -u1) + e23 (u0, u3, -u2)) for u = (e1i, e2i, e3i, e123i);
+    /// then out = (w, y' + w t, h + (y' + w t / 2) . t). Cross products as (a b_yzx - a_yzx b)_yzx.
+    struct MotorPointSandwichKernel
+    {
+        using V4 = double __attribute__((vector_size(32)));
+        using I4 = long long __attribute__((vector_size(32)));
+
+        static V4 load(const double *p)
+        {
+            V4 v;
+            __builtin_memcpy(&v, p, sizeof(v));
+            return v;
+        }
+
+        static V4 yzx(const V4 &v)
+        {
+            return __builtin_shuffle(v, I4{ 0, 2, 3, 1 });
+        }
+
+        static void evaluate(const double *m, const double *p, double *out)
+        {
+            const V4 br = load(m), bd = load(m + 4);
+            const double s = m[0], w = p[0];
+            const V4 y = load(p);  // (w, y1, y2, y3): q's first lane is zero, so w drops out of the cross products
+            const V4 q = __builtin_shuffle(br, I4{ 0, 3, 2, 1 }) * V4{ 0.0, -1.0, 1.0, -1.0 };
+            const V4 q_yzx = yzx(q);
+            const V4 c = yzx(q * yzx(y) - q_yzx * y) * 2.0;
+            const V4 r = y + s * c + yzx(q * yzx(c) - q_yzx * c);
+            const V4 u0 = __builtin_shuffle(bd, I4{ 3, 0, 1, 2 });
+            const V4 u1 = __builtin_shuffle(bd, I4{ 0, 1, 0, 3 }) * V4{ 0.0, 1.0, -1.0, 1.0 };
+            const V4 u2 = __builtin_shuffle(bd, I4{ 0, 2, 3, 0 }) * V4{ 0.0, 1.0, -1.0, -1.0 };
+            const V4 u3 = __builtin_shuffle(bd, I4{ 0, 3, 2, 1 }) * V4{ 0.0, 1.0, 1.0, -1.0 };
+            const V4 t = ((s * u0 + m[1] * u1) + (m[2] * u2 + m[3] * u3)) * V4{ 0.0, -2.0, -2.0, -2.0 };
+            const V4 position = r + w * t;  // lane 0: w, since c and t vanish there
+            const V4 z = (r + (0.5 * w) * t) * t;
+            __builtin_memcpy(out, &position, sizeof(position));
+            out[4] = p[4] + ((z[1] + z[2]) + z[3]);
+        }
+    };
 #endif
 
 }  // namespace gafro::detail

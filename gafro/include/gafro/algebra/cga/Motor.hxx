@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <gafro/algebra/ProductKernels.hpp>
 #include <gafro/algebra/cga/Motor.hpp>
 #include <gafro/algebra/cga/Rotor.hxx>
 #include <gafro/algebra/cga/Translator.hxx>
@@ -237,16 +238,29 @@ namespace gafro
         const T limit = Tolerance<T>::seriesAngle() * T(0.5);
         if (valueOf(s2) < valueOf(T(limit * limit)))
         {
-            factor = T(2) * (T(1) + s2 / T(6) + T(3) * s2 * s2 / T(40) + T(5) * s2 * s2 * s2 / T(112));
+            // Series in sin^2(theta / 2) and theta^2; multiplications by the constants' reciprocals (their
+            // rounding is far below the truncation error) instead of divisions.
+            factor = T(2) * (T(1) + s2 * T(1.0 / 6.0) + s2 * s2 * T(3.0 / 40.0) + s2 * s2 * s2 * T(5.0 / 112.0));
             const T theta2 = factor * factor * s2;
-            c = T(1) / T(12) + theta2 / T(720) + theta2 * theta2 / T(30240) + theta2 * theta2 * theta2 / T(1209600);
+            c = T(1.0 / 12.0) + theta2 * T(1.0 / 720.0) + theta2 * theta2 * T(1.0 / 30240.0) + theta2 * theta2 * theta2 * T(1.0 / 1209600.0);
         }
         else
         {
             const T s = sqrt(s2);
-            const T inverse_s = T(1) / s;
-            // theta / 2 = atan2(s, w) with w >= 0; glibc's atan is several times faster than its atan2.
-            const T theta = T(2) * (valueOf(s) < valueOf(w) ? detail::arctan(T(s / w)) : T(M_PI / 2) - detail::arctan(T(w * inverse_s)));
+            // theta / 2 = atan2(s, w) with w >= 0; glibc's atan is several times faster than its atan2. One
+            // division on either branch: below pi / 2, 1 / (s w) gives both s / w and 1 / s.
+            T theta, inverse_s;
+            if (valueOf(s) < valueOf(w))
+            {
+                const T r = T(1) / (s * w);
+                inverse_s = w * r;
+                theta = T(2) * detail::arctan(T(s2 * r));
+            }
+            else
+            {
+                inverse_s = T(1) / s;
+                theta = T(M_PI) - T(2) * detail::arctan(T(w * inverse_s));
+            }
             factor = theta * inverse_s;
             // cot(theta / 2) = w / s: no trigonometric call beyond the arctangent.
             c = (T(1) - T(0.5) * factor * w) / (theta * theta);
@@ -307,31 +321,42 @@ namespace gafro
     {
         if constexpr (X::blade_mask == Point<T>::blade_mask)
         {
-            // Y = w e0 + y + h ei. R Y ~R = w e0 + R y ~R + h ei, then the translation by t gives
-            // w e0 + (y' + w t) + (h + y'.t + 0.5 w t^2) ei. Written in scalars: Eigen temporaries here
-            // cost store-forwarding stalls that triple the time.
-            const auto &m = this->vector();
-            const auto &p = object.vector();
-            const T &s = m(0);
-            const T qx = -m(3), qy = m(2), qz = -m(1);  // quaternion vector part of the rotor
-            const T &yx = p(1), &yy = p(2), &yz = p(3);
-            const T cx = T(2) * (qy * yz - qz * yy);
-            const T cy = T(2) * (qz * yx - qx * yz);
-            const T cz = T(2) * (qx * yy - qy * yx);
-            const T rx = yx + s * cx + (qy * cz - qz * cy);
-            const T ry = yy + s * cy + (qz * cx - qx * cz);
-            const T rz = yz + s * cz + (qx * cy - qy * cx);
-            T tx, ty, tz;
-            detail::motorTranslation(m.data(), tx, ty, tz);
-            const T &w = p(0);
-            X result;  // written in place: a copy from a temporary vector would stall store forwarding
-            auto &out = result.vector();
-            out(0) = w;
-            out(1) = rx + w * tx;
-            out(2) = ry + w * ty;
-            out(3) = rz + w * tz;
-            out(4) = p(4) + (rx * tx + ry * ty + rz * tz) + T(0.5) * w * (tx * tx + ty * ty + tz * tz);
-            return result;
+#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
+            if constexpr (std::is_same_v<T, double>)
+            {
+                X result;
+                detail::MotorPointSandwichKernel::evaluate(this->vector().data(), object.vector().data(), result.vector().data());
+                return result;
+            }
+            else
+#endif
+            {
+                // Y = w e0 + y + h ei. R Y ~R = w e0 + R y ~R + h ei, then the translation by t gives
+                // w e0 + (y' + w t) + (h + y'.t + 0.5 w t^2) ei. Written in scalars: Eigen temporaries here
+                // cost store-forwarding stalls that triple the time.
+                const auto &m = this->vector();
+                const auto &p = object.vector();
+                const T &s = m(0);
+                const T qx = -m(3), qy = m(2), qz = -m(1);  // quaternion vector part of the rotor
+                const T &yx = p(1), &yy = p(2), &yz = p(3);
+                const T cx = T(2) * (qy * yz - qz * yy);
+                const T cy = T(2) * (qz * yx - qx * yz);
+                const T cz = T(2) * (qx * yy - qy * yx);
+                const T rx = yx + s * cx + (qy * cz - qz * cy);
+                const T ry = yy + s * cy + (qz * cx - qx * cz);
+                const T rz = yz + s * cz + (qx * cy - qy * cx);
+                T tx, ty, tz;
+                detail::motorTranslation(m.data(), tx, ty, tz);
+                const T &w = p(0);
+                X result;  // written in place: a copy from a temporary vector would stall store forwarding
+                auto &out = result.vector();
+                out(0) = w;
+                out(1) = rx + w * tx;
+                out(2) = ry + w * ty;
+                out(3) = rz + w * tz;
+                out(4) = p(4) + (rx * tx + ry * ty + rz * tz) + T(0.5) * w * (tx * tx + ty * ty + tz * tz);
+                return result;
+            }
         }
         else
         {
