@@ -35,18 +35,9 @@ namespace gafro::detail
         Eigen::Matrix<T, 3, 3> E;
         Eigen::Matrix<T, 3, 1> r;
 
-        GAFRO_ALWAYS_INLINE Vector6<T> applyMotion(const Vector6<T> &m) const;
         /// X^T f: a force on the child, expressed on the parent.
         GAFRO_ALWAYS_INLINE Vector6<T> applyTransposeForce(const Vector6<T> &f) const;
-        /// X^T I X: a child inertia expressed on the parent.
-        Matrix6<T> applyTransposeInertia(const Matrix6<T> &inertia) const;
     };
-
-    template <class T>
-    GAFRO_ALWAYS_INLINE Vector6<T> crossMotion(const Vector6<T> &v, const Vector6<T> &m);
-
-    template <class T>
-    GAFRO_ALWAYS_INLINE Vector6<T> crossForce(const Vector6<T> &v, const Vector6<T> &f);
 
     template <class T>
     struct Body

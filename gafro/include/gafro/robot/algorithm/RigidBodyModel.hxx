@@ -14,52 +14,12 @@ namespace gafro::detail
     }
 
     template <class T>
-    GAFRO_ALWAYS_INLINE Vector6<T> SpatialTransform<T>::applyMotion(const Vector6<T> &m) const
-    {
-        Vector6<T> out;
-        const Eigen::Matrix<T, 3, 1> w = m.template head<3>();
-        out.template head<3>() = E * w;
-        out.template tail<3>() = E * (m.template tail<3>() - r.cross(w));
-        return out;
-    }
-
-    template <class T>
     GAFRO_ALWAYS_INLINE Vector6<T> SpatialTransform<T>::applyTransposeForce(const Vector6<T> &f) const
     {
         Vector6<T> out;
         const Eigen::Matrix<T, 3, 1> force = E.transpose() * f.template tail<3>();
         out.template head<3>() = E.transpose() * f.template head<3>() + r.cross(force);
         out.template tail<3>() = force;
-        return out;
-    }
-
-    template <class T>
-    Matrix6<T> SpatialTransform<T>::applyTransposeInertia(const Matrix6<T> &inertia) const
-    {
-        Matrix6<T> x = Matrix6<T>::Zero();
-        x.template topLeftCorner<3, 3>() = E;
-        x.template bottomRightCorner<3, 3>() = E;
-        x.template bottomLeftCorner<3, 3>() = -E * skew<T>(r);
-        return x.transpose() * inertia * x;
-    }
-
-    template <class T>
-    GAFRO_ALWAYS_INLINE Vector6<T> crossMotion(const Vector6<T> &v, const Vector6<T> &m)
-    {
-        const Eigen::Matrix<T, 3, 1> w = v.template head<3>(), u = v.template tail<3>();
-        Vector6<T> out;
-        out.template head<3>() = w.cross(Eigen::Matrix<T, 3, 1>(m.template head<3>()));
-        out.template tail<3>() = w.cross(Eigen::Matrix<T, 3, 1>(m.template tail<3>())) + u.cross(Eigen::Matrix<T, 3, 1>(m.template head<3>()));
-        return out;
-    }
-
-    template <class T>
-    GAFRO_ALWAYS_INLINE Vector6<T> crossForce(const Vector6<T> &v, const Vector6<T> &f)
-    {
-        const Eigen::Matrix<T, 3, 1> w = v.template head<3>(), u = v.template tail<3>();
-        Vector6<T> out;
-        out.template head<3>() = w.cross(Eigen::Matrix<T, 3, 1>(f.template head<3>())) + u.cross(Eigen::Matrix<T, 3, 1>(f.template tail<3>()));
-        out.template tail<3>() = w.cross(Eigen::Matrix<T, 3, 1>(f.template tail<3>()));
         return out;
     }
 
@@ -232,13 +192,66 @@ namespace gafro::detail
         return f;
     }
 
+    /// The recursions below keep motions and forces as pairs of 3-vectors: mixing 3-wide writes into
+    /// 6-vectors with 4-wide reads of them stalls store forwarding and cost more than the arithmetic.
+    template <class T>
+    struct Pair3
+    {
+        Eigen::Matrix<T, 3, 1> top, bottom;  // (w, v) for a motion, (n, f) for a force
+    };
+
+    /// X m for a motion m = (w, v).
+    template <class T>
+    GAFRO_ALWAYS_INLINE Pair3<T> transformMotion(const SpatialTransform<T> &x, const Pair3<T> &m)
+    {
+        return { x.E * m.top, x.E * (m.bottom - x.r.cross(m.top)) };
+    }
+
+    /// parent += X^T f for a force f = (n, f) on the child.
+    template <class T>
+    GAFRO_ALWAYS_INLINE void addTransposeForce(const SpatialTransform<T> &x, const Pair3<T> &f, Pair3<T> &parent)
+    {
+        const Eigen::Matrix<T, 3, 1> force = x.E.transpose() * f.bottom;
+        parent.top += x.E.transpose() * f.top + x.r.cross(force);
+        parent.bottom += force;
+    }
+
+    /// I m for a rigid inertia (m, h, I about the origin) and a motion (w, v).
+    template <class T>
+    GAFRO_ALWAYS_INLINE Pair3<T> inertiaTimes(const Body<T> &b, const Pair3<T> &m)
+    {
+        return { b.rotational * m.top + b.first_moment.cross(m.bottom), b.mass * m.bottom - b.first_moment.cross(m.top) };
+    }
+
+    /// v x* f.
+    template <class T>
+    GAFRO_ALWAYS_INLINE Pair3<T> crossForce(const Pair3<T> &v, const Pair3<T> &f)
+    {
+        return { v.top.cross(f.top) + v.bottom.cross(f.bottom), v.top.cross(f.bottom) };
+    }
+
+    template <class T>
+    Vector6<T> toVector6(const Pair3<T> &p)
+    {
+        Vector6<T> out;
+        out << p.top, p.bottom;
+        return out;
+    }
+
+    template <class T>
+    Pair3<T> toPair3(const Vector6<T> &v)
+    {
+        return { v.template head<3>(), v.template tail<3>() };
+    }
+
     template <class T, int N>
     auto RigidBodyModel<T, N>::inverseDynamics(const Vector &q, const Vector &dq, const Vector &ddq, const Eigen::Matrix<T, 3, 1> &gravity,
                                                const BodyArray<Vector6<T>, N> *external) const -> Vector
     {
+        using Vector3 = Eigen::Matrix<T, 3, 1>;
         const int n = size();
         BodyArray<SpatialTransform<T>, N> x;
-        BodyArray<Vector6<T>, N> v, a, f;
+        BodyArray<Pair3<T>, N> v, a, f;
         if constexpr (N == Eigen::Dynamic)
         {
             x.resize(n);
@@ -246,39 +259,55 @@ namespace gafro::detail
             a.resize(n);
             f.resize(n);
         }
-        Vector6<T> base_acceleration = Vector6<T>::Zero();
-        base_acceleration.template tail<3>() = -gravity;
         for (int i = 0; i < n; ++i)
         {
             const Body<T> &b = bodies[i];
             x[i] = jointTransform(i, q(i));
-            const Vector6<T> s = motionSubspace(b);
-            const Vector6<T> vj = s * dq(i);
+            Pair3<T> vi, ai;
             if (b.parent < 0)
             {
-                v[i] = vj;
-                a[i] = x[i].applyMotion(base_acceleration) + s * ddq(i);
+                // The base is at rest and accelerates by -g: gravity enters as a fictitious base acceleration.
+                vi = { Vector3::Zero(), Vector3::Zero() };
+                ai = { Vector3::Zero(), -(x[i].E * gravity) };
             }
             else
             {
-                v[i] = x[i].applyMotion(v[b.parent]) + vj;
-                a[i] = x[i].applyMotion(a[b.parent]) + s * ddq(i) + crossMotion(v[i], vj);
+                vi = transformMotion(x[i], v[b.parent]);
+                ai = transformMotion(x[i], a[b.parent]);
             }
-            const RigidInertia<T> inertia = rigidInertiaOf(b);
-            f[i] = inertia * a[i] + crossForce(v[i], Vector6<T>(inertia * v[i]));
+            // v += S dq, a += S ddq + v x (S dq).
+            const Vector3 sdq = b.axis * dq(i), sddq = b.axis * ddq(i);
+            if (b.type == JointType::prismatic)
+            {
+                vi.bottom += sdq;
+                ai.bottom += sddq + vi.top.cross(sdq);
+            }
+            else
+            {
+                ai.top += sddq + vi.top.cross(sdq);
+                ai.bottom += vi.bottom.cross(sdq);
+                vi.top += sdq;
+            }
+            v[i] = vi;
+            a[i] = ai;
+            const Pair3<T> momentum = inertiaTimes(b, vi);
+            const Pair3<T> ia = inertiaTimes(b, ai);
+            const Pair3<T> bias = crossForce(vi, momentum);
+            f[i] = { ia.top + bias.top, ia.bottom + bias.bottom };
             if (external)
             {
-                f[i] -= (*external)[i];
+                f[i].top -= (*external)[i].template head<3>();
+                f[i].bottom -= (*external)[i].template tail<3>();
             }
         }
         Vector tau(n);
         for (int i = n - 1; i >= 0; --i)
         {
             const Body<T> &b = bodies[i];
-            tau(i) = motionSubspace(b).dot(f[i]);
+            tau(i) = b.axis.dot(b.type == JointType::prismatic ? f[i].bottom : f[i].top);
             if (b.parent >= 0)
             {
-                f[b.parent] += x[i].applyTransposeForce(f[i]);
+                addTransposeForce(x[i], f[i], f[b.parent]);
             }
         }
         return tau;
@@ -288,9 +317,11 @@ namespace gafro::detail
     auto RigidBodyModel<T, N>::forwardDynamics(const Vector &q, const Vector &dq, const Vector &tau, const Eigen::Matrix<T, 3, 1> &gravity,
                                                const BodyArray<Vector6<T>, N> *external) const -> Vector
     {
+        using Vector3 = Eigen::Matrix<T, 3, 1>;
         const int n = size();
         BodyArray<SpatialTransform<T>, N> x;
-        BodyArray<Vector6<T>, N> v, c, pa, u6, a;
+        BodyArray<Pair3<T>, N> v, c, pa, a;
+        BodyArray<Vector6<T>, N> u6;
         BodyArray<Matrix6<T>, N> ia;
         BodyArray<T, N> d, u;
         if constexpr (N == Eigen::Dynamic)
@@ -309,49 +340,63 @@ namespace gafro::detail
         {
             const Body<T> &b = bodies[i];
             x[i] = jointTransform(i, q(i));
-            const Vector6<T> vj = motionSubspace(b) * dq(i);
-            if (b.parent < 0)
+            Pair3<T> vi = b.parent < 0 ? Pair3<T>{ Vector3::Zero(), Vector3::Zero() } : transformMotion(x[i], v[b.parent]);
+            // c = v x (S dq) with v the body velocity (the joint's own part drops out of the cross product).
+            const Vector3 sdq = b.axis * dq(i);
+            if (b.type == JointType::prismatic)
             {
-                v[i] = vj;
-                c[i].setZero();
+                c[i] = { Vector3::Zero(), vi.top.cross(sdq) };
+                vi.bottom += sdq;
             }
             else
             {
-                v[i] = x[i].applyMotion(v[b.parent]) + vj;
-                c[i] = crossMotion(v[i], vj);
+                c[i] = { vi.top.cross(sdq), vi.bottom.cross(sdq) };
+                vi.top += sdq;
             }
+            v[i] = vi;
             ia[i] = b.spatial_inertia;
-            pa[i] = crossForce(v[i], Vector6<T>(rigidInertiaOf(b) * v[i]));
+            pa[i] = crossForce(vi, inertiaTimes(b, vi));
             if (external)
             {
-                pa[i] -= (*external)[i];
+                pa[i].top -= (*external)[i].template head<3>();
+                pa[i].bottom -= (*external)[i].template tail<3>();
             }
         }
         for (int i = n - 1; i >= 0; --i)
         {
             const Body<T> &b = bodies[i];
-            const Vector6<T> s = motionSubspace(b);
-            u6[i] = ia[i] * s;
-            d[i] = s.dot(u6[i]);
-            u[i] = tau(i) - s.dot(pa[i]);
+            const bool prismatic = b.type == JointType::prismatic;
+            // U = IA S, D = S^T U, u = tau - S^T pA.
+            u6[i] = prismatic ? Vector6<T>(ia[i].template rightCols<3>() * b.axis) : Vector6<T>(ia[i].template leftCols<3>() * b.axis);
+            d[i] = b.axis.dot(prismatic ? Vector3(u6[i].template tail<3>()) : Vector3(u6[i].template head<3>()));
+            u[i] = tau(i) - b.axis.dot(prismatic ? pa[i].bottom : pa[i].top);
             if (b.parent >= 0)
             {
-                const Matrix6<T> articulated = ia[i] - u6[i] * u6[i].transpose() / d[i];
-                const Vector6<T> bias = pa[i] + articulated * c[i] + u6[i] * (u[i] / d[i]);
+                const Vector6<T> scaled = u6[i] / d[i];
+                const Matrix6<T> articulated = ia[i] - scaled * u6[i].transpose();
+                const Vector6<T> bias = toVector6(pa[i]) + articulated * toVector6(c[i]) + scaled * u[i];
                 ia[b.parent] += articulatedToParent(x[i], articulated);
-                pa[b.parent] += x[i].applyTransposeForce(bias);
+                addTransposeForce(x[i], toPair3(bias), pa[b.parent]);
             }
         }
-        Vector6<T> base_acceleration = Vector6<T>::Zero();
-        base_acceleration.template tail<3>() = -gravity;
         Vector ddq(n);
         for (int i = 0; i < n; ++i)
         {
             const Body<T> &b = bodies[i];
-            const Vector6<T> parent_acceleration = b.parent < 0 ? base_acceleration : a[b.parent];
-            a[i] = x[i].applyMotion(parent_acceleration) + c[i];
-            ddq(i) = (u[i] - u6[i].dot(a[i])) / d[i];
-            a[i] += motionSubspace(b) * ddq(i);
+            Pair3<T> ai = b.parent < 0 ? Pair3<T>{ Vector3::Zero(), -(x[i].E * gravity) } : transformMotion(x[i], a[b.parent]);
+            ai.top += c[i].top;
+            ai.bottom += c[i].bottom;
+            ddq(i) = (u[i] - u6[i].template head<3>().dot(ai.top) - u6[i].template tail<3>().dot(ai.bottom)) / d[i];
+            const Vector3 sddq = b.axis * ddq(i);
+            if (b.type == JointType::prismatic)
+            {
+                ai.bottom += sddq;
+            }
+            else
+            {
+                ai.top += sddq;
+            }
+            a[i] = ai;
         }
         return ddq;
     }
