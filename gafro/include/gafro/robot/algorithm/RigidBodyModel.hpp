@@ -4,10 +4,12 @@
 // with every link rigidly attached to it by fixed joints. Bodies are ordered so that a parent comes before
 // its children; parent -1 is the fixed base. N is the number of bodies at compile time, or Eigen::Dynamic.
 //
-// The algorithms (RNEA, ABA, CRBA) use Featherstone's spatial vectors in body coordinates, angular part
-// first: a motion (w; v) and a force (n; f). A body's transform from its parent is stored as
-// (E, r): E rotates parent coordinates into body coordinates and r is the body origin in parent
-// coordinates. Everything is fixed-size for fixed N; the workspace lives on the caller's stack.
+// The algorithms use Featherstone's spatial vectors, angular part first: a motion (w; v) and a force
+// (n; f), each held as two 3-vectors. RNEA and CRBA run in body coordinates, ABA in base coordinates about
+// the base origin (articulated inertias then add without a change of coordinates). A body's transform
+// from its parent is stored as (E, r): E rotates parent coordinates into body coordinates and r is the
+// body origin in parent coordinates. Everything is fixed-size for fixed N; the workspace lives on the
+// caller's stack.
 #pragma once
 
 #include <Eigen/Core>
@@ -34,9 +36,6 @@ namespace gafro::detail
     {
         Eigen::Matrix<T, 3, 3> E;
         Eigen::Matrix<T, 3, 1> r;
-
-        /// X^T f: a force on the child, expressed on the parent.
-        GAFRO_ALWAYS_INLINE Vector6<T> applyTransposeForce(const Vector6<T> &f) const;
     };
 
     template <class T>
@@ -50,7 +49,6 @@ namespace gafro::detail
         Eigen::Matrix<T, 3, 1> origin_translation = Eigen::Matrix<T, 3, 1>::Zero();
         Motor<T> rotation_generator;  // -(B / 2)-free form: joint motor = cos(q/2) origin + sin(q/2) rotation_generator
         Inertia<T> inertia;           // of the body and its rigid attachments, in the joint frame
-        Matrix6<T> spatial_inertia = Matrix6<T>::Zero();
         // The same inertia as (m, h = m c, I about the origin): products with it cost 30 flops, not 36 * 2.
         T mass = T(0);
         Eigen::Matrix<T, 3, 1> first_moment = Eigen::Matrix<T, 3, 1>::Zero();
@@ -67,7 +65,6 @@ namespace gafro::detail
         Eigen::Matrix<T, 3, 1> h = Eigen::Matrix<T, 3, 1>::Zero();
         Eigen::Matrix<T, 3, 3> rotational = Eigen::Matrix<T, 3, 3>::Zero();
 
-        GAFRO_ALWAYS_INLINE Vector6<T> operator*(const Vector6<T> &v) const;
         /// This inertia, given in child coordinates, in the parent coordinates of the transform x (X^T I X).
         GAFRO_ALWAYS_INLINE RigidInertia toParent(const SpatialTransform<T> &x) const;
         RigidInertia &operator+=(const RigidInertia &other);

@@ -14,36 +14,20 @@ namespace gafro::detail
     }
 
     template <class T>
-    GAFRO_ALWAYS_INLINE Vector6<T> SpatialTransform<T>::applyTransposeForce(const Vector6<T> &f) const
-    {
-        Vector6<T> out;
-        const Eigen::Matrix<T, 3, 1> force = E.transpose() * f.template tail<3>();
-        out.template head<3>() = E.transpose() * f.template head<3>() + r.cross(force);
-        out.template tail<3>() = force;
-        return out;
-    }
-
-    template <class T>
-    GAFRO_ALWAYS_INLINE Vector6<T> RigidInertia<T>::operator*(const Vector6<T> &v) const
-    {
-        const Eigen::Matrix<T, 3, 1> w = v.template head<3>(), u = v.template tail<3>();
-        Vector6<T> f;
-        f.template head<3>() = rotational * w + h.cross(u);
-        f.template tail<3>() = mass * u - h.cross(w);
-        return f;
-    }
-
-    template <class T>
     GAFRO_ALWAYS_INLINE RigidInertia<T> RigidInertia<T>::toParent(const SpatialTransform<T> &x) const
     {
         // Child origin at p = r in the parent, child axes R = E^T: I' = R I R^T - m [p]^2 - [p][Rh] - [Rh][p].
+        // With [a][b] = b a^T - (a.b) 1 the skew products are outer products.
         const Eigen::Matrix<T, 3, 3> r = x.E.transpose();
         const Eigen::Matrix<T, 3, 1> rh = r * h;
-        const Eigen::Matrix<T, 3, 3> px = skew<T>(x.r), rhx = skew<T>(rh);
+        const Eigen::Matrix<T, 3, 1> &p = x.r;
+        const Eigen::Matrix<T, 3, 1> mp = mass * p;
         RigidInertia out;
         out.mass = mass;
-        out.h = rh + mass * x.r;
-        out.rotational = r * rotational * x.E - mass * px * px - px * rhx - rhx * px;
+        out.h = rh + mp;
+        out.rotational.noalias() = r * rotational * x.E;
+        out.rotational.noalias() -= (mp + rh) * p.transpose() + p * rh.transpose();
+        out.rotational.diagonal().array() += mp.dot(p) + T(2) * p.dot(rh);
         return out;
     }
 
@@ -66,39 +50,6 @@ namespace gafro::detail
         return i;
     }
 
-    /// X^T I X for a general symmetric 6x6 I = [A B; B^T C], by 3x3 blocks: X = diag(E, E) [1 0; -[r] 1], so with
-    /// A', B', C' the blocks rotated by E the result is [A' - B'[r] + [r](B'^T - C'[r]), B' + [r]C'; B'^T - C'[r], C'].
-    template <class T>
-    Matrix6<T> articulatedToParent(const SpatialTransform<T> &x, const Matrix6<T> &i)
-    {
-        const Eigen::Matrix<T, 3, 3> a = x.E.transpose() * i.template topLeftCorner<3, 3>() * x.E;
-        const Eigen::Matrix<T, 3, 3> b = x.E.transpose() * i.template topRightCorner<3, 3>() * x.E;
-        const Eigen::Matrix<T, 3, 3> c = x.E.transpose() * i.template bottomRightCorner<3, 3>() * x.E;
-        const Eigen::Matrix<T, 3, 3> rx = skew<T>(x.r);
-        const Eigen::Matrix<T, 3, 3> lower = b.transpose() - c * rx;
-        Matrix6<T> out;
-        out.template topLeftCorner<3, 3>() = a - b * rx + rx * lower;
-        out.template topRightCorner<3, 3>() = b + rx * c;
-        out.template bottomLeftCorner<3, 3>() = lower;
-        out.template bottomRightCorner<3, 3>() = c;
-        return out;
-    }
-
-    template <class T>
-    GAFRO_ALWAYS_INLINE Vector6<T> motionSubspace(const Body<T> &body)
-    {
-        Vector6<T> s = Vector6<T>::Zero();
-        if (body.type == JointType::prismatic)
-        {
-            s.template tail<3>() = body.axis;
-        }
-        else
-        {
-            s.template head<3>() = body.axis;
-        }
-        return s;
-    }
-
     template <class T, int N>
     void RigidBodyModel<T, N>::prepare()
     {
@@ -106,7 +57,6 @@ namespace gafro::detail
         {
             b.origin_rotation = b.origin.getRotor().toRotationMatrix();
             b.origin_translation = b.origin.getTranslation();
-            b.spatial_inertia = b.inertia.spatialMatrix();
             b.mass = b.inertia.mass();
             b.first_moment = b.inertia.mass() * b.inertia.centerOfMass();
             b.rotational = b.inertia.tensorAboutOrigin();
@@ -313,24 +263,55 @@ namespace gafro::detail
         return tau;
     }
 
+    /// v x m for motions.
+    template <class T>
+    GAFRO_ALWAYS_INLINE Pair3<T> crossMotion(const Pair3<T> &v, const Pair3<T> &m)
+    {
+        return { v.top.cross(m.top), v.top.cross(m.bottom) + v.bottom.cross(m.top) };
+    }
+
+    template <class T>
+    GAFRO_ALWAYS_INLINE T dot(const Pair3<T> &a, const Pair3<T> &b)
+    {
+        return a.top.dot(b.top) + a.bottom.dot(b.bottom);
+    }
+
+    /// A symmetric spatial (articulated-body) inertia [A B; B^T C] by its 3x3 blocks, A and C symmetric.
+    template <class T>
+    struct BlockInertia
+    {
+        Eigen::Matrix<T, 3, 3> A, B, C;
+
+        GAFRO_ALWAYS_INLINE Pair3<T> operator*(const Pair3<T> &m) const
+        {
+            return { A * m.top + B * m.bottom, B.transpose() * m.top + C * m.bottom };
+        }
+    };
+
     template <class T, int N>
     auto RigidBodyModel<T, N>::forwardDynamics(const Vector &q, const Vector &dq, const Vector &tau, const Eigen::Matrix<T, 3, 1> &gravity,
                                                const BodyArray<Vector6<T>, N> *external) const -> Vector
     {
+        // The articulated-body algorithm in base coordinates, about the base origin (Featherstone, Rigid Body
+        // Dynamics Algorithms, 7.3, as Pinocchio runs it): a child's articulated inertia adds to its parent's
+        // with no change of coordinates, which saves the 6x6 congruence per body that body coordinates need.
         using Vector3 = Eigen::Matrix<T, 3, 1>;
+        using Matrix3 = Eigen::Matrix<T, 3, 3>;
         const int n = size();
-        BodyArray<SpatialTransform<T>, N> x;
-        BodyArray<Pair3<T>, N> v, c, pa, a;
-        BodyArray<Vector6<T>, N> u6;
-        BodyArray<Matrix6<T>, N> ia;
+        BodyArray<Matrix3, N> rotation;
+        BodyArray<Vector3, N> position;
+        BodyArray<Pair3<T>, N> s, v, c, pa, ua, a;
+        BodyArray<BlockInertia<T>, N> ia;
         BodyArray<T, N> d, u;
         if constexpr (N == Eigen::Dynamic)
         {
-            x.resize(n);
+            rotation.resize(n);
+            position.resize(n);
+            s.resize(n);
             v.resize(n);
             c.resize(n);
             pa.resize(n);
-            u6.resize(n);
+            ua.resize(n);
             a.resize(n);
             ia.resize(n);
             d.resize(n);
@@ -339,63 +320,84 @@ namespace gafro::detail
         for (int i = 0; i < n; ++i)
         {
             const Body<T> &b = bodies[i];
-            x[i] = jointTransform(i, q(i));
-            Pair3<T> vi = b.parent < 0 ? Pair3<T>{ Vector3::Zero(), Vector3::Zero() } : transformMotion(x[i], v[b.parent]);
-            // c = v x (S dq) with v the body velocity (the joint's own part drops out of the cross product).
-            const Vector3 sdq = b.axis * dq(i);
-            if (b.type == JointType::prismatic)
+            const SpatialTransform<T> x = jointTransform(i, q(i));
+            if (b.parent < 0)
             {
-                c[i] = { Vector3::Zero(), vi.top.cross(sdq) };
-                vi.bottom += sdq;
+                rotation[i] = x.E.transpose();
+                position[i] = x.r;
             }
             else
             {
-                c[i] = { vi.top.cross(sdq), vi.bottom.cross(sdq) };
-                vi.top += sdq;
+                rotation[i].noalias() = rotation[b.parent] * x.E.transpose();
+                position[i] = position[b.parent] + rotation[b.parent] * x.r;
             }
+            const Matrix3 &r = rotation[i];
+            const Vector3 &p = position[i];
+            // Motion subspace in base coordinates: a rotation about the axis through p, or a translation along it.
+            const Vector3 axis = r * b.axis;
+            s[i] = b.type == JointType::prismatic ? Pair3<T>{ Vector3::Zero(), axis } : Pair3<T>{ axis, p.cross(axis) };
+            const Pair3<T> vj = { s[i].top * dq(i), s[i].bottom * dq(i) };
+            const Pair3<T> vi = b.parent < 0 ? vj : Pair3<T>{ v[b.parent].top + vj.top, v[b.parent].bottom + vj.bottom };
             v[i] = vi;
-            ia[i] = b.spatial_inertia;
-            pa[i] = crossForce(vi, inertiaTimes(b, vi));
+            c[i] = crossMotion(vi, vj);
+            // The body's rigid inertia about the base origin: I_o = R I R^T - m [p]^2 - [p][R h] - [R h][p], with
+            // [a][b] = b a^T - (a.b) 1 turning the skew products into outer products.
+            const Vector3 rh = r * b.first_moment;
+            const Vector3 mp = b.mass * p;
+            BlockInertia<T> inertia;
+            inertia.A.noalias() = r * b.rotational * r.transpose();
+            inertia.A.noalias() -= (mp + rh) * p.transpose() + p * rh.transpose();
+            inertia.A.diagonal().array() += mp.dot(p) + T(2) * p.dot(rh);
+            const Vector3 h = rh + mp;
+            inertia.B = skew<T>(h);
+            inertia.C = b.mass * Matrix3::Identity();
+            ia[i] = inertia;
+            // I v by the rigid form (m, h, I_o): cheaper than by the blocks.
+            const Pair3<T> momentum = { inertia.A * vi.top + h.cross(vi.bottom), b.mass * vi.bottom - h.cross(vi.top) };
+            pa[i] = crossForce(vi, momentum);
             if (external)
             {
-                pa[i].top -= (*external)[i].template head<3>();
-                pa[i].bottom -= (*external)[i].template tail<3>();
+                // (n; f) about the body origin in body coordinates, moved to the base origin in base coordinates.
+                const Vector3 f = r * (*external)[i].template tail<3>();
+                pa[i].top -= r * (*external)[i].template head<3>() + p.cross(f);
+                pa[i].bottom -= f;
             }
         }
         for (int i = n - 1; i >= 0; --i)
         {
             const Body<T> &b = bodies[i];
-            const bool prismatic = b.type == JointType::prismatic;
             // U = IA S, D = S^T U, u = tau - S^T pA.
-            u6[i] = prismatic ? Vector6<T>(ia[i].template rightCols<3>() * b.axis) : Vector6<T>(ia[i].template leftCols<3>() * b.axis);
-            d[i] = b.axis.dot(prismatic ? Vector3(u6[i].template tail<3>()) : Vector3(u6[i].template head<3>()));
-            u[i] = tau(i) - b.axis.dot(prismatic ? pa[i].bottom : pa[i].top);
+            ua[i] = ia[i] * s[i];
+            d[i] = dot(s[i], ua[i]);
+            u[i] = tau(i) - dot(s[i], pa[i]);
             if (b.parent >= 0)
             {
-                const Vector6<T> scaled = u6[i] / d[i];
-                const Matrix6<T> articulated = ia[i] - scaled * u6[i].transpose();
-                const Vector6<T> bias = toVector6(pa[i]) + articulated * toVector6(c[i]) + scaled * u[i];
-                ia[b.parent] += articulatedToParent(x[i], articulated);
-                addTransposeForce(x[i], toPair3(bias), pa[b.parent]);
+                // The parent sees IA - U U^T / D and pA + (IA - U U^T / D) c + U u / D.
+                const T inverse_d = T(1) / d[i];
+                const Vector3 top = ua[i].top * inverse_d, bottom = ua[i].bottom * inverse_d;
+                BlockInertia<T> &articulated = ia[i];  // not needed afterwards: updated in place
+                articulated.A.noalias() -= top * ua[i].top.transpose();
+                articulated.B.noalias() -= top * ua[i].bottom.transpose();
+                articulated.C.noalias() -= bottom * ua[i].bottom.transpose();
+                const Pair3<T> ic = articulated * c[i];
+                BlockInertia<T> &parent = ia[b.parent];
+                parent.A += articulated.A;
+                parent.B += articulated.B;
+                parent.C += articulated.C;
+                pa[b.parent].top += pa[i].top + ic.top + top * u[i];
+                pa[b.parent].bottom += pa[i].bottom + ic.bottom + bottom * u[i];
             }
         }
         Vector ddq(n);
+        const Pair3<T> base = { Vector3::Zero(), -gravity };  // gravity as a fictitious base acceleration
         for (int i = 0; i < n; ++i)
         {
             const Body<T> &b = bodies[i];
-            Pair3<T> ai = b.parent < 0 ? Pair3<T>{ Vector3::Zero(), -(x[i].E * gravity) } : transformMotion(x[i], a[b.parent]);
-            ai.top += c[i].top;
-            ai.bottom += c[i].bottom;
-            ddq(i) = (u[i] - u6[i].template head<3>().dot(ai.top) - u6[i].template tail<3>().dot(ai.bottom)) / d[i];
-            const Vector3 sddq = b.axis * ddq(i);
-            if (b.type == JointType::prismatic)
-            {
-                ai.bottom += sddq;
-            }
-            else
-            {
-                ai.top += sddq;
-            }
+            const Pair3<T> &parent = b.parent < 0 ? base : a[b.parent];
+            Pair3<T> ai = { parent.top + c[i].top, parent.bottom + c[i].bottom };
+            ddq(i) = (u[i] - dot(ua[i], ai)) / d[i];
+            ai.top += s[i].top * ddq(i);
+            ai.bottom += s[i].bottom * ddq(i);
             a[i] = ai;
         }
         return ddq;
@@ -426,16 +428,26 @@ namespace gafro::detail
         }
         Matrix h(n, n);
         h.setZero();
+        // S^T f for body j's joint.
+        const auto subspaceDot = [this](int j, const Pair3<T> &f) {
+            const Body<T> &b = bodies[j];
+            return b.axis.dot(b.type == JointType::prismatic ? f.bottom : f.top);
+        };
         for (int i = 0; i < n; ++i)
         {
-            Vector6<T> f = ic[i] * motionSubspace(bodies[i]);
-            h(i, i) = motionSubspace(bodies[i]).dot(f);
+            // F = Ic S: (I a, -h x a) for a rotation about a, (h x a, m a) for a translation along it.
+            const Body<T> &b = bodies[i];
+            Pair3<T> f = b.type == JointType::prismatic ? Pair3<T>{ ic[i].h.cross(b.axis), ic[i].mass * b.axis }
+                                                        : Pair3<T>{ ic[i].rotational * b.axis, -ic[i].h.cross(b.axis) };
+            h(i, i) = subspaceDot(i, f);
             int j = i;
             while (bodies[j].parent >= 0)
             {
-                f = x[j].applyTransposeForce(f);
+                Pair3<T> moved = { Eigen::Matrix<T, 3, 1>::Zero(), Eigen::Matrix<T, 3, 1>::Zero() };
+                addTransposeForce(x[j], f, moved);
+                f = moved;
                 j = bodies[j].parent;
-                h(i, j) = h(j, i) = motionSubspace(bodies[j]).dot(f);
+                h(i, j) = h(j, i) = subspaceDot(j, f);
             }
         }
         return h;
