@@ -59,8 +59,9 @@ namespace gafro
         Motor<T> ee;
         const auto frame_jacobian = manipulator_->getEEFrameJacobian(q, ee);
         const Motor<T> relative(target_inverse_ * ee);
-        error = relative.log().vector();
-        jacobian = relative.logJacobian() * frame_jacobian;
+        const typename Motor<T>::Generator log = relative.log();
+        error = log.vector();
+        jacobian.noalias() = Motor<T>::logJacobian(log) * frame_jacobian;
     }
 
 }  // namespace gafro

@@ -76,6 +76,9 @@ namespace gafro
         /// It is the inverse of expJacobian(log()).
         Jacobian logJacobian() const;
 
+        /// logJacobian() from this motor's log(), when the caller has it already.
+        static Jacobian logJacobian(const Generator &generator);
+
         /// The inverse motion ~M.
         Motor inverse() const;
 

@@ -294,8 +294,20 @@ namespace gafro
     template <class T>
     auto Motor<T>::logJacobian() const -> Jacobian
     {
-        const Eigen::Matrix<T, 6, 6> p = detail::generatorToTwist<T>();
-        const Eigen::Matrix<T, 6, 1> xi = p * log().vector();
+        return logJacobian(log());
+    }
+
+    template <class T>
+    auto Motor<T>::logJacobian(const Generator &generator) -> Jacobian
+    {
+        // xi = P g with P the signed permutation of generatorToTwist: xi_k = sign(k) g_source(k).
+        constexpr int source[6] = { 3, 4, 5, 2, 1, 0 };
+        constexpr int sign[6] = { 1, 1, 1, 1, -1, 1 };
+        Eigen::Matrix<T, 6, 1> xi;
+        for (int k = 0; k < 6; ++k)
+        {
+            xi(k) = T(sign[k]) * generator.vector()(source[k]);
+        }
         const Eigen::Matrix<T, 3, 3> r = detail::hat<T>(-xi.template head<3>());
         const Eigen::Matrix<T, 3, 3> w = detail::hat<T>(-xi.template tail<3>());
         const detail::ScrewCoefficients<T> k(xi.template tail<3>().squaredNorm());
@@ -305,7 +317,18 @@ namespace gafro
         j.template topLeftCorner<3, 3>() = inverse;
         j.template bottomRightCorner<3, 3>() = inverse;
         j.template topRightCorner<3, 3>() = -inverse * detail::se3Coupling(r, w, k) * inverse;
-        return p.transpose() * j * p;
+        // P^T j P by reindexing: (P^T j P)(a, b) = sign(a) sign(b) j(row(a), row(b)), row the inverse of source.
+        constexpr int row[6] = { 5, 4, 3, 0, 1, 2 };
+        constexpr int column_sign[6] = { 1, -1, 1, 1, 1, 1 };
+        Jacobian out;
+        for (int b = 0; b < 6; ++b)
+        {
+            for (int a = 0; a < 6; ++a)
+            {
+                out(a, b) = T(column_sign[a] * column_sign[b]) * j(row[a], row[b]);
+            }
+        }
+        return out;
     }
 
     template <class T>
