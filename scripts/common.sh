@@ -9,6 +9,9 @@ JOBS="${GAFRO_JOBS:-$(nproc)}"
 # Debian's ROS needs Debian's python3 (catkin_pkg, rospkg); a python3 earlier on PATH breaks catkin.
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:$PATH"
 
-CATKIN_ARGS=(-DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3)
+# The benchmarks are built only by run_benchmarks.sh: they are no test, and their -O3 -march=native
+# translation units are the slowest of the workspace to compile.
+CATKIN_ARGS=(-DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3
+  -DGAFRO_BUILD_BENCHMARKS="${GAFRO_BUILD_BENCHMARKS:-OFF}")
 
 log() { printf '\n==> %s\n' "$*"; }

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Builds and runs the benchmarks; each row is printed beside its peer with the ratio.
+export GAFRO_BUILD_BENCHMARKS=ON
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 "$REPO/scripts/install_dependencies.sh"
