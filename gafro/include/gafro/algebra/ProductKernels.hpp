@@ -19,6 +19,18 @@ namespace gafro::detail
                                             (1u << blades::e1i) | (1u << blades::e2i) | (1u << blades::e3i) | (1u << blades::e123i);
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
+    /// Four doubles in one AVX register, and index vectors for their shuffles.
+    using V4 = double __attribute__((vector_size(32)));
+    using I4 = long long __attribute__((vector_size(32)));
+
+    /// An unaligned load of four doubles.
+    inline V4 load4(const double *p)
+    {
+        V4 v;
+        __builtin_memcpy(&v, p, sizeof(v));
+        return v;
+    }
+
     /// Motor * motor in double precision. With a = (r, d), r = (s, e12, e13, e23), d = (e1i, e2i, e3i, e123i):
     ///   r' = a0 Br + a1 P1(Br) + a2 P2(Br) + a3 P3(Br)
     ///   d' = a0 Bd - a1 P1(Bd) - a2 P2(Bd) + a3 P3(Bd) + a4 Br + a5 P1(Br) + a6 P2(Br) + a7 P3(Br)
@@ -30,19 +42,9 @@ namespace gafro::detail
     {
         static constexpr bool available = true;
 
-        using V4 = double __attribute__((vector_size(32)));
-        using I4 = long long __attribute__((vector_size(32)));
-
-        static V4 load(const double *p)
-        {
-            V4 v;
-            __builtin_memcpy(&v, p, sizeof(v));
-            return v;
-        }
-
         static void evaluate(const double *a, const double *b, double *out)
         {
-            const V4 br = load(b), bd = load(b + 4);
+            const V4 br = load4(b), bd = load4(b + 4);
             const V4 s1 = { -1.0, 1.0, 1.0, -1.0 }, s2 = { -1.0, -1.0, 1.0, 1.0 }, s3 = { -1.0, 1.0, -1.0, 1.0 };
             const V4 p1r = __builtin_shuffle(br, I4{ 1, 0, 3, 2 }) * s1;
             const V4 p2r = __builtin_shuffle(br, I4{ 2, 3, 0, 1 }) * s2;
@@ -66,16 +68,6 @@ namespace gafro::detail
     /// then out = (w, y' + w t, h + (y' + w t / 2) . t). Cross products as (a b_yzx - a_yzx b)_yzx.
     struct MotorPointSandwichKernel
     {
-        using V4 = double __attribute__((vector_size(32)));
-        using I4 = long long __attribute__((vector_size(32)));
-
-        static V4 load(const double *p)
-        {
-            V4 v;
-            __builtin_memcpy(&v, p, sizeof(v));
-            return v;
-        }
-
         static V4 yzx(const V4 &v)
         {
             return __builtin_shuffle(v, I4{ 0, 2, 3, 1 });
@@ -83,9 +75,9 @@ namespace gafro::detail
 
         static void evaluate(const double *m, const double *p, double *out)
         {
-            const V4 br = load(m), bd = load(m + 4);
+            const V4 br = load4(m), bd = load4(m + 4);
             const double s = m[0], w = p[0];
-            const V4 y = load(p);  // (w, y1, y2, y3): q's first lane is zero, so w drops out of the cross products
+            const V4 y = load4(p);  // (w, y1, y2, y3): q's first lane is zero, so w drops out of the cross products
             const V4 q = __builtin_shuffle(br, I4{ 0, 3, 2, 1 }) * V4{ 0.0, -1.0, 1.0, -1.0 };
             const V4 q_yzx = yzx(q);
             const V4 c = yzx(q * yzx(y) - q_yzx * y) * 2.0;
