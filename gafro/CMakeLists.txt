@@ -34,12 +34,30 @@ target_compile_definitions(gafro INTERFACE
 # Only the language level is required of users; no optimisation or architecture flags.
 target_compile_features(gafro INTERFACE cxx_std_20)
 
+# URDF robot descriptions (with urdfdom): gafro::urdf, <gafro/urdf.hpp>, loadSystemFromUrdf.
+find_package(urdfdom QUIET)
+find_package(tinyxml2 QUIET)
+if(urdfdom_FOUND AND tinyxml2_FOUND AND yaml-cpp_FOUND)
+  set(GAFRO_HAS_URDF ON)
+  add_library(gafro_urdf INTERFACE)
+  add_library(gafro::urdf ALIAS gafro_urdf)
+  set_target_properties(gafro_urdf PROPERTIES EXPORT_NAME urdf)
+  target_link_libraries(gafro_urdf INTERFACE gafro urdfdom::urdfdom_model tinyxml2::tinyxml2)
+  message(STATUS "gafro: urdfdom found, gafro::urdf built")
+else()
+  set(GAFRO_HAS_URDF OFF)
+  message(STATUS "gafro: urdfdom or tinyxml2 not found (liburdfdom-dev, libtinyxml2-dev), gafro::urdf not built")
+endif()
+
 if(GAFRO_CATKIN)
   catkin_package(INCLUDE_DIRS include DEPENDS EIGEN3)
 endif()
 
 include(CMakePackageConfigHelpers)
 install(TARGETS gafro EXPORT gafroTargets)
+if(GAFRO_HAS_URDF)
+  install(TARGETS gafro_urdf EXPORT gafroTargets)
+endif()
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gafro/robots)
 install(EXPORT gafroTargets NAMESPACE gafro:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gafro)

@@ -3,14 +3,14 @@
 
 #include <gafro/physics/Inertia.hpp>
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace gafro
 {
-    /// Visual geometry of a link, for display: a primitive (box: size; cylinder: radius, length; sphere:
-    /// radius) or a mesh (filename, scale), placed by `origin` in the link frame.
+    /// Visual geometry of a link, for display: a primitive (box: size {x, y, z}; cylinder: radius {r},
+    /// length {l}; sphere: radius {r}) or a mesh (filename, and scale {sx, sy, sz} when given), placed by
+    /// `origin` in the link frame. Lengths are metres.
     template <class T>
     struct LinkVisual
     {
@@ -31,13 +31,14 @@ namespace gafro
         void setInertia(const Inertia<T> &inertia);
         const Inertia<T> &getInertia() const;
 
-        void setVisual(const LinkVisual<T> &visual);
-        const std::optional<LinkVisual<T>> &getVisual() const;
+        /// A link may have several visual shapes (URDF allows any number); they are kept in order.
+        void addVisual(const LinkVisual<T> &visual);
+        const std::vector<LinkVisual<T>> &getVisuals() const;
 
       private:
         std::string name_;
         Inertia<T> inertia_;
-        std::optional<LinkVisual<T>> visual_;
+        std::vector<LinkVisual<T>> visuals_;
     };
 
 }  // namespace gafro

@@ -27,15 +27,15 @@ namespace gafro
     }
 
     template <class T>
-    void Link<T>::setVisual(const LinkVisual<T> &visual)
+    void Link<T>::addVisual(const LinkVisual<T> &visual)
     {
-        visual_ = visual;
+        visuals_.push_back(visual);
     }
 
     template <class T>
-    const std::optional<LinkVisual<T>> &Link<T>::getVisual() const
+    const std::vector<LinkVisual<T>> &Link<T>::getVisuals() const
     {
-        return visual_;
+        return visuals_;
     }
 
 }  // namespace gafro

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <gafro/robot/System.hxx>
 #include <gafro/robot/SystemLoader.hpp>
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -130,6 +131,75 @@ namespace gafro
             std::string source_;
         };
 
+        /// One visual shape: `type` and its parameters (box: size [x, y, z]; cylinder: radius, length;
+        /// sphere: radius; mesh: filename, optional scale [x, y, z]), each a number or a list of numbers.
+        template <class T>
+        LinkVisual<T> readVisual(const YAML::Node &visual, const RobotFileReader &r, const std::string &where)
+        {
+            if (!visual.IsMap())
+            {
+                r.fail(visual, where + " visual: expected a map with 'type' (or a list of such maps)");
+            }
+            LinkVisual<T> v;
+            const YAML::Node type = r.require(visual, "type", where + " visual");
+            v.type = r.text(type, "type");
+            v.origin = r.origin<T>(visual, where + " visual");
+            // Expected parameters per type: name and count of numbers (0: a file name).
+            static const std::map<std::string, std::vector<std::pair<std::string, int>>> expected = {
+                { "box", { { "size", 3 } } },
+                { "cylinder", { { "radius", 1 }, { "length", 1 } } },
+                { "sphere", { { "radius", 1 } } },
+                { "mesh", { { "filename", 0 }, { "scale", 3 } } },
+            };
+            const auto kind = expected.find(v.type);
+            if (kind == expected.end())
+            {
+                r.fail(type, where + " visual: key 'type': unknown type '" + v.type + "' (expected box, cylinder, sphere or mesh)");
+            }
+            for (const auto &entry : visual)
+            {
+                const std::string key = entry.first.Scalar();
+                if (key == "type" || key == "origin")
+                {
+                    continue;
+                }
+                const auto parameter = std::find_if(kind->second.begin(), kind->second.end(), [&](const auto &p) { return p.first == key; });
+                if (parameter == kind->second.end())
+                {
+                    std::string names;
+                    for (const auto &p : kind->second)
+                    {
+                        names += (names.empty() ? "'" : ", '") + p.first + "'";
+                    }
+                    r.fail(entry.first, where + " visual: unknown key '" + key + "' for a " + v.type + " (expected type, origin, " + names + ")");
+                }
+                if (parameter->second == 0)
+                {
+                    v.filename = r.text(entry.second, key);
+                    continue;
+                }
+                std::vector<T> values;
+                if (parameter->second == 1)
+                {
+                    values.push_back(T(r.number(entry.second, key)));
+                }
+                else
+                {
+                    const Eigen::Vector3d x = r.numbers<3>(entry.second, key);
+                    values = { T(x.x()), T(x.y()), T(x.z()) };
+                }
+                v.parameters[key] = values;
+            }
+            for (const auto &[key, count] : kind->second)
+            {
+                if (key != "scale" && (count == 0 ? v.filename.empty() : v.parameters.count(key) == 0))
+                {
+                    r.fail(visual, where + " visual: missing key '" + key + "' (a " + v.type + " needs it)");
+                }
+            }
+            return v;
+        }
+
         template <class T>
         System<T> readSystem(const YAML::Node &root, const RobotFileReader &r)
         {
@@ -161,39 +231,17 @@ namespace gafro
                 }
                 if (const YAML::Node visual = l["visual"])
                 {
-                    LinkVisual<T> v;
-                    v.type = r.text(r.require(visual, "type", where + " visual"), "type");
-                    v.origin = r.origin<T>(visual, where + " visual");
-                    for (const auto &entry : visual)
+                    if (visual.IsSequence())
                     {
-                        const std::string key = entry.first.Scalar();
-                        if (key == "filename")
+                        for (const YAML::Node &v : visual)
                         {
-                            v.filename = entry.second.Scalar();
-                        }
-                        else if (key != "type" && key != "origin")
-                        {
-                            std::vector<T> values;
-                            if (entry.second.IsSequence())
-                            {
-                                for (const YAML::Node &x : entry.second)
-                                {
-                                    values.push_back(T(r.number(x, key)));
-                                }
-                            }
-                            else
-                            {
-                                std::istringstream s(entry.second.Scalar());
-                                double x;
-                                while (s >> x)
-                                {
-                                    values.push_back(T(x));
-                                }
-                            }
-                            v.parameters[key] = values;
+                            link.addVisual(readVisual<T>(v, r, where));
                         }
                     }
-                    link.setVisual(v);
+                    else
+                    {
+                        link.addVisual(readVisual<T>(visual, r, where));
+                    }
                 }
                 if (system.hasLink(name))
                 {

@@ -1,0 +1,25 @@
+// Loading systems from URDF robot descriptions (needs urdfdom; target gafro::urdf).
+#pragma once
+
+#include <gafro/robot/SystemLoader.hpp>
+#include <string>
+
+namespace gafro
+{
+    /// A finalized System from a URDF file. Fixed, revolute, continuous and prismatic joints are modelled,
+    /// with their limits; joint axes are normalised (as URDF parsers and KDL do; a zero axis is an error);
+    /// each link's inertial block (with a rotated origin) becomes its inertia in the link frame; visual
+    /// shapes (box, cylinder, sphere, mesh file name and scale) are kept in order. Floating, planar and
+    /// mimic joints are not modelled: they are an error naming the joint.
+    ///
+    /// Every problem throws RobotFileError whose message starts with `file:line:` (where a line is known)
+    /// and names the element: XML that is not well formed, a root element that is not `robot`, unexpanded
+    /// xacro, what urdfdom rejects (its own messages, which name the link or joint), invalid inertias.
+    template <class T>
+    System<T> loadSystemFromUrdf(const std::string &path);
+
+    /// The same from the XML text; `source` names it in messages (a file name, "robot_description").
+    template <class T>
+    System<T> loadSystemFromUrdfString(const std::string &xml, const std::string &source = "<string>");
+
+}  // namespace gafro

@@ -1,0 +1,346 @@
+#pragma once
+
+#include <cmath>
+#include <console_bridge/console.h>
+#include <fstream>
+#include <gafro/robot/SystemLoader.hxx>
+#include <gafro/robot/UrdfLoader.hpp>
+#include <map>
+#include <sstream>
+#include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
+#include <vector>
+
+namespace gafro
+{
+    namespace detail
+    {
+        /// Collects what urdfdom reports through console_bridge while it parses, instead of printing it.
+        class UrdfMessageCollector : public console_bridge::OutputHandler
+        {
+          public:
+            UrdfMessageCollector()
+            {
+                console_bridge::useOutputHandler(this);
+            }
+            ~UrdfMessageCollector() override
+            {
+                console_bridge::restorePreviousOutputHandler();
+            }
+            UrdfMessageCollector(const UrdfMessageCollector &) = delete;
+            UrdfMessageCollector &operator=(const UrdfMessageCollector &) = delete;
+
+            void log(const std::string &text, console_bridge::LogLevel level, const char *, int) override
+            {
+                if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+                {
+                    errors_ += (errors_.empty() ? "" : "; ") + text;
+                }
+            }
+            const std::string &errors() const
+            {
+                return errors_;
+            }
+
+          private:
+            std::string errors_;
+        };
+
+        /// The elements of a URDF document in document order, with their lines, read with tinyxml2 before
+        /// urdfdom sees the text: urdfdom neither reports lines nor keeps the order of links and joints.
+        struct UrdfOutline
+        {
+            std::vector<std::pair<std::string, int>> links, joints;
+            std::map<std::string, int> line;  // "link 'x'" or "joint 'x'" -> line
+
+            int lineOf(const std::string &message) const
+            {
+                for (const auto &[element, l] : line)
+                {
+                    if (message.find(element) != std::string::npos)
+                    {
+                        return l;
+                    }
+                }
+                return 0;
+            }
+        };
+
+        [[noreturn]] inline void failUrdf(const std::string &source, int line, const std::string &message)
+        {
+            throw RobotFileError(source + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
+        }
+
+        inline UrdfOutline outlineUrdf(const std::string &xml, const std::string &source)
+        {
+            tinyxml2::XMLDocument document;
+            if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+            {
+                failUrdf(source, document.ErrorLineNum(), std::string("not well-formed XML: ") + document.ErrorStr());
+            }
+            const tinyxml2::XMLElement *robot = document.RootElement();
+            if (robot == nullptr || std::string(robot->Name()) != "robot")
+            {
+                failUrdf(source, robot ? robot->GetLineNum() : 0,
+                         std::string("expected the root element <robot>, got <") + (robot ? robot->Name() : "") + ">");
+            }
+            UrdfOutline outline;
+            // Unexpanded xacro: elements or attributes in the xacro namespace, or ${...} expressions.
+            std::vector<const tinyxml2::XMLElement *> stack = { robot };
+            while (!stack.empty())
+            {
+                const tinyxml2::XMLElement *e = stack.back();
+                stack.pop_back();
+                const std::string name = e->Name();
+                bool xacro = name.rfind("xacro:", 0) == 0;
+                for (const tinyxml2::XMLAttribute *a = e->FirstAttribute(); a != nullptr && !xacro; a = a->Next())
+                {
+                    xacro = std::string(a->Value()).find("${") != std::string::npos || std::string(a->Name()).rfind("xacro:", 0) == 0;
+                }
+                if (xacro)
+                {
+                    failUrdf(source, e->GetLineNum(),
+                             "<" + name + "> is xacro, not URDF: expand the file first (xacro robot.urdf.xacro > robot.urdf)");
+                }
+                for (const tinyxml2::XMLElement *c = e->LastChildElement(); c != nullptr; c = c->PreviousSiblingElement())
+                {
+                    stack.push_back(c);
+                }
+            }
+            for (const tinyxml2::XMLElement *e = robot->FirstChildElement(); e != nullptr; e = e->NextSiblingElement())
+            {
+                const std::string kind = e->Name();
+                if (kind != "link" && kind != "joint")
+                {
+                    continue;
+                }
+                const char *name = e->Attribute("name");
+                if (name == nullptr || std::string(name).empty())
+                {
+                    failUrdf(source, e->GetLineNum(), "<" + kind + "> without a name");
+                }
+                const std::string key = kind + " '" + name + "'";
+                if (outline.line.count(key) != 0)
+                {
+                    failUrdf(source, e->GetLineNum(), key + " is defined twice (first at line " + std::to_string(outline.line[key]) + ")");
+                }
+                outline.line[key] = e->GetLineNum();
+                (kind == "link" ? outline.links : outline.joints).emplace_back(name, e->GetLineNum());
+                if (kind == "joint")
+                {
+                    const char *type = e->Attribute("type");
+                    const std::string t = type ? type : "";
+                    if (t == "floating" || t == "planar")
+                    {
+                        failUrdf(source, e->GetLineNum(),
+                                 key + ": " + t + " joints are not supported (gafro models fixed, revolute, continuous and prismatic joints)");
+                    }
+                    // A mimic element on a fixed joint (the Panda's second finger in its URDF) has nothing to couple.
+                    const tinyxml2::XMLElement *mimic = e->FirstChildElement("mimic");
+                    if (mimic != nullptr && t != "fixed")
+                    {
+                        failUrdf(source, mimic->GetLineNum(), key + ": mimic joints are not supported (model the joint as independent or fixed)");
+                    }
+                }
+            }
+            return outline;
+        }
+
+        template <class T>
+        Motor<T> motorFromUrdf(const urdf::Pose &pose)
+        {
+            Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
+            q.normalize();
+            const Eigen::Quaternion<T> qt(T(q.w()), T(q.x()), T(q.y()), T(q.z()));
+            return Motor<T>(Translator<T>(Eigen::Matrix<T, 3, 1>(T(pose.position.x), T(pose.position.y), T(pose.position.z))), Rotor<T>(qt));
+        }
+
+        template <class T>
+        LinkVisual<T> visualFromUrdf(const urdf::Visual &visual)
+        {
+            LinkVisual<T> v;
+            v.origin = motorFromUrdf<T>(visual.origin);
+            const urdf::Geometry &g = *visual.geometry;
+            switch (g.type)
+            {
+                case urdf::Geometry::BOX: {
+                    const auto &box = static_cast<const urdf::Box &>(g);
+                    v.type = "box";
+                    v.parameters["size"] = { T(box.dim.x), T(box.dim.y), T(box.dim.z) };
+                    break;
+                }
+                case urdf::Geometry::CYLINDER: {
+                    const auto &cylinder = static_cast<const urdf::Cylinder &>(g);
+                    v.type = "cylinder";
+                    v.parameters["radius"] = { T(cylinder.radius) };
+                    v.parameters["length"] = { T(cylinder.length) };
+                    break;
+                }
+                case urdf::Geometry::SPHERE: {
+                    v.type = "sphere";
+                    v.parameters["radius"] = { T(static_cast<const urdf::Sphere &>(g).radius) };
+                    break;
+                }
+                case urdf::Geometry::MESH: {
+                    const auto &mesh = static_cast<const urdf::Mesh &>(g);
+                    v.type = "mesh";
+                    v.filename = mesh.filename;
+                    if (mesh.scale.x != 1 || mesh.scale.y != 1 || mesh.scale.z != 1)
+                    {
+                        v.parameters["scale"] = { T(mesh.scale.x), T(mesh.scale.y), T(mesh.scale.z) };
+                    }
+                    break;
+                }
+            }
+            return v;
+        }
+    }  // namespace detail
+
+    template <class T>
+    System<T> loadSystemFromUrdfString(const std::string &xml, const std::string &source)
+    {
+        const detail::UrdfOutline outline = detail::outlineUrdf(xml, source);
+        urdf::ModelInterfaceSharedPtr model;
+        std::string errors;
+        {
+            detail::UrdfMessageCollector collector;
+            try
+            {
+                model = urdf::parseURDF(xml);
+            }
+            catch (const std::exception &e)
+            {
+                model.reset();
+                errors = e.what();
+            }
+            errors = collector.errors() + (errors.empty() || collector.errors().empty() ? "" : "; ") + errors;
+        }
+        if (!model)
+        {
+            // urdfdom names elements as "Link [x]" or "joint [x]"; find the line of the first one it names.
+            int line = 0;
+            for (const auto &[name, l] : outline.joints)
+            {
+                if (line == 0 && errors.find("[" + name + "]") != std::string::npos)
+                {
+                    line = l;
+                }
+            }
+            for (const auto &[name, l] : outline.links)
+            {
+                if (line == 0 && errors.find("[" + name + "]") != std::string::npos)
+                {
+                    line = l;
+                }
+            }
+            detail::failUrdf(source, line, "not a valid URDF robot: " + (errors.empty() ? std::string("urdfdom rejected it") : errors));
+        }
+
+        System<T> system(model->getName());
+        for (const auto &[name, line] : outline.links)
+        {
+            const urdf::LinkConstSharedPtr l = model->getLink(name);
+            Link<T> link(name);
+            if (l->inertial)
+            {
+                const urdf::Inertial &i = *l->inertial;
+                Eigen::Matrix<T, 3, 3> tensor;
+                tensor << T(i.ixx), T(i.ixy), T(i.ixz), T(i.ixy), T(i.iyy), T(i.iyz), T(i.ixz), T(i.iyz), T(i.izz);
+                const Inertia<T> local(T(i.mass), Eigen::Matrix<T, 3, 1>::Zero(), tensor);
+                const Inertia<T> inertia = local.transformed(detail::motorFromUrdf<T>(i.origin));
+                try
+                {
+                    inertia.validate("link '" + name + "'");
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    detail::failUrdf(source, line, e.what());
+                }
+                link.setInertia(inertia);
+            }
+            for (const urdf::VisualSharedPtr &visual : l->visual_array)
+            {
+                if (visual && visual->geometry)
+                {
+                    link.addVisual(detail::visualFromUrdf<T>(*visual));
+                }
+            }
+            system.addLink(link);
+        }
+        for (const auto &[name, line] : outline.joints)
+        {
+            const urdf::JointConstSharedPtr j = model->getJoint(name);
+            const std::string where = "joint '" + name + "'";
+            JointType type = JointType::fixed;
+            switch (j->type)
+            {
+                case urdf::Joint::FIXED:
+                    type = JointType::fixed;
+                    break;
+                case urdf::Joint::REVOLUTE:
+                    type = JointType::revolute;
+                    break;
+                case urdf::Joint::CONTINUOUS:
+                    type = JointType::continuous;
+                    break;
+                case urdf::Joint::PRISMATIC:
+                    type = JointType::prismatic;
+                    break;
+                default:
+                    detail::failUrdf(source, line, where + ": unsupported joint type (gafro models fixed, revolute, continuous and prismatic joints)");
+            }
+            Joint<T> joint(name, type);
+            joint.setParentLink(j->parent_link_name);
+            joint.setChildLink(j->child_link_name);
+            joint.setFrame(detail::motorFromUrdf<T>(j->parent_to_joint_origin_transform));
+            if (joint.isMoving())
+            {
+                const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+                const double length = axis.norm();
+                if (!std::isfinite(length) || !(length > 0))
+                {
+                    detail::failUrdf(source, line, where + ": the axis must be a non-zero finite vector, got (" + std::to_string(axis.x()) + ", " +
+                                                       std::to_string(axis.y()) + ", " + std::to_string(axis.z()) + ")");
+                }
+                const Eigen::Vector3d unit = axis / length;
+                joint.setAxis(Eigen::Matrix<T, 3, 1>(T(unit.x()), T(unit.y()), T(unit.z())));
+                JointLimits<T> limits;
+                if (j->limits)
+                {
+                    if (type != JointType::continuous)
+                    {
+                        limits.lower = T(j->limits->lower);
+                        limits.upper = T(j->limits->upper);
+                    }
+                    limits.velocity = T(j->limits->velocity);
+                    limits.effort = T(j->limits->effort);
+                }
+                joint.setLimits(limits);
+            }
+            system.addJoint(joint);
+        }
+        try
+        {
+            system.finalize();
+        }
+        catch (const std::invalid_argument &e)
+        {
+            detail::failUrdf(source, outline.lineOf(e.what()), e.what());
+        }
+        return system;
+    }
+
+    template <class T>
+    System<T> loadSystemFromUrdf(const std::string &path)
+    {
+        std::ifstream file(path);
+        if (!file)
+        {
+            throw RobotFileError(path + ": cannot open the URDF file");
+        }
+        std::stringstream content;
+        content << file.rdbuf();
+        return loadSystemFromUrdfString<T>(content.str(), path);
+    }
+
+}  // namespace gafro

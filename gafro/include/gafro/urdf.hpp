@@ -1,0 +1,5 @@
+// gafro's URDF loader (target gafro::urdf, built where urdfdom is found): System from URDF files and text.
+#pragma once
+
+#include <gafro/robot.hpp>
+#include <gafro/robot/UrdfLoader.hxx>

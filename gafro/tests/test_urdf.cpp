@@ -1,0 +1,190 @@
+// The URDF loader: robots loaded from URDF against Orocos KDL on the same files, the robot-file writer's
+// round trip, and a corpus of malformed descriptions that must each give a clear error.
+#include "kdl_reference.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gafro/robot/SystemWriter.hxx>
+#include <gafro/urdf.hpp>
+
+using namespace gafro;
+using gafro_test::compareWithKdl;
+
+namespace
+{
+    const std::string test_arm = std::string(GAFRO_TEST_DIRECTORY) + "/robots/test_arm.urdf";
+
+    /// The robot file written from `system`, loaded back by the YAML loader.
+    System<double> throughRobotFile(const System<double> &system)
+    {
+        return loadSystemFromString<double>(toRobotFile(system), "written robot file");
+    }
+}  // namespace
+
+TEST(UrdfAgainstKdl, FrankaEmikaPanda)
+{
+    const System<double> system = loadSystemFromUrdf<double>(robotDirectory() + "/panda.urdf");
+    compareWithKdl<7>(Manipulator<double, 7>(system, "panda_hand_tcp_joint"), robotDirectory() + "/panda.urdf", "panda_link0", "panda_hand_tcp");
+    compareWithKdl<7>(Manipulator<double, 7>(throughRobotFile(system), "panda_hand_tcp_joint"), robotDirectory() + "/panda.urdf", "panda_link0",
+                      "panda_hand_tcp");
+}
+
+TEST(UrdfAgainstKdl, UniversalRobotsUR5)
+{
+    const System<double> system = loadSystemFromUrdf<double>(robotDirectory() + "/ur5.urdf");
+    compareWithKdl<6>(Manipulator<double, 6>(system, "wrist_3_joint"), robotDirectory() + "/ur5.urdf", "base_link", "wrist_3_link");
+    compareWithKdl<6>(Manipulator<double, 6>(throughRobotFile(system), "wrist_3_joint"), robotDirectory() + "/ur5.urdf", "base_link",
+                      "wrist_3_link");
+}
+
+// Continuous and prismatic joints, an axis of norm != 1, a fixed joint mid-chain, rotated inertial
+// origins and a fixed branch with mass off the chain.
+TEST(UrdfAgainstKdl, TestArmWithEveryJointKind)
+{
+    const System<double> system = loadSystemFromUrdf<double>(test_arm);
+    EXPECT_EQ(system.getJoint("elbow").getType(), JointType::continuous);
+    EXPECT_EQ(system.getJoint("slide").getType(), JointType::prismatic);
+    EXPECT_NEAR(system.getJoint("elbow").getAxis().norm(), 1.0, 1e-15);
+    EXPECT_NEAR(system.getJoint("slide").getAxis().x(), 1.0, 1e-15);
+    EXPECT_DOUBLE_EQ(system.getJoint("slide").getLimits().lower, -0.1);
+    EXPECT_DOUBLE_EQ(system.getJoint("slide").getLimits().upper, 0.25);
+    EXPECT_TRUE(std::isinf(system.getJoint("elbow").getLimits().upper));
+    EXPECT_DOUBLE_EQ(system.getJoint("elbow").getLimits().velocity, 3.0);
+    compareWithKdl<4>(Manipulator<double, 4>(system, "tool_joint"), test_arm, "base", "tool");
+    compareWithKdl<4>(Manipulator<double, 4>(throughRobotFile(system), "tool_joint"), test_arm, "base", "tool");
+}
+
+TEST(UrdfLoader, KeepsVisualsInOrder)
+{
+    const System<double> system = loadSystemFromUrdf<double>(test_arm);
+    const auto &upper = system.getLink("upper").getVisuals();
+    ASSERT_EQ(upper.size(), 2u);
+    EXPECT_EQ(upper[0].type, "box");
+    EXPECT_EQ(upper[0].parameters.at("size"), (std::vector<double>{ 0.06, 0.06, 0.3 }));
+    EXPECT_NEAR(upper[0].origin.getTranslation().z(), 0.15, 1e-15);
+    EXPECT_EQ(upper[1].type, "sphere");
+    EXPECT_EQ(upper[1].parameters.at("radius"), (std::vector<double>{ 0.05 }));
+    const auto &base = system.getLink("base").getVisuals();
+    ASSERT_EQ(base.size(), 1u);
+    EXPECT_EQ(base[0].parameters.at("radius"), (std::vector<double>{ 0.08 }));
+    EXPECT_EQ(base[0].parameters.at("length"), (std::vector<double>{ 0.1 }));
+    const auto &carriage = system.getLink("carriage").getVisuals();
+    ASSERT_EQ(carriage.size(), 1u);
+    EXPECT_EQ(carriage[0].filename, "package://gafro/meshes/carriage.stl");
+    EXPECT_EQ(carriage[0].parameters.at("scale"), (std::vector<double>{ 0.001, 0.001, 0.001 }));
+
+    // The writer keeps them, in order.
+    const System<double> again = throughRobotFile(system);
+    ASSERT_EQ(again.getLink("upper").getVisuals().size(), 2u);
+    EXPECT_EQ(again.getLink("upper").getVisuals()[1].type, "sphere");
+    EXPECT_EQ(again.getLink("carriage").getVisuals()[0].filename, "package://gafro/meshes/carriage.stl");
+}
+
+TEST(UrdfLoader, WriterRoundTripIsStable)
+{
+    // Writing what was read back gives the same text: the written numbers absorb the rounding.
+    const System<double> system = loadSystemFromUrdf<double>(test_arm);
+    const std::string once = toRobotFile(system);
+    EXPECT_EQ(toRobotFile(throughRobotFile(system)), once);
+}
+
+TEST(UrdfLoader, SaveSystemWritesAtomically)
+{
+    const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("gafro_test_save_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    const std::string path = (folder / "arm.yaml").string();
+    saveSystem(loadSystemFromUrdf<double>(test_arm), path, "test arm");
+    EXPECT_EQ(loadSystem<double>(path).getDoF(), 4);
+    // Only the file itself is left, no temporary beside it.
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()), 1);
+    EXPECT_THROW(saveSystem(loadSystemFromUrdf<double>(test_arm), (folder / "missing" / "arm.yaml").string()), RobotFileError);
+    std::filesystem::remove_all(folder);
+}
+
+namespace
+{
+    struct MalformedCase
+    {
+        const char *what;
+        std::string xml;
+        std::string expected;  // in the message, after "<source>:"
+    };
+
+    const std::string arm_head = R"(<robot name="r">
+  <link name="a"/>
+  <link name="b"/>
+)";
+
+    std::vector<MalformedCase> malformedCorpus()
+    {
+        return {
+            { "empty text", "", "not well-formed XML" },
+            { "unclosed element", "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n", "not well-formed XML" },
+            { "not a robot", "<model name=\"r\"/>", "expected the root element <robot>, got <model>" },
+            { "xacro macro", "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n  <xacro:macro name=\"m\"/>\n</robot>",
+              "2: <xacro:macro> is xacro, not URDF" },
+            { "xacro expression", arm_head + "  <joint name=\"j\" type=\"fixed\"><origin xyz=\"${l} 0 0\"/><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>",
+              "4: <origin> is xacro" },
+            { "floating joint", arm_head + "  <joint name=\"j\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>",
+              "4: joint 'j': floating joints are not supported" },
+            { "planar joint", arm_head + "  <joint name=\"j\" type=\"planar\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>",
+              "4: joint 'j': planar joints are not supported" },
+            { "mimic joint", arm_head + "  <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\n    <mimic joint=\"k\"/></joint>\n</robot>",
+              "5: joint 'j': mimic joints are not supported" },
+            { "revolute without limits", arm_head + "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>",
+              "4: not a valid URDF robot" },
+            { "missing child link", arm_head + "  <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>\n</robot>",
+              "not a valid URDF robot" },
+            { "two roots", arm_head + "</robot>", "not a valid URDF robot" },
+            { "a cycle", "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n"
+                         "  <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+                         "  <joint name=\"k\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>\n</robot>",
+              "not a valid URDF robot" },
+            { "zero axis", arm_head + "  <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 0\"/></joint>\n</robot>",
+              "4: joint 'j': the axis must be a non-zero finite vector" },
+            { "garbage number", arm_head + "  <joint name=\"j\" type=\"fixed\"><origin xyz=\"1 two 3\"/><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>",
+              "not a valid URDF robot" },
+            { "negative mass", "<robot name=\"r\">\n  <link name=\"a\">\n    <inertial><mass value=\"-1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n  </link>\n</robot>",
+              "2: link 'a'" },
+            { "inertia breaking the triangle inequality", "<robot name=\"r\">\n  <link name=\"a\">\n    <inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"/></inertial>\n  </link>\n</robot>",
+              "2: link 'a'" },
+            { "link defined twice", "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"a\"/>\n</robot>", "3: link 'a' is defined twice (first at line 2)" },
+            { "joint without a name", arm_head + "  <joint type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>", "4: <joint> without a name" },
+        };
+    }
+}  // namespace
+
+TEST(UrdfLoader, MalformedDescriptionsGiveClearErrors)
+{
+    for (const MalformedCase &c : malformedCorpus())
+    {
+        try
+        {
+            loadSystemFromUrdfString<double>(c.xml, "bad.urdf");
+            ADD_FAILURE() << c.what << ": loaded without an error";
+        }
+        catch (const RobotFileError &e)
+        {
+            const std::string message = e.what();
+            EXPECT_EQ(message.rfind("bad.urdf:", 0), 0u) << c.what << ": " << message;
+            EXPECT_NE(message.find(c.expected), std::string::npos) << c.what << ": expected '" << c.expected << "' in: " << message;
+        }
+    }
+}
+
+TEST(UrdfLoader, MissingFileIsAnError)
+{
+    EXPECT_THROW(
+      {
+          try
+          {
+              loadSystemFromUrdf<double>("/nonexistent/robot.urdf");
+          }
+          catch (const RobotFileError &e)
+          {
+              EXPECT_STREQ(e.what(), "/nonexistent/robot.urdf: cannot open the URDF file");
+              throw;
+          }
+      },
+      RobotFileError);
+}
