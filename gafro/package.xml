@@ -8,7 +8,12 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>urdfdom</depend>
+  <depend>tinyxml2</depend>
   <test_depend>gtest</test_depend>
+  <test_depend>orocos_kdl</test_depend>
+  <test_depend>kdl_parser</test_depend>
 
   <export>
     <build_type>catkin</build_type>

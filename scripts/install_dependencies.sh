@@ -7,7 +7,10 @@ PACKAGES=(
   catkin ros-core-dev python3-rostest
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev
-  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libmujoco-dev
+  liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libtinyxml2-dev libmujoco-dev
+  # gafro_msgs, gafro_ros and the commands the README gives (rosrun, roslaunch, robot_state_publisher, rviz)
+  libtf2-ros-dev libsensor-msgs-dev libgeometry-msgs-dev rosbash ros-robot-state-publisher rviz
+  python3-std-msgs python3-geometry-msgs python3-sensor-msgs
 )
 
 missing=()

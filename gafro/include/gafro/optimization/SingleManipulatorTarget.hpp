@@ -1,6 +1,11 @@
 // Costs that bring a primitive carried by the end effector onto a target primitive.
 #pragma once
 
+#include <gafro/algebra/cga/Circle.hpp>
+#include <gafro/algebra/cga/Line.hpp>
+#include <gafro/algebra/cga/Plane.hpp>
+#include <gafro/algebra/cga/PointPair.hpp>
+#include <gafro/algebra/cga/Sphere.hpp>
 #include <gafro/optimization/LeastSquaresCost.hpp>
 #include <gafro/robot/Manipulator.hxx>
 #include <type_traits>

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -44,6 +45,14 @@ namespace gafro
         inline double snapped(double value)
         {
             return std::abs(value) < origin_rounding ? 0.0 : value;
+        }
+
+        /// Angles within 1e-14 of a multiple of pi/2 are that multiple (the rounding of a rotation matrix
+        /// moves pi/2 by a few 1e-16).
+        inline double snappedAngle(double angle)
+        {
+            const double k = std::round(angle / (M_PI / 2));
+            return std::abs(angle - k * (M_PI / 2)) < 1e-14 ? k * (M_PI / 2) : angle;
         }
 
         inline std::string originList(double a, double b, double c)
@@ -90,12 +99,32 @@ namespace gafro
             const Eigen::Matrix<T, 3, 1> t = motor.getTranslation();
             const Eigen::Vector3d rpy = rollPitchYaw<T>(motor.getRotor().toRotationMatrix());
             return "{xyz: " + originList(double(valueOf(t.x())), double(valueOf(t.y())), double(valueOf(t.z()))) + ", rpy: " +
-                   originList(rpy.x(), rpy.y(), rpy.z()) + "}";
+                   originList(snappedAngle(rpy.x()), snappedAngle(rpy.y()), snappedAngle(rpy.z())) + "}";
         }
 
-        /// A name as a YAML scalar: quoted, with ' doubled.
+        /// A name as a YAML scalar: as it is when YAML reads it back as that text (an identifier that is not
+        /// a YAML keyword), otherwise quoted with ' doubled.
         inline std::string quoted(const std::string &text)
         {
+            static const char *const keywords[] = { "true", "false", "yes", "no", "on", "off", "null", "y", "n" };
+            bool plain = !text.empty() && (std::isalpha(static_cast<unsigned char>(text[0])) || text[0] == '_');
+            for (char c : text)
+            {
+                plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == '/');
+            }
+            std::string lower;
+            for (char c : text)
+            {
+                lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            }
+            for (const char *k : keywords)
+            {
+                plain = plain && lower != k;
+            }
+            if (plain)
+            {
+                return text;
+            }
             std::string s = "'";
             for (char c : text)
             {
@@ -122,7 +151,16 @@ namespace gafro
             if (valueOf(inertia.mass()) != 0 || !inertia.tensorAboutCenterOfMass().isZero(0))
             {
                 const auto &c = inertia.centerOfMass();
-                const auto &i = inertia.tensorAboutCenterOfMass();
+                // Entries within 1e-14 of the largest are the rounding of a rotated tensor's zeros.
+                Eigen::Matrix<T, 3, 3> i = inertia.tensorAboutCenterOfMass();
+                const double largest = double(valueOf(i.cwiseAbs().maxCoeff()));
+                for (int k = 0; k < 9; ++k)
+                {
+                    if (std::abs(double(valueOf(i(k)))) <= 1e-14 * largest)
+                    {
+                        i(k) = T(0);
+                    }
+                }
                 out << "    inertial:\n"
                     << "      origin: {xyz: " << numberList<T>({ c.x(), c.y(), c.z() }) << ", rpy: [0, 0, 0]}\n"
                     << "      mass: " << detail::readableNumber(double(valueOf(inertia.mass()))) << "\n"

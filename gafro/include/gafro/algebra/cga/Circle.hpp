@@ -23,6 +23,12 @@ namespace gafro
         Circle() = default;
         Circle(const Point<T> &p1, const Point<T> &p2, const Point<T> &p3);
 
+        /// The circle of centre `center` in the plane through it with unit normal `normal` (normalised; not
+        /// zero), oriented by the right-hand rule about the normal, of squared radius `squared_radius`:
+        /// negative for an imaginary circle. It is the meet of the sphere and the plane.
+        static Circle fromCenterNormalAndSquaredRadius(const Eigen::Matrix<T, 3, 1> &center, const Eigen::Matrix<T, 3, 1> &normal,
+                                                       const T &squared_radius);
+
         /// Throws std::domain_error for a flat circle (collinear points: a line).
         Eigen::Matrix<T, 3, 1> getCenter() const;
 
@@ -34,6 +40,10 @@ namespace gafro
 
         /// The carrier plane C ^ ei.
         Plane<T> getPlane() const;
+
+        /// The unit normal of the circle's plane, its orientation: Circle(p1, p2, p3) has the normal of
+        /// (p2 - p1) x (p3 - p1).
+        Eigen::Matrix<T, 3, 1> getNormal() const;
     };
 
 }  // namespace gafro

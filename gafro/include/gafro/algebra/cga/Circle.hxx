@@ -11,6 +11,28 @@ namespace gafro
     {}
 
     template <class T>
+    Circle<T> Circle<T>::fromCenterNormalAndSquaredRadius(const Eigen::Matrix<T, 3, 1> &center, const Eigen::Matrix<T, 3, 1> &normal,
+                                                          const T &squared_radius)
+    {
+        const T length = normal.norm();
+        detail::requireWeight(length, typename ScalarTraits<T>::Real(1), "Circle::fromCenterNormalAndSquaredRadius");
+        const Eigen::Matrix<T, 3, 1> n = normal / length;
+        const Multivector<T, blades::ei> ei(Eigen::Matrix<T, 1, 1>(T(1)));
+        // The dual sphere and dual plane; the circle is the undual of their outer product, with the
+        // pseudoscalar's sign that orients it by the right-hand rule about n.
+        const Point<T> sphere = Point<T>(center) - T(0.5) * squared_radius * ei;
+        const Point<T> plane(typename Point<T>::Parameters(T(0), n.x(), n.y(), n.z(), n.dot(center)));
+        const Multivector<T, blades::e0123i> pseudoscalar(Eigen::Matrix<T, 1, 1>(T(-1)));
+        return Circle(selectGrade<3>((sphere ^ plane) * pseudoscalar));
+    }
+
+    template <class T>
+    Eigen::Matrix<T, 3, 1> Circle<T>::getNormal() const
+    {
+        return getPlane().getNormal();
+    }
+
+    template <class T>
     Eigen::Matrix<T, 3, 1> Circle<T>::getCenter() const
     {
         const Multivector<T, blades::ei> ei(Eigen::Matrix<T, 1, 1>(T(1)));

@@ -21,6 +21,10 @@ namespace gafro
         Line() = default;
         Line(const Point<T> &p1, const Point<T> &p2);
 
+        /// The line through `point` with the orientation of `direction` (normalised; it must not be
+        /// zero), with unit weight: getDirection() is the unit direction, getMoment() is point x direction.
+        static Line fromPointAndDirection(const Eigen::Matrix<T, 3, 1> &point, const Eigen::Matrix<T, 3, 1> &direction);
+
         /// Unit direction, from the first point towards the second. Throws std::domain_error for a
         /// degenerate line (coincident points).
         Eigen::Matrix<T, 3, 1> getDirection() const;

@@ -10,6 +10,23 @@ namespace gafro
     {}
 
     template <class T>
+    Line<T> Line<T>::fromPointAndDirection(const Eigen::Matrix<T, 3, 1> &point, const Eigen::Matrix<T, 3, 1> &direction)
+    {
+        const T n = direction.norm();
+        detail::requireWeight(n, typename ScalarTraits<T>::Real(1), "Line::fromPointAndDirection");
+        const Eigen::Matrix<T, 3, 1> d = direction / n;
+        const Eigen::Matrix<T, 3, 1> m = point.cross(d);
+        Line line;
+        line.template set<blades::e01i>(d.x());
+        line.template set<blades::e02i>(d.y());
+        line.template set<blades::e03i>(d.z());
+        line.template set<blades::e23i>(m.x());
+        line.template set<blades::e13i>(-m.y());
+        line.template set<blades::e12i>(m.z());
+        return line;
+    }
+
+    template <class T>
     Eigen::Matrix<T, 3, 1> Line<T>::getDirection() const
     {
         const Eigen::Matrix<T, 3, 1> d(this->template get<blades::e01i>(), this->template get<blades::e02i>(), this->template get<blades::e03i>());

@@ -23,6 +23,10 @@ namespace gafro
         /// The sphere of a centre and a radius, S = (C - 0.5 r^2 ei) I for the unit-weight centre C.
         Sphere(const Point<T> &center, const T &radius);
 
+        /// The sphere of centre `center` and squared radius `squared_radius`: negative for an imaginary
+        /// sphere, which Sphere(center, radius) cannot express.
+        static Sphere fromCenterAndSquaredRadius(const Eigen::Matrix<T, 3, 1> &center, const T &squared_radius);
+
         /// The dual sphere S* (a grade-1 element).
         Point<T> getDual() const;
 

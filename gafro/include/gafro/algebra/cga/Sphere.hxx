@@ -21,6 +21,15 @@ namespace gafro
     }
 
     template <class T>
+    Sphere<T> Sphere<T>::fromCenterAndSquaredRadius(const Eigen::Matrix<T, 3, 1> &center, const T &squared_radius)
+    {
+        const Multivector<T, blades::ei> ei(Eigen::Matrix<T, 1, 1>(T(1)));
+        const Point<T> dual = Point<T>(center) - T(0.5) * squared_radius * ei;
+        const Multivector<T, blades::e0123i> pseudoscalar(Eigen::Matrix<T, 1, 1>(T(1)));
+        return Sphere(selectGrade<4>(dual * pseudoscalar));
+    }
+
+    template <class T>
     Point<T> Sphere<T>::getDual() const
     {
         return Point<T>(selectGrade<1>(this->dual()));

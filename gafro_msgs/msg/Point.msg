@@ -1,0 +1,2 @@
+# A conformal point, by its Euclidean position (metres).
+geometry_msgs/Point position

@@ -1,0 +1,3 @@
+# A Point with the frame it is expressed in.
+std_msgs/Header header
+Point point

@@ -1,0 +1,111 @@
+// Inverse kinematics of a manipulator whose number of joints is known only at run time (a robot_description).
+#pragma once
+
+#include <Eigen/Core>
+#include <gafro/algebra/cga/Circle.hpp>
+#include <gafro/algebra/cga/Line.hpp>
+#include <gafro/algebra/cga/Plane.hpp>
+#include <gafro/algebra/cga/PointPair.hpp>
+#include <gafro/algebra/cga/Sphere.hpp>
+#include <gafro/optimization/InverseKinematics.hpp>
+#include <gafro/robot/Manipulator.hpp>
+#include <array>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace gafro_ros
+{
+    /// A tool primitive carried by the end effector (in its frame) and a target primitive (in the root frame).
+    using ToolPrimitive = std::variant<gafro::Point<double>, gafro::Line<double>, gafro::Plane<double>>;
+    using TargetPrimitive = std::variant<gafro::Point<double>, gafro::PointPair<double>, gafro::Line<double>, gafro::Circle<double>,
+                                         gafro::Plane<double>, gafro::Sphere<double>>;
+
+    struct InverseKinematicsSolution
+    {
+        /// converged, iteration_limit, stalled or invalid_input (the names of the service's status field).
+        std::string status;
+        Eigen::VectorXd q;
+        double residual = 0;
+        int iterations = 0;
+        bool success() const
+        {
+            return status == "converged";
+        }
+    };
+
+    /// The manipulator for one number of joints; ManipulatorSolver picks it at run time.
+    template <int N>
+    class FixedSizeSolver
+    {
+      public:
+        FixedSizeSolver(const gafro::System<double> &system, const std::string &end_effector_joint);
+        InverseKinematicsSolution solve(const gafro::Motor<double> &target, const Eigen::VectorXd &seed,
+                                        const gafro::InverseKinematicsOptions<double> &options) const;
+        InverseKinematicsSolution solve(const ToolPrimitive &tool, const TargetPrimitive &target, const Eigen::VectorXd &seed,
+                                        const gafro::InverseKinematicsOptions<double> &options) const;
+        gafro::Motor<double> getEEMotor(const Eigen::VectorXd &q) const;
+        const gafro::Manipulator<double, N> &manipulator() const;
+
+      private:
+        gafro::Manipulator<double, N> manipulator_;
+    };
+
+/// The chain sizes a ManipulatorSolver handles (the shipped arms: 6 and 7). Each costs the build a
+/// translation unit of about 50 s; to add one, add it here and to GAFRO_ROS_SOLVER_DOFS in CMakeLists.txt.
+#define GAFRO_ROS_SOLVER_DOFS 6, 7
+
+    template <int... N>
+    using SolverVariant = std::variant<FixedSizeSolver<N>...>;
+
+    /// Inverse kinematics of the chain from a system's root to an end-effector joint, for the chain sizes
+    /// of GAFRO_ROS_SOLVER_DOFS. Joint vectors are ordered as getJointNames().
+    class ManipulatorSolver
+    {
+      public:
+        /// The numbers of moving joints a chain may have.
+        static constexpr std::array<int, std::variant_size_v<SolverVariant<GAFRO_ROS_SOLVER_DOFS>>> supported_dofs = { GAFRO_ROS_SOLVER_DOFS };
+
+        /// Throws std::invalid_argument naming the joint when the system has no such joint, or the chain
+        /// has a number of moving joints not in supported_dofs, or moving joints off the chain.
+        ManipulatorSolver(const gafro::System<double> &system, const std::string &end_effector_joint);
+
+        int getDoF() const;
+        const std::vector<std::string> &getJointNames() const;
+        const std::string &getRootLink() const;
+        const std::string &getEEJoint() const;
+        /// The end-effector frame's link (the end-effector joint's child).
+        const std::string &getEELink() const;
+        const Eigen::VectorXd &getJointLimitsMin() const;
+        const Eigen::VectorXd &getJointLimitsMax() const;
+        /// q clamped into the joint limits.
+        Eigen::VectorXd clampToLimits(const Eigen::VectorXd &q) const;
+        /// The middle of the limits (0 for a joint without finite limits).
+        Eigen::VectorXd getNeutralConfiguration() const;
+
+        gafro::Motor<double> getEEMotor(const Eigen::VectorXd &q) const;
+
+        /// Towards a pose of the end-effector frame, from `seed` (clamped into the limits first).
+        InverseKinematicsSolution solve(const gafro::Motor<double> &target, const Eigen::VectorXd &seed,
+                                        const gafro::InverseKinematicsOptions<double> &options) const;
+        /// Tool onto target; an unsupported pair gives invalid_input and says which pairs are supported.
+        InverseKinematicsSolution solve(const ToolPrimitive &tool, const TargetPrimitive &target, const Eigen::VectorXd &seed,
+                                        const gafro::InverseKinematicsOptions<double> &options) const;
+
+        /// The end-effector joint a system suggests: its only leaf joint (a joint whose child link has no
+        /// child), when there is exactly one. Throws std::invalid_argument listing the leaves otherwise.
+        static std::string onlyLeafJoint(const gafro::System<double> &system);
+
+      private:
+        using Variant = SolverVariant<GAFRO_ROS_SOLVER_DOFS>;
+
+        Variant solver_;
+        std::vector<std::string> joint_names_;
+        std::string root_, ee_joint_, ee_link_;
+        Eigen::VectorXd lower_, upper_;
+    };
+
+    /// The service's name of a solver status.
+    const char *statusName(gafro::InverseKinematicsStatus status);
+
+}  // namespace gafro_ros

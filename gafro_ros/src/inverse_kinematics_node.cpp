@@ -1,0 +1,326 @@
+#include <cmath>
+#include <gafro/gafro.hpp>
+#include <gafro/robot/SystemLoader.hpp>
+#include <gafro_ros/conversions.hpp>
+#include <gafro_ros/inverse_kinematics_node.hpp>
+#include <gafro_ros/joint_state.hpp>
+#include <gafro_ros/robot_description.hpp>
+#include <tf2/exceptions.h>
+
+namespace gafro_ros
+{
+    namespace
+    {
+        template <class T>
+        T parameter(const ros::NodeHandle &node, const std::string &name, T fallback, bool (*valid)(T), const char *expected)
+        {
+            T value = fallback;
+            if (node.hasParam(name) && !node.getParam(name, value))
+            {
+                throw std::invalid_argument("parameter " + node.resolveName(name) + ": expected " + expected);
+            }
+            if (!valid(value))
+            {
+                throw std::invalid_argument("parameter " + node.resolveName(name) + ": expected " + expected + ", got " + std::to_string(value));
+            }
+            return value;
+        }
+
+        std::size_t entries(const gafro_msgs::Primitives &p)
+        {
+            return p.points.size() + p.point_pairs.size() + p.lines.size() + p.circles.size() + p.planes.size() + p.spheres.size() +
+                   p.multivectors.size();
+        }
+
+        void requireOne(const gafro_msgs::Primitives &p, const char *what)
+        {
+            if (entries(p) != 1)
+            {
+                throw std::invalid_argument(std::string(what) + ": expected exactly one primitive, got " + std::to_string(entries(p)));
+            }
+            if (!p.multivectors.empty())
+            {
+                throw std::invalid_argument(std::string(what) + ": expected a typed primitive (point, point pair, line, circle, plane or sphere), "
+                                                                "got a multivector");
+            }
+        }
+
+        template <class Primitive, class Message>
+        Primitive from(const Message &message)
+        {
+            Primitive x;
+            fromMsg(message, x);
+            return x;
+        }
+
+        TargetPrimitive targetFromMsg(const gafro_msgs::Primitives &p)
+        {
+            requireOne(p, "target");
+            if (!p.points.empty())
+                return from<gafro::Point<double>>(p.points[0]);
+            if (!p.point_pairs.empty())
+                return from<gafro::PointPair<double>>(p.point_pairs[0]);
+            if (!p.lines.empty())
+                return from<gafro::Line<double>>(p.lines[0]);
+            if (!p.circles.empty())
+                return from<gafro::Circle<double>>(p.circles[0]);
+            if (!p.planes.empty())
+                return from<gafro::Plane<double>>(p.planes[0]);
+            return from<gafro::Sphere<double>>(p.spheres[0]);
+        }
+
+        ToolPrimitive toolFromMsg(const gafro_msgs::Primitives &p)
+        {
+            requireOne(p, "tool");
+            if (!p.points.empty())
+                return from<gafro::Point<double>>(p.points[0]);
+            if (!p.lines.empty())
+                return from<gafro::Line<double>>(p.lines[0]);
+            if (!p.planes.empty())
+                return from<gafro::Plane<double>>(p.planes[0]);
+            throw std::invalid_argument("tool: expected a point, a line or a plane");
+        }
+
+        /// A Primitives message holding one primitive.
+        template <class Variant>
+        gafro_msgs::Primitives primitivesMsg(const Variant &v)
+        {
+            gafro_msgs::Primitives p;
+            std::visit(
+              [&](const auto &x) {
+                  using X = std::decay_t<decltype(x)>;
+                  if constexpr (std::is_same_v<X, gafro::Point<double>>)
+                      p.points.push_back(toMsg(x));
+                  else if constexpr (std::is_same_v<X, gafro::PointPair<double>>)
+                      p.point_pairs.push_back(toMsg(x));
+                  else if constexpr (std::is_same_v<X, gafro::Line<double>>)
+                      p.lines.push_back(toMsg(x));
+                  else if constexpr (std::is_same_v<X, gafro::Circle<double>>)
+                      p.circles.push_back(toMsg(x));
+                  else if constexpr (std::is_same_v<X, gafro::Plane<double>>)
+                      p.planes.push_back(toMsg(x));
+                  else
+                      p.spheres.push_back(toMsg(x));
+              },
+              v);
+            return p;
+        }
+
+        template <class Variant>
+        Variant moved(const Variant &v, const gafro::Motor<double> &motor)
+        {
+            return std::visit([&](const auto &x) { return Variant(motor.apply(x)); }, v);
+        }
+
+        /// Fills the common response fields; "no solve" leaves the solution empty and the residual infinite.
+        template <class Response>
+        void fail(Response &response, const std::string &status)
+        {
+            response.success = false;
+            response.status = status;
+            response.solution = sensor_msgs::JointState();
+            response.residual = std::numeric_limits<double>::infinity();
+            response.iterations = 0;
+        }
+
+        /// Runs `solve`, turning every exception into a response that says what was wrong.
+        template <class Response, class Solve>
+        void guarded(Response &response, Solve solve)
+        {
+            try
+            {
+                solve();
+            }
+            catch (const tf2::TransformException &e)
+            {
+                fail(response, std::string("transform_error: ") + e.what());
+            }
+            catch (const std::invalid_argument &e)
+            {
+                fail(response, std::string("invalid_input: ") + e.what());
+            }
+            catch (const std::exception &e)
+            {
+                fail(response, std::string("error: ") + e.what());
+            }
+            if (!response.success)
+            {
+                ROS_WARN_THROTTLE(1.0, "inverse kinematics: %s", response.status.c_str());
+            }
+        }
+    }  // namespace
+
+    InverseKinematicsNode::InverseKinematicsNode(ros::NodeHandle node, ros::NodeHandle private_node)
+      : node_(node), private_node_(private_node), listener_(buffer_)
+    {
+        std::vector<std::string> unresolved;
+        const std::string description = private_node_.param<std::string>("robot_description_parameter", "robot_description");
+        const gafro::System<double> system = loadSystemFromParameter(node_, description, &unresolved);
+        for (const std::string &uri : unresolved)
+        {
+            ROS_DEBUG("inverse kinematics: mesh '%s' not found (only visuals use it)", uri.c_str());
+        }
+        std::string end_effector;
+        if (!private_node_.getParam("end_effector_joint", end_effector))
+        {
+            end_effector = ManipulatorSolver::onlyLeafJoint(system);
+        }
+        solver_ = std::make_unique<ManipulatorSolver>(system, end_effector);
+
+        options_.max_iterations = parameter<int>(private_node_, "max_iterations", 100, [](int v) { return v >= 1; }, "an integer >= 1");
+        options_.restarts = parameter<int>(private_node_, "restarts", 20, [](int v) { return v >= 0; }, "an integer >= 0");
+        options_.seed = static_cast<std::uint64_t>(parameter<int>(private_node_, "random_seed", 1, [](int v) { return v >= 0; }, "an integer >= 0"));
+        const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+        options_.tolerance = parameter<double>(private_node_, "tolerance", 1e-10, positive, "a positive number");
+        options_.initial_damping = parameter<double>(private_node_, "initial_damping", options_.initial_damping, positive, "a positive number");
+        options_.max_step = parameter<double>(private_node_, "max_step", options_.max_step, positive, "a positive number");
+        transform_timeout_ = ros::Duration(parameter<double>(private_node_, "transform_timeout", 0.05,
+                                                             [](double v) { return std::isfinite(v) && v >= 0 && v <= 10; }, "seconds in [0, 10]"));
+
+        joint_states_publisher_ = private_node_.advertise<sensor_msgs::JointState>("joint_states", 1, true);
+        pose_publisher_ = private_node_.advertise<geometry_msgs::PoseStamped>("solution_pose", 1, true);
+        target_publisher_ = private_node_.advertise<gafro_msgs::PrimitivesStamped>("target", 1, true);
+        tool_publisher_ = private_node_.advertise<gafro_msgs::PrimitivesStamped>("tool", 1, true);
+        joint_states_subscriber_ = node_.subscribe("joint_states", 10, &InverseKinematicsNode::jointStatesCallback, this);
+        target_pose_subscriber_ = private_node_.subscribe("target_pose", 10, &InverseKinematicsNode::targetPoseCallback, this);
+        pose_service_ = node_.advertiseService("solve_inverse_kinematics", &InverseKinematicsNode::solvePose, this);
+        primitive_service_ = node_.advertiseService("reach_primitive", &InverseKinematicsNode::reachPrimitive, this);
+        ROS_INFO("inverse kinematics: %d joints from '%s' to '%s' (joint '%s'), %d restarts", solver_->getDoF(), solver_->getRootLink().c_str(),
+                 solver_->getEELink().c_str(), end_effector.c_str(), options_.restarts);
+    }
+
+    const ManipulatorSolver &InverseKinematicsNode::solver() const
+    {
+        return *solver_;
+    }
+
+    Eigen::VectorXd InverseKinematicsNode::seed(const sensor_msgs::JointState &request_seed) const
+    {
+        if (request_seed.name.size() > max_message_entries)
+        {
+            throw std::invalid_argument("seed: " + std::to_string(request_seed.name.size()) + " joints, more than the " +
+                                        std::to_string(max_message_entries) + " a seed may name");
+        }
+        if (!request_seed.name.empty() || !request_seed.position.empty())
+        {
+            return fromJointState(request_seed, solver_->getJointNames());
+        }
+        const std::lock_guard<std::mutex> lock(state_mutex_);
+        return latest_state_ ? *latest_state_ : solver_->getNeutralConfiguration();
+    }
+
+    gafro::Motor<double> InverseKinematicsNode::rootFromFrame(const std::string &frame_id, const ros::Time &stamp) const
+    {
+        const std::string frame = !frame_id.empty() && frame_id[0] == '/' ? frame_id.substr(1) : frame_id;
+        if (frame.empty() || frame == solver_->getRootLink())
+        {
+            return gafro::Motor<double>();
+        }
+        // An unknown frame fails at once; waiting (up to ~transform_timeout) is for frames tf knows.
+        if (!buffer_._frameExists(frame))
+        {
+            throw tf2::LookupException("unknown frame '" + frame + "': tf has no such frame (the request's header.frame_id)");
+        }
+        const geometry_msgs::TransformStamped transform = buffer_.lookupTransform(solver_->getRootLink(), frame, stamp, transform_timeout_);
+        gafro::Motor<double> motor;
+        fromMsg(transform.transform, motor);
+        return motor;
+    }
+
+    sensor_msgs::JointState InverseKinematicsNode::jointStateMsg(const Eigen::VectorXd &q) const
+    {
+        sensor_msgs::JointState message = toJointState(solver_->getJointNames(), q);
+        message.header.stamp = ros::Time::now();
+        return message;
+    }
+
+    void InverseKinematicsNode::publish(const Eigen::VectorXd &q, const gafro_msgs::Primitives &target, const gafro_msgs::Primitives &tool)
+    {
+        const sensor_msgs::JointState state = jointStateMsg(q);
+        joint_states_publisher_.publish(state);
+        geometry_msgs::PoseStamped pose;
+        pose.header.stamp = state.header.stamp;
+        pose.header.frame_id = solver_->getRootLink();
+        pose.pose = toMsg(solver_->getEEMotor(q));
+        pose_publisher_.publish(pose);
+        gafro_msgs::PrimitivesStamped stamped;
+        stamped.header = pose.header;
+        stamped.primitives = target;
+        target_publisher_.publish(stamped);
+        stamped.primitives = tool;
+        tool_publisher_.publish(stamped);
+    }
+
+    bool InverseKinematicsNode::solvePose(gafro_msgs::SolveInverseKinematics::Request &request, gafro_msgs::SolveInverseKinematics::Response &response)
+    {
+        guarded(response, [&] {
+            gafro::Motor<double> target;
+            fromMsg(request.target.pose, target);
+            target = gafro::Motor<double>(rootFromFrame(request.target.header.frame_id, request.target.header.stamp) * target);
+            const InverseKinematicsSolution solution = solver_->solve(target, seed(request.seed), options_);
+            response.success = solution.success();
+            response.status = solution.status;
+            response.solution = jointStateMsg(solution.q);
+            response.residual = solution.residual;
+            response.iterations = static_cast<std::uint32_t>(solution.iterations);
+            gafro_msgs::Primitives target_msg, tool_msg;
+            // The motors as multivectors (toMsg of a Motor is a Pose).
+            using MotorBlades = gafro::Motor<double>::Base;
+            target_msg.multivectors.push_back(toMsg(static_cast<const MotorBlades &>(target)));
+            tool_msg.multivectors.push_back(toMsg(static_cast<const MotorBlades &>(solver_->getEEMotor(solution.q))));
+            publish(solution.q, target_msg, tool_msg);
+        });
+        return true;
+    }
+
+    bool InverseKinematicsNode::reachPrimitive(gafro_msgs::ReachPrimitive::Request &request, gafro_msgs::ReachPrimitive::Response &response)
+    {
+        guarded(response, [&] {
+            const gafro::Motor<double> root_from_frame = rootFromFrame(request.target.header.frame_id, request.target.header.stamp);
+            const TargetPrimitive target = moved(targetFromMsg(request.target.primitives), root_from_frame);
+            const ToolPrimitive tool = toolFromMsg(request.tool);
+            const InverseKinematicsSolution solution = solver_->solve(tool, target, seed(request.seed), options_);
+            response.success = solution.success();
+            response.status = solution.status;
+            response.solution = jointStateMsg(solution.q);
+            response.residual = solution.residual;
+            response.iterations = static_cast<std::uint32_t>(solution.iterations);
+            response.tool_at_solution.header.stamp = response.solution.header.stamp;
+            response.tool_at_solution.header.frame_id = solver_->getRootLink();
+            response.tool_at_solution.primitives = primitivesMsg(moved(tool, solver_->getEEMotor(solution.q)));
+            publish(solution.q, primitivesMsg(target), response.tool_at_solution.primitives);
+        });
+        if (!response.success)
+        {
+            response.tool_at_solution = gafro_msgs::PrimitivesStamped();
+        }
+        return true;
+    }
+
+    void InverseKinematicsNode::jointStatesCallback(const sensor_msgs::JointState::ConstPtr &message)
+    {
+        try
+        {
+            if (message->name.size() > max_message_entries)
+            {
+                throw std::invalid_argument(std::to_string(message->name.size()) + " joints, more than " + std::to_string(max_message_entries));
+            }
+            const Eigen::VectorXd q = fromJointState(*message, solver_->getJointNames());
+            const std::lock_guard<std::mutex> lock(state_mutex_);
+            latest_state_ = q;
+        }
+        catch (const std::exception &e)
+        {
+            ROS_WARN_THROTTLE(5.0, "inverse kinematics: joint_states not used as a seed: %s", e.what());
+        }
+    }
+
+    void InverseKinematicsNode::targetPoseCallback(const geometry_msgs::PoseStamped::ConstPtr &message)
+    {
+        gafro_msgs::SolveInverseKinematics::Request request;
+        gafro_msgs::SolveInverseKinematics::Response response;
+        request.target = *message;
+        solvePose(request, response);
+    }
+
+}  // namespace gafro_ros

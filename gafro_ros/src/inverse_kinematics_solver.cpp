@@ -1,0 +1,211 @@
+#include <algorithm>
+#include <cmath>
+#include <gafro/optimization/SingleManipulatorTarget.hpp>
+#include <optional>
+#include <gafro/robot/KinematicChain.hpp>
+#include <gafro/robot/System.hxx>
+#include <gafro/algebra/cga/Motor.hxx>
+#include <gafro_ros/inverse_kinematics_solver.hpp>
+#include <set>
+
+namespace gafro_ros
+{
+    const char *statusName(gafro::InverseKinematicsStatus status)
+    {
+        switch (status)
+        {
+            case gafro::InverseKinematicsStatus::converged:
+                return "converged";
+            case gafro::InverseKinematicsStatus::iteration_limit:
+                return "iteration_limit";
+            case gafro::InverseKinematicsStatus::stalled:
+                return "stalled";
+            case gafro::InverseKinematicsStatus::invalid_input:
+                return "invalid_input";
+        }
+        return "invalid_input";
+    }
+
+    namespace
+    {
+        template <class Variant>
+        const char *kindName(const Variant &v)
+        {
+            return std::visit(
+              [](const auto &x) -> const char * {
+                  using X = std::decay_t<decltype(x)>;
+                  if constexpr (std::is_same_v<X, gafro::Point<double>>)
+                      return "point";
+                  else if constexpr (std::is_same_v<X, gafro::PointPair<double>>)
+                      return "point pair";
+                  else if constexpr (std::is_same_v<X, gafro::Line<double>>)
+                      return "line";
+                  else if constexpr (std::is_same_v<X, gafro::Circle<double>>)
+                      return "circle";
+                  else if constexpr (std::is_same_v<X, gafro::Plane<double>>)
+                      return "plane";
+                  else
+                      return "sphere";
+              },
+              v);
+        }
+
+        /// The number of moving joints on the chain from the root to `joint`.
+        int chainDoF(const gafro::System<double> &system, const std::string &joint)
+        {
+            if (!system.hasJoint(joint))
+            {
+                std::string names;
+                for (const auto &j : system.getJoints())
+                {
+                    names += (names.empty() ? "'" : ", '") + j.getName() + "'";
+                }
+                throw std::invalid_argument("end-effector joint '" + joint + "': the robot has no such joint (its joints: " + names + ")");
+            }
+            gafro::System<double> copy = system;
+            copy.addKinematicChain(joint, joint);
+            return static_cast<int>(copy.getKinematicChain(joint).getMovingJoints().size());
+        }
+
+        template <int... N>
+        SolverVariant<N...> makeSolver(const gafro::System<double> &system, const std::string &joint, int dof)
+        {
+            std::optional<SolverVariant<N...>> made;
+            ((dof == N ? (made.emplace(std::in_place_type<FixedSizeSolver<N>>, system, joint), true) : false) || ...);
+            if (!made)
+            {
+                std::string sizes;
+                for (int n : { N... })
+                {
+                    sizes += (sizes.empty() ? "" : ", ") + std::to_string(n);
+                }
+                throw std::invalid_argument("end-effector joint '" + joint + "': the chain to it has " + std::to_string(dof) +
+                                            " moving joints; this build of the solver handles chains of " + sizes +
+                                            " (rebuild gafro_ros with -DGAFRO_ROS_SOLVER_DOFS=\"...\" for others)");
+            }
+            return std::move(*made);
+        }
+    }  // namespace
+
+    ManipulatorSolver::ManipulatorSolver(const gafro::System<double> &system, const std::string &end_effector_joint)
+      : solver_(makeSolver<GAFRO_ROS_SOLVER_DOFS>(system, end_effector_joint, chainDoF(system, end_effector_joint))),
+        joint_names_(system.getJointNames()), root_(system.getRootLink()), ee_joint_(end_effector_joint),
+        ee_link_(system.getJoint(end_effector_joint).getChildLink())
+    {
+        std::visit(
+          [&](const auto &s) {
+              lower_ = s.manipulator().getJointLimitsMin();
+              upper_ = s.manipulator().getJointLimitsMax();
+          },
+          solver_);
+    }
+
+    int ManipulatorSolver::getDoF() const
+    {
+        return static_cast<int>(joint_names_.size());
+    }
+
+    const std::vector<std::string> &ManipulatorSolver::getJointNames() const
+    {
+        return joint_names_;
+    }
+
+    const std::string &ManipulatorSolver::getRootLink() const
+    {
+        return root_;
+    }
+
+    const std::string &ManipulatorSolver::getEEJoint() const
+    {
+        return ee_joint_;
+    }
+
+    const std::string &ManipulatorSolver::getEELink() const
+    {
+        return ee_link_;
+    }
+
+    const Eigen::VectorXd &ManipulatorSolver::getJointLimitsMin() const
+    {
+        return lower_;
+    }
+
+    const Eigen::VectorXd &ManipulatorSolver::getJointLimitsMax() const
+    {
+        return upper_;
+    }
+
+    Eigen::VectorXd ManipulatorSolver::clampToLimits(const Eigen::VectorXd &q) const
+    {
+        return q.cwiseMax(lower_).cwiseMin(upper_);
+    }
+
+    Eigen::VectorXd ManipulatorSolver::getNeutralConfiguration() const
+    {
+        Eigen::VectorXd q(getDoF());
+        for (int i = 0; i < getDoF(); ++i)
+        {
+            q(i) = std::isfinite(lower_(i)) && std::isfinite(upper_(i)) ? 0.5 * (lower_(i) + upper_(i)) : 0.0;
+        }
+        return q;
+    }
+
+    gafro::Motor<double> ManipulatorSolver::getEEMotor(const Eigen::VectorXd &q) const
+    {
+        return std::visit([&](const auto &s) { return s.getEEMotor(q); }, solver_);
+    }
+
+    InverseKinematicsSolution ManipulatorSolver::solve(const gafro::Motor<double> &target, const Eigen::VectorXd &seed,
+                                                       const gafro::InverseKinematicsOptions<double> &options) const
+    {
+        const Eigen::VectorXd q0 = clampToLimits(seed);
+        return std::visit([&](const auto &s) { return s.solve(target, q0, options); }, solver_);
+    }
+
+    InverseKinematicsSolution ManipulatorSolver::solve(const ToolPrimitive &tool, const TargetPrimitive &target, const Eigen::VectorXd &seed,
+                                                       const gafro::InverseKinematicsOptions<double> &options) const
+    {
+        const bool supported = std::visit(
+          [](const auto &t, const auto &x) {
+              return gafro::detail::TargetResidual<double, std::decay_t<decltype(t)>, std::decay_t<decltype(x)>>::size() > 0;
+          },
+          tool, target);
+        if (!supported)
+        {
+            throw std::invalid_argument(std::string("a ") + kindName(tool) + " tool onto a " + kindName(target) +
+                                        " target is not supported (supported: a point onto a point, line, point pair, circle, plane or "
+                                        "sphere; a line onto a point, line or plane; a plane onto a plane)");
+        }
+        const Eigen::VectorXd q0 = clampToLimits(seed);
+        return std::visit([&](const auto &s) { return s.solve(tool, target, q0, options); }, solver_);
+    }
+
+    std::string ManipulatorSolver::onlyLeafJoint(const gafro::System<double> &system)
+    {
+        std::set<std::string> parents;
+        for (const auto &j : system.getJoints())
+        {
+            parents.insert(j.getParentLink());
+        }
+        std::vector<std::string> leaves;
+        for (const auto &j : system.getJoints())
+        {
+            if (parents.count(j.getChildLink()) == 0)
+            {
+                leaves.push_back(j.getName());
+            }
+        }
+        if (leaves.size() == 1)
+        {
+            return leaves.front();
+        }
+        std::string names;
+        for (const auto &l : leaves)
+        {
+            names += (names.empty() ? "'" : ", '") + l + "'";
+        }
+        throw std::invalid_argument("the robot has " + std::to_string(leaves.size()) + " leaf joints (" + names +
+                                    "): name the end-effector joint");
+    }
+
+}  // namespace gafro_ros

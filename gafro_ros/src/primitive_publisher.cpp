@@ -1,0 +1,354 @@
+#include <gafro/gafro.hpp>
+#include <gafro_msgs/CircleStamped.h>
+#include <gafro_msgs/LineStamped.h>
+#include <gafro_msgs/MultivectorStamped.h>
+#include <gafro_msgs/PlaneStamped.h>
+#include <gafro_msgs/PointPairStamped.h>
+#include <gafro_msgs/PointStamped.h>
+#include <gafro_msgs/SphereStamped.h>
+#include <gafro_ros/conversions.hpp>
+#include <gafro_ros/primitive_publisher.hpp>
+#include <map>
+#include <set>
+
+namespace gafro_ros
+{
+    namespace
+    {
+        class EntryReader
+        {
+          public:
+            EntryReader(const XmlRpc::XmlRpcValue &entry, std::string where) : entry_(entry), where_(std::move(where))
+            {}
+
+            [[noreturn]] void fail(const std::string &message) const
+            {
+                throw std::invalid_argument(where_ + ": " + message);
+            }
+
+            bool has(const std::string &key) const
+            {
+                return const_cast<XmlRpc::XmlRpcValue &>(entry_).hasMember(key);
+            }
+
+            const XmlRpc::XmlRpcValue &get(const std::string &key) const
+            {
+                if (!has(key))
+                {
+                    fail("missing key '" + key + "'");
+                }
+                return const_cast<XmlRpc::XmlRpcValue &>(entry_)[key];
+            }
+
+            static bool isNumber(const XmlRpc::XmlRpcValue &v)
+            {
+                return v.getType() == XmlRpc::XmlRpcValue::TypeDouble || v.getType() == XmlRpc::XmlRpcValue::TypeInt;
+            }
+
+            static double toNumber(const XmlRpc::XmlRpcValue &v)
+            {
+                auto &x = const_cast<XmlRpc::XmlRpcValue &>(v);
+                return v.getType() == XmlRpc::XmlRpcValue::TypeInt ? double(int(x)) : double(x);
+            }
+
+            double number(const std::string &key) const
+            {
+                const XmlRpc::XmlRpcValue &v = get(key);
+                if (!isNumber(v))
+                {
+                    fail("key '" + key + "': expected a number");
+                }
+                return toNumber(v);
+            }
+
+            std::vector<double> numbers(const std::string &key, int count) const
+            {
+                const XmlRpc::XmlRpcValue &v = get(key);
+                if (v.getType() != XmlRpc::XmlRpcValue::TypeArray || (count >= 0 && v.size() != count))
+                {
+                    fail("key '" + key + "': expected a list of " + (count >= 0 ? std::to_string(count) + " numbers" : std::string("numbers")));
+                }
+                std::vector<double> x;
+                for (int k = 0; k < v.size(); ++k)
+                {
+                    const XmlRpc::XmlRpcValue &e = const_cast<XmlRpc::XmlRpcValue &>(v)[k];
+                    if (!isNumber(e))
+                    {
+                        fail("key '" + key + "': entry " + std::to_string(k) + " is not a number");
+                    }
+                    x.push_back(toNumber(e));
+                }
+                return x;
+            }
+
+            geometry_msgs::Point point(const std::string &key) const
+            {
+                const std::vector<double> x = numbers(key, 3);
+                geometry_msgs::Point p;
+                p.x = x[0];
+                p.y = x[1];
+                p.z = x[2];
+                return p;
+            }
+
+            geometry_msgs::Vector3 vector(const std::string &key) const
+            {
+                const std::vector<double> x = numbers(key, 3);
+                geometry_msgs::Vector3 v;
+                v.x = x[0];
+                v.y = x[1];
+                v.z = x[2];
+                return v;
+            }
+
+            std::string text(const std::string &key, const std::string &fallback) const
+            {
+                if (!has(key))
+                {
+                    return fallback;
+                }
+                const XmlRpc::XmlRpcValue &v = get(key);
+                if (v.getType() != XmlRpc::XmlRpcValue::TypeString || std::string(const_cast<XmlRpc::XmlRpcValue &>(v)).empty())
+                {
+                    fail("key '" + key + "': expected a name");
+                }
+                return std::string(const_cast<XmlRpc::XmlRpcValue &>(v));
+            }
+
+            void onlyKeys(const std::set<std::string> &allowed) const
+            {
+                for (const auto &[key, value] : const_cast<XmlRpc::XmlRpcValue &>(entry_))
+                {
+                    if (allowed.count(key) == 0)
+                    {
+                        std::string names;
+                        for (const auto &a : allowed)
+                        {
+                            names += (names.empty() ? "" : ", ") + a;
+                        }
+                        fail("unknown key '" + key + "' (expected " + names + ")");
+                    }
+                }
+            }
+
+          private:
+            const XmlRpc::XmlRpcValue &entry_;
+            std::string where_;
+        };
+
+        /// Checks a message as the conversions do, by converting it.
+        template <class Primitive, class Message>
+        void check(const Message &message)
+        {
+            Primitive p;
+            fromMsg(message, p);
+        }
+    }  // namespace
+
+    std::vector<ListedPrimitive> parsePrimitiveList(const XmlRpc::XmlRpcValue &list, const std::string &default_frame, const std::string &where)
+    {
+        if (list.getType() != XmlRpc::XmlRpcValue::TypeArray)
+        {
+            throw std::invalid_argument(where + ": expected a list of primitives");
+        }
+        std::vector<ListedPrimitive> out;
+        for (int k = 0; k < list.size(); ++k)
+        {
+            const XmlRpc::XmlRpcValue &entry = const_cast<XmlRpc::XmlRpcValue &>(list)[k];
+            const std::string at = where + "[" + std::to_string(k) + "]";
+            if (entry.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+            {
+                throw std::invalid_argument(at + ": expected a map with 'type' and the primitive's fields");
+            }
+            const EntryReader r(entry, at);
+            const std::string type = r.text("type", "");
+            if (type.empty())
+            {
+                r.fail("missing key 'type'");
+            }
+            ListedPrimitive listed;
+            listed.frame = r.text("frame", default_frame);
+            listed.topic = r.text("topic", type);
+            const EntryReader typed(entry, at + " (" + type + ")");
+            try
+            {
+                if (type == "point")
+                {
+                    typed.onlyKeys({ "type", "frame", "topic", "position" });
+                    gafro_msgs::Point m;
+                    m.position = typed.point("position");
+                    check<gafro::Point<double>>(m);
+                    listed.primitive.points.push_back(m);
+                }
+                else if (type == "point_pair")
+                {
+                    typed.onlyKeys({ "type", "frame", "topic", "first", "second" });
+                    gafro_msgs::PointPair m;
+                    m.first = typed.point("first");
+                    m.second = typed.point("second");
+                    check<gafro::PointPair<double>>(m);
+                    listed.primitive.point_pairs.push_back(m);
+                }
+                else if (type == "line")
+                {
+                    typed.onlyKeys({ "type", "frame", "topic", "point", "direction" });
+                    gafro_msgs::Line m;
+                    m.point = typed.point("point");
+                    m.direction = typed.vector("direction");
+                    check<gafro::Line<double>>(m);
+                    listed.primitive.lines.push_back(m);
+                }
+                else if (type == "circle")
+                {
+                    typed.onlyKeys({ "type", "frame", "topic", "center", "normal", "radius" });
+                    gafro_msgs::Circle m;
+                    m.center = typed.point("center");
+                    m.normal = typed.vector("normal");
+                    m.radius = typed.number("radius");
+                    check<gafro::Circle<double>>(m);
+                    listed.primitive.circles.push_back(m);
+                }
+                else if (type == "plane")
+                {
+                    typed.onlyKeys({ "type", "frame", "topic", "normal", "distance" });
+                    gafro_msgs::Plane m;
+                    m.normal = typed.vector("normal");
+                    m.distance = typed.number("distance");
+                    check<gafro::Plane<double>>(m);
+                    listed.primitive.planes.push_back(m);
+                }
+                else if (type == "sphere")
+                {
+                    typed.onlyKeys({ "type", "frame", "topic", "center", "radius" });
+                    gafro_msgs::Sphere m;
+                    m.center = typed.point("center");
+                    m.radius = typed.number("radius");
+                    check<gafro::Sphere<double>>(m);
+                    listed.primitive.spheres.push_back(m);
+                }
+                else if (type == "multivector")
+                {
+                    typed.onlyKeys({ "type", "frame", "topic", "blades", "values" });
+                    gafro_msgs::Multivector m;
+                    for (double b : typed.numbers("blades", -1))
+                    {
+                        if (b != std::floor(b) || b < 0 || b > 31)
+                        {
+                            typed.fail("key 'blades': expected blade bitmasks, whole numbers in [0, 31]");
+                        }
+                        m.blades.push_back(static_cast<std::uint8_t>(b));
+                    }
+                    m.values = typed.numbers("values", -1);
+                    coefficients(m);
+                    listed.primitive.multivectors.push_back(m);
+                }
+                else
+                {
+                    r.fail("key 'type': unknown type '" + type + "' (expected point, point_pair, line, circle, plane, sphere or multivector)");
+                }
+            }
+            catch (const std::invalid_argument &e)
+            {
+                const std::string message = e.what();
+                if (message.rfind(at, 0) == 0)
+                {
+                    throw;
+                }
+                throw std::invalid_argument(at + " (" + type + "): " + message);
+            }
+            out.push_back(listed);
+        }
+        return out;
+    }
+
+    PrimitivePublisher::PrimitivePublisher(ros::NodeHandle node, ros::NodeHandle private_node) : node_(node)
+    {
+        XmlRpc::XmlRpcValue list;
+        if (!private_node.getParam("primitives", list))
+        {
+            throw std::invalid_argument("parameter " + private_node.resolveName("primitives") + ": not set (expected a list of primitives)");
+        }
+        const std::string frame = private_node.param<std::string>("frame", "world");
+        entries_ = parsePrimitiveList(list, frame, private_node.resolveName("primitives"));
+        const double rate = private_node.param<double>("rate", 1.0);
+        if (!(rate > 0) || !std::isfinite(rate))
+        {
+            throw std::invalid_argument("parameter " + private_node.resolveName("rate") + ": expected a positive rate in Hz");
+        }
+        for (const ListedPrimitive &e : entries_)
+        {
+            if (publishers_.count(e.topic) != 0)
+            {
+                continue;
+            }
+            const gafro_msgs::Primitives &p = e.primitive;
+            ros::Publisher publisher;
+            if (!p.points.empty())
+                publisher = node_.advertise<gafro_msgs::PointStamped>(e.topic, 10, true);
+            else if (!p.point_pairs.empty())
+                publisher = node_.advertise<gafro_msgs::PointPairStamped>(e.topic, 10, true);
+            else if (!p.lines.empty())
+                publisher = node_.advertise<gafro_msgs::LineStamped>(e.topic, 10, true);
+            else if (!p.circles.empty())
+                publisher = node_.advertise<gafro_msgs::CircleStamped>(e.topic, 10, true);
+            else if (!p.planes.empty())
+                publisher = node_.advertise<gafro_msgs::PlaneStamped>(e.topic, 10, true);
+            else if (!p.spheres.empty())
+                publisher = node_.advertise<gafro_msgs::SphereStamped>(e.topic, 10, true);
+            else
+                publisher = node_.advertise<gafro_msgs::MultivectorStamped>(e.topic, 10, true);
+            publishers_[e.topic] = publisher;
+        }
+        scene_publisher_ = node_.advertise<gafro_msgs::PrimitivesStamped>("primitives", 10, true);
+        timer_ = node_.createTimer(ros::Duration(1.0 / rate), [this](const ros::TimerEvent &) { publish(); });
+        publish();
+    }
+
+    void PrimitivePublisher::publish()
+    {
+        std_msgs::Header header;
+        header.stamp = ros::Time::now();
+        std::map<std::string, gafro_msgs::PrimitivesStamped> scenes;
+        for (const ListedPrimitive &e : entries_)
+        {
+            header.frame_id = e.frame;
+            const gafro_msgs::Primitives &p = e.primitive;
+            ros::Publisher &publisher = publishers_[e.topic];
+            const auto send = [&](auto stamped, const auto &value, auto member) {
+                stamped.header = header;
+                stamped.*member = value;
+                publisher.publish(stamped);
+            };
+            if (!p.points.empty())
+                send(gafro_msgs::PointStamped(), p.points[0], &gafro_msgs::PointStamped::point);
+            else if (!p.point_pairs.empty())
+                send(gafro_msgs::PointPairStamped(), p.point_pairs[0], &gafro_msgs::PointPairStamped::point_pair);
+            else if (!p.lines.empty())
+                send(gafro_msgs::LineStamped(), p.lines[0], &gafro_msgs::LineStamped::line);
+            else if (!p.circles.empty())
+                send(gafro_msgs::CircleStamped(), p.circles[0], &gafro_msgs::CircleStamped::circle);
+            else if (!p.planes.empty())
+                send(gafro_msgs::PlaneStamped(), p.planes[0], &gafro_msgs::PlaneStamped::plane);
+            else if (!p.spheres.empty())
+                send(gafro_msgs::SphereStamped(), p.spheres[0], &gafro_msgs::SphereStamped::sphere);
+            else
+                send(gafro_msgs::MultivectorStamped(), p.multivectors[0], &gafro_msgs::MultivectorStamped::multivector);
+
+            gafro_msgs::PrimitivesStamped &scene = scenes[e.frame];
+            scene.header = header;
+            auto &s = scene.primitives;
+            s.points.insert(s.points.end(), p.points.begin(), p.points.end());
+            s.point_pairs.insert(s.point_pairs.end(), p.point_pairs.begin(), p.point_pairs.end());
+            s.lines.insert(s.lines.end(), p.lines.begin(), p.lines.end());
+            s.circles.insert(s.circles.end(), p.circles.begin(), p.circles.end());
+            s.planes.insert(s.planes.end(), p.planes.begin(), p.planes.end());
+            s.spheres.insert(s.spheres.end(), p.spheres.begin(), p.spheres.end());
+            s.multivectors.insert(s.multivectors.end(), p.multivectors.begin(), p.multivectors.end());
+        }
+        for (const auto &[frame, scene] : scenes)
+        {
+            scene_publisher_.publish(scene);
+        }
+    }
+
+}  // namespace gafro_ros

@@ -1,0 +1,19 @@
+# gafro_ros tests: two gtest programs that need no ROS master, and a rostest of the node.
+find_package(rostest REQUIRED)
+find_package(kdl_parser REQUIRED)
+find_package(orocos_kdl REQUIRED)
+
+catkin_add_gtest(gafro_ros_test_conversions test_conversions.cpp)
+target_link_libraries(gafro_ros_test_conversions gafro_ros)
+
+catkin_add_gtest(gafro_ros_test_robots_and_nodes test_robots_and_nodes.cpp)
+target_link_libraries(gafro_ros_test_robots_and_nodes gafro_ros ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES})
+target_include_directories(gafro_ros_test_robots_and_nodes PRIVATE ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
+target_compile_definitions(gafro_ros_test_robots_and_nodes PRIVATE
+  URDF_TO_YAML="$<TARGET_FILE:urdf_to_yaml>" GAFRO_ROS_TEST_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}")
+add_dependencies(gafro_ros_test_robots_and_nodes urdf_to_yaml)
+
+add_rostest_gtest(gafro_ros_test_inverse_kinematics_node inverse_kinematics_node.test test_inverse_kinematics_node.cpp)
+target_link_libraries(gafro_ros_test_inverse_kinematics_node ${catkin_LIBRARIES} ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES})
+target_include_directories(gafro_ros_test_inverse_kinematics_node PRIVATE ${catkin_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
+add_dependencies(gafro_ros_test_inverse_kinematics_node ${catkin_EXPORTED_TARGETS} inverse_kinematics_node)

@@ -1,0 +1,252 @@
+// Robots from URDF text and robot_description, the solver behind the inverse-kinematics node, the
+// primitive list of the primitive publisher, and the urdf_to_yaml converter (run as a program).
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gafro/urdf.hpp>
+#include <gafro_ros/inverse_kinematics_solver.hpp>
+#include <gafro_ros/primitive_publisher.hpp>
+#include <gafro_ros/robot_description.hpp>
+#include <gtest/gtest.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+#include <random>
+#include <sstream>
+
+namespace
+{
+    const std::string robots = GAFRO_ROBOT_DIRECTORY;
+    const std::string test_directory = GAFRO_ROS_TEST_DIRECTORY;
+
+    std::string read(const std::string &path)
+    {
+        std::ifstream file(path);
+        std::stringstream s;
+        s << file.rdbuf();
+        return s.str();
+    }
+
+    /// Runs a command; returns its exit status and what it printed (stdout and stderr).
+    std::pair<int, std::string> run(const std::string &command)
+    {
+        const std::string output = (std::filesystem::temp_directory_path() / ("gafro_ros_test_" + std::to_string(::getpid()) + ".out")).string();
+        const int status = std::system((command + " > " + output + " 2>&1").c_str());
+        const std::string printed = read(output);
+        std::filesystem::remove(output);
+        return { WEXITSTATUS(status), printed };
+    }
+
+    /// The end-effector pose by Orocos KDL on the same URDF: an oracle independent of gafro.
+    Eigen::Isometry3d kdlPose(const std::string &urdf, const std::string &tip, const Eigen::VectorXd &q)
+    {
+        KDL::Tree tree;
+        EXPECT_TRUE(kdl_parser::treeFromFile(urdf, tree));
+        KDL::Chain chain;
+        EXPECT_TRUE(tree.getChain(tree.getRootSegment()->first, tip, chain));
+        KDL::ChainFkSolverPos_recursive fk(chain);
+        KDL::JntArray kq(static_cast<unsigned>(q.size()));
+        kq.data = q;
+        KDL::Frame f;
+        fk.JntToCart(kq, f);
+        Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+        for (int r = 0; r < 3; ++r)
+        {
+            for (int c = 0; c < 3; ++c)
+            {
+                x.linear()(r, c) = f.M(r, c);
+            }
+            x.translation()(r) = f.p(r);
+        }
+        return x;
+    }
+}  // namespace
+
+TEST(UrdfToYaml, RegeneratesTheShippedRobotFiles)
+{
+    const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("gafro_ros_urdf_to_yaml_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    for (const std::string robot : { "panda", "ur5" })
+    {
+        // The converter names its input by file name: convert a copy with the shipped name.
+        const std::string yaml = (folder / (robot + ".yaml")).string();
+        const auto [status, printed] = run(std::string(URDF_TO_YAML) + " " + robots + "/" + robot + ".urdf " + yaml);
+        EXPECT_EQ(status, 0) << printed;
+        EXPECT_NE(printed.find("wrote " + yaml + ": robot '" + robot + "'"), std::string::npos) << printed;
+        EXPECT_EQ(read(yaml), read(robots + "/" + robot + ".yaml")) << robot << ".yaml is not the converter's output: regenerate it";
+    }
+    std::filesystem::remove_all(folder);
+}
+
+TEST(UrdfToYaml, FailsCleanlyWithoutWritingAnything)
+{
+    const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("gafro_ros_urdf_to_yaml_bad_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    const std::string bad = (folder / "bad.urdf").string();
+    std::ofstream(bad) << "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n"
+                          "  <joint name=\"j\" type=\"floating\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>\n";
+    const std::string out = (folder / "out.yaml").string();
+    auto [status, printed] = run(std::string(URDF_TO_YAML) + " " + bad + " " + out);
+    EXPECT_NE(status, 0);
+    EXPECT_NE(printed.find(bad + ":4: joint 'j': floating joints are not supported"), std::string::npos) << printed;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()), 1);  // no temporary left
+
+    std::ofstream(bad) << "<robot name=\"r\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">\n  <xacro:include filename=\"arm.xacro\"/>\n</robot>\n";
+    std::tie(status, printed) = run(std::string(URDF_TO_YAML) + " " + bad + " " + out);
+    EXPECT_NE(status, 0);
+    EXPECT_NE(printed.find("is xacro, not URDF: expand the file first"), std::string::npos) << printed;
+    EXPECT_FALSE(std::filesystem::exists(out));
+
+    std::tie(status, printed) = run(std::string(URDF_TO_YAML) + " " + (folder / "missing.urdf").string() + " " + out);
+    EXPECT_NE(status, 0);
+    EXPECT_NE(printed.find("missing.urdf: cannot open the URDF file"), std::string::npos) << printed;
+
+    std::tie(status, printed) = run(std::string(URDF_TO_YAML));
+    EXPECT_EQ(status, 2);
+    EXPECT_NE(printed.find("usage: urdf_to_yaml INPUT.urdf OUTPUT.yaml"), std::string::npos) << printed;
+    std::filesystem::remove_all(folder);
+}
+
+TEST(RobotDescription, PackageUrisResolveThroughRosPackages)
+{
+    EXPECT_EQ(gafro_ros::resolvePackageUri("meshes/a.stl"), std::optional<std::string>("meshes/a.stl"));
+    EXPECT_EQ(gafro_ros::resolvePackageUri("file:///tmp/a.stl"), std::optional<std::string>("/tmp/a.stl"));
+    const std::optional<std::string> resolved = gafro_ros::resolvePackageUri("package://gafro_ros/test/x.stl");
+    ASSERT_TRUE(resolved.has_value());
+    EXPECT_TRUE(std::filesystem::equivalent(std::filesystem::path(*resolved).parent_path(), test_directory));
+    EXPECT_FALSE(gafro_ros::resolvePackageUri("package://no_such_package_anywhere/x.stl").has_value());
+
+    std::vector<std::string> unresolved;
+    const std::string text = gafro_ros::resolvePackageUris(
+      "<mesh filename=\"package://gafro_ros/test/x.stl\"/><mesh filename=\"package://no_such_package_anywhere/y.stl\"/>", &unresolved);
+    EXPECT_EQ(text.find("package://gafro_ros"), std::string::npos) << text;
+    EXPECT_NE(text.find("package://no_such_package_anywhere/y.stl"), std::string::npos) << text;
+    EXPECT_EQ(unresolved, (std::vector<std::string>{ "package://no_such_package_anywhere/y.stl" }));
+}
+
+TEST(ManipulatorSolver, SolvesThePandaFromItsUrdfCheckedByKdl)
+{
+    const std::string urdf = robots + "/panda.urdf";
+    const gafro_ros::ManipulatorSolver solver(gafro::loadSystemFromUrdf<double>(urdf), "panda_hand_tcp_joint");
+    EXPECT_EQ(solver.getDoF(), 7);
+    EXPECT_EQ(solver.getRootLink(), "panda_link0");
+    EXPECT_EQ(solver.getEELink(), "panda_hand_tcp");
+    gafro::InverseKinematicsOptions<double> options;
+    options.restarts = 20;
+    std::mt19937 rng(3);
+    for (int k = 0; k < 20; ++k)
+    {
+        Eigen::VectorXd q(7);
+        for (int i = 0; i < 7; ++i)
+        {
+            q(i) = std::uniform_real_distribution<double>(solver.getJointLimitsMin()(i), solver.getJointLimitsMax()(i))(rng);
+        }
+        const Eigen::Isometry3d target = kdlPose(urdf, "panda_hand_tcp", q);
+        const gafro_ros::InverseKinematicsSolution s = solver.solve(gafro::Motor<double>(target), solver.getNeutralConfiguration(), options);
+        ASSERT_TRUE(s.success()) << s.status;
+        const Eigen::Isometry3d reached = kdlPose(urdf, "panda_hand_tcp", s.q);
+        EXPECT_LT((reached.matrix() - target.matrix()).cwiseAbs().maxCoeff(), 1e-8);
+    }
+    // A point tool onto a plane target: the tool point reached lies on the plane (KDL's pose).
+    const gafro::Plane<double> plane = gafro::Plane<double>::fromNormalAndDistance(Eigen::Vector3d(0, 0, 1), 0.3);
+    const gafro_ros::InverseKinematicsSolution s =
+      solver.solve(gafro::Point<double>(0, 0, 0.05), plane, solver.getNeutralConfiguration(), options);
+    ASSERT_TRUE(s.success()) << s.status;
+    EXPECT_NEAR((kdlPose(urdf, "panda_hand_tcp", s.q) * Eigen::Vector3d(0, 0, 0.05)).z(), 0.3, 1e-8);
+    // Unsupported pairs and unsuitable chains say so.
+    try
+    {
+        solver.solve(gafro::Plane<double>(plane), gafro::Sphere<double>(gafro::Point<double>(), 1.0), solver.getNeutralConfiguration(), options);
+        ADD_FAILURE() << "a plane onto a sphere was accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("a plane tool onto a sphere target is not supported"), std::string::npos) << e.what();
+    }
+    const gafro::System<double> panda = gafro::loadSystemFromUrdf<double>(urdf);
+    EXPECT_THROW(gafro_ros::ManipulatorSolver(panda, "panda_joint4"), std::invalid_argument);  // 4 joints
+    EXPECT_THROW(gafro_ros::ManipulatorSolver(panda, "no_such_joint"), std::invalid_argument);
+    EXPECT_THROW(gafro_ros::ManipulatorSolver::onlyLeafJoint(panda), std::invalid_argument);  // hand_tcp and two fingers
+    EXPECT_EQ(gafro_ros::ManipulatorSolver::onlyLeafJoint(gafro::loadSystemFromUrdf<double>(robots + "/ur5.urdf")), "wrist_3_joint");
+}
+
+namespace
+{
+    XmlRpc::XmlRpcValue numbers(std::initializer_list<double> x)
+    {
+        XmlRpc::XmlRpcValue v;
+        v.setSize(static_cast<int>(x.size()));
+        int k = 0;
+        for (double e : x)
+        {
+            v[k++] = e;
+        }
+        return v;
+    }
+}  // namespace
+
+TEST(PrimitiveList, ParsesEveryKindAndNamesBadEntries)
+{
+    XmlRpc::XmlRpcValue list;
+    list.setSize(3);
+    list[0]["type"] = "sphere";
+    list[0]["center"] = numbers({ 0.5, 0, 0.4 });
+    list[0]["radius"] = 0.1;
+    list[1]["type"] = "line";
+    list[1]["point"] = numbers({ 0, 0, 0.3 });
+    list[1]["direction"] = numbers({ 2, 0, 0 });
+    list[1]["frame"] = "table";
+    list[1]["topic"] = "edge";
+    list[2]["type"] = "multivector";
+    list[2]["blades"] = numbers({ 0, 6 });
+    list[2]["values"] = numbers({ 1, 0.5 });
+    const std::vector<gafro_ros::ListedPrimitive> parsed = gafro_ros::parsePrimitiveList(list, "world");
+    ASSERT_EQ(parsed.size(), 3u);
+    EXPECT_EQ(parsed[0].frame, "world");
+    EXPECT_EQ(parsed[0].topic, "sphere");
+    ASSERT_EQ(parsed[0].primitive.spheres.size(), 1u);
+    EXPECT_EQ(parsed[0].primitive.spheres[0].radius, 0.1);
+    EXPECT_EQ(parsed[1].frame, "table");
+    EXPECT_EQ(parsed[1].topic, "edge");
+    EXPECT_EQ(parsed[2].primitive.multivectors[0].blades, (std::vector<std::uint8_t>{ 0, 6 }));
+
+    const auto expectMessage = [](XmlRpc::XmlRpcValue entry, const std::string &part) {
+        XmlRpc::XmlRpcValue l;
+        l.setSize(1);
+        l[0] = entry;
+        try
+        {
+            gafro_ros::parsePrimitiveList(l, "world");
+            ADD_FAILURE() << "accepted; expected " << part;
+        }
+        catch (const std::invalid_argument &e)
+        {
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+        }
+    };
+    XmlRpc::XmlRpcValue e;
+    e["type"] = "sphere";
+    e["center"] = numbers({ 0, 0 });
+    e["radius"] = 1.0;
+    expectMessage(e, "primitives[0] (sphere): key 'center': expected a list of 3 numbers");
+    e["center"] = numbers({ 0, 0, 0 });
+    e["radius"] = "big";
+    expectMessage(e, "primitives[0] (sphere): key 'radius': expected a number");
+    e["radius"] = 1.0;
+    e["raduis"] = 1.0;
+    expectMessage(e, "unknown key 'raduis'");
+    XmlRpc::XmlRpcValue plane;
+    plane["type"] = "plane";
+    plane["normal"] = numbers({ 0, 0, 0 });
+    plane["distance"] = 1.0;
+    expectMessage(plane, "primitives[0] (plane): gafro_msgs/Plane.normal: expected a non-zero vector");
+    XmlRpc::XmlRpcValue cube;
+    cube["type"] = "cube";
+    expectMessage(cube, "unknown type 'cube'");
+}
+
+int main(int argc, char **argv)
+{
+    testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}
