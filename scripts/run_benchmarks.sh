@@ -8,3 +8,17 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 "$WORKSPACE/devel/lib/gafro/gafro_benchmark_algebra" "$@"
 "$WORKSPACE/devel/lib/gafro/gafro_benchmark_robot" "$@"
 "$WORKSPACE/devel/lib/gafro/gafro_benchmark_inverse_kinematics"
+
+log "gafro_ros: conversions and URDF loading (catkin Release flags)"
+"$WORKSPACE/devel/lib/gafro_ros/gafro_ros_benchmark_conversions" "$@"
+
+log "gafro_ros: the inverse-kinematics service on loopback"
+set +u
+source "$WORKSPACE/devel/setup.bash"
+set -u
+export ROS_MASTER_URI="http://127.0.0.1:${GAFRO_BENCHMARK_ROS_PORT:-11399}"
+export ROS_HOSTNAME=127.0.0.1
+roslaunch gafro_ros franka_inverse_kinematics.launch --port "${GAFRO_BENCHMARK_ROS_PORT:-11399}" > "$WORKSPACE/benchmark_roslaunch.log" 2>&1 &
+launch=$!
+trap 'kill -INT $launch 2>/dev/null; wait $launch 2>/dev/null' EXIT
+"$WORKSPACE/devel/lib/gafro_ros/gafro_ros_benchmark_service"

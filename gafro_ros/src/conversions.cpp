@@ -203,16 +203,9 @@ namespace gafro_ros
         sphere = gafro::Sphere<double>::fromCenterAndSquaredRadius(c, squaredRadius(r));
     }
 
-    Eigen::Matrix<double, 32, 1> coefficients(const gafro_msgs::Multivector &message)
+    namespace detail
     {
-        if (message.blades.size() != message.values.size())
-        {
-            invalid("gafro_msgs/Multivector: blades[] has " + std::to_string(message.blades.size()) + " entries and values[] " +
-                    std::to_string(message.values.size()) + ": expected one value per blade");
-        }
-        Eigen::Matrix<double, 32, 1> all = Eigen::Matrix<double, 32, 1>::Zero();
-        std::uint32_t seen = 0;
-        for (std::size_t k = 0; k < message.blades.size(); ++k)
+        void checkMultivectorEntry(const gafro_msgs::Multivector &message, std::size_t k, std::uint32_t seen)
         {
             const int b = message.blades[k];
             if (b > 31)
@@ -224,13 +217,39 @@ namespace gafro_ros
             {
                 invalid("gafro_msgs/Multivector: blades[" + std::to_string(k) + "] lists blade " + std::to_string(b) + " a second time");
             }
-            seen |= 1u << b;
             if (!std::isfinite(message.values[k]))
             {
                 invalid("gafro_msgs/Multivector: values[" + std::to_string(k) + "] is " + std::to_string(message.values[k]) +
                         ": expected a finite number");
             }
-            all(b) = message.values[k];
+        }
+
+        void multivectorLengthMismatch(const gafro_msgs::Multivector &message)
+        {
+            invalid("gafro_msgs/Multivector: blades[] has " + std::to_string(message.blades.size()) + " entries and values[] " +
+                    std::to_string(message.values.size()) + ": expected one value per blade");
+        }
+
+        void bladeNotInType(int blade)
+        {
+            invalid("gafro_msgs/Multivector: blades[] holds blade " + std::to_string(blade) +
+                    " with a non-zero value, which the target type does not have");
+        }
+    }  // namespace detail
+
+    Eigen::Matrix<double, 32, 1> coefficients(const gafro_msgs::Multivector &message)
+    {
+        if (message.blades.size() != message.values.size())
+        {
+            detail::multivectorLengthMismatch(message);
+        }
+        Eigen::Matrix<double, 32, 1> all = Eigen::Matrix<double, 32, 1>::Zero();
+        std::uint32_t seen = 0;
+        for (std::size_t k = 0; k < message.blades.size(); ++k)
+        {
+            detail::checkMultivectorEntry(message, k, seen);
+            seen |= 1u << message.blades[k];
+            all(message.blades[k]) = message.values[k];
         }
         return all;
     }

@@ -19,6 +19,8 @@
 #include <geometry_msgs/Transform.h>
 #include <geometry_msgs/Twist.h>
 #include <geometry_msgs/Wrench.h>
+#include <array>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -84,24 +86,50 @@ namespace gafro_ros
         return message;
     }
 
+    namespace detail
+    {
+        /// Throws std::invalid_argument for entry k of a Multivector message that is not a valid blade and
+        /// value (`seen`: the blades of the entries before it).
+        void checkMultivectorEntry(const gafro_msgs::Multivector &message, std::size_t k, std::uint32_t seen);
+        [[noreturn]] void multivectorLengthMismatch(const gafro_msgs::Multivector &message);
+        [[noreturn]] void bladeNotInType(int blade);
+    }  // namespace detail
+
     template <int... blades>
     void fromMsg(const gafro_msgs::Multivector &message, gafro::Multivector<double, blades...> &multivector)
     {
         using Type = gafro::Multivector<double, blades...>;
-        const Eigen::Matrix<double, 32, 1> all = coefficients(message);
-        for (int b = 0; b < 32; ++b)
+        if (message.blades.size() != message.values.size())
         {
-            if (all(b) != 0 && !Type::has(b))
-            {
-                throw std::invalid_argument("gafro_msgs/Multivector: blades[] holds blade " + std::to_string(b) +
-                                            " with a non-zero value, which the target type does not have");
-            }
+            detail::multivectorLengthMismatch(message);
         }
-        typename Type::Parameters parameters;
-        constexpr auto list = Type::bladeList();
-        for (std::size_t k = 0; k < list.size(); ++k)
+        // Storage index of each blade of the type, -1 for the others.
+        static constexpr auto index = [] {
+            std::array<int, 32> x{};
+            x.fill(-1);
+            int k = 0;
+            ((x[blades] = k++), ...);
+            return x;
+        }();
+        typename Type::Parameters parameters = Type::Parameters::Zero();
+        std::uint32_t seen = 0;
+        for (std::size_t k = 0; k < message.blades.size(); ++k)
         {
-            parameters(static_cast<Eigen::Index>(k)) = all(list[k]);
+            const unsigned b = message.blades[k];
+            const double v = message.values[k];
+            if (b > 31 || ((seen >> b) & 1u) || !std::isfinite(v))
+            {
+                detail::checkMultivectorEntry(message, k, seen);
+            }
+            seen |= 1u << b;
+            if (index[b] >= 0)
+            {
+                parameters(index[b]) = v;
+            }
+            else if (v != 0)
+            {
+                detail::bladeNotInType(static_cast<int>(b));
+            }
         }
         multivector = Type(parameters);
     }
