@@ -32,16 +32,15 @@ namespace gafro_ros
                    p.multivectors.size();
         }
 
-        void requireOne(const gafro_msgs::Primitives &p, const char *what)
+        void requireOne(const gafro_msgs::Primitives &p)
         {
             if (entries(p) != 1)
             {
-                throw std::invalid_argument(std::string(what) + ": expected exactly one primitive, got " + std::to_string(entries(p)));
+                throw std::invalid_argument("expected exactly one primitive, got " + std::to_string(entries(p)));
             }
             if (!p.multivectors.empty())
             {
-                throw std::invalid_argument(std::string(what) + ": expected a typed primitive (point, point pair, line, circle, plane or sphere), "
-                                                                "got a multivector");
+                throw std::invalid_argument("expected a typed primitive (point, point pair, line, circle, plane or sphere), got a multivector");
             }
         }
 
@@ -53,9 +52,23 @@ namespace gafro_ros
             return x;
         }
 
+        /// Runs `convert`, prefixing the message of an invalid_argument with the request field it is about.
+        template <class Convert>
+        auto field(const char *name, Convert convert)
+        {
+            try
+            {
+                return convert();
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw std::invalid_argument(std::string(name) + ": " + e.what());
+            }
+        }
+
         TargetPrimitive targetFromMsg(const gafro_msgs::Primitives &p)
         {
-            requireOne(p, "target");
+            requireOne(p);
             if (!p.points.empty())
                 return from<gafro::Point<double>>(p.points[0]);
             if (!p.point_pairs.empty())
@@ -71,14 +84,14 @@ namespace gafro_ros
 
         ToolPrimitive toolFromMsg(const gafro_msgs::Primitives &p)
         {
-            requireOne(p, "tool");
+            requireOne(p);
             if (!p.points.empty())
                 return from<gafro::Point<double>>(p.points[0]);
             if (!p.lines.empty())
                 return from<gafro::Line<double>>(p.lines[0]);
             if (!p.planes.empty())
                 return from<gafro::Plane<double>>(p.planes[0]);
-            throw std::invalid_argument("tool: expected a point, a line or a plane");
+            throw std::invalid_argument("expected a point, a line or a plane");
         }
 
         /// A Primitives message holding one primitive.
@@ -255,9 +268,9 @@ namespace gafro_ros
     {
         guarded(response, [&] {
             gafro::Motor<double> target;
-            fromMsg(request.target.pose, target);
+            field("target.pose", [&] { fromMsg(request.target.pose, target); });
             target = gafro::Motor<double>(rootFromFrame(request.target.header.frame_id, request.target.header.stamp) * target);
-            const InverseKinematicsSolution solution = solver_->solve(target, seed(request.seed), options_);
+            const InverseKinematicsSolution solution = solver_->solve(target, field("seed", [&] { return seed(request.seed); }), options_);
             response.success = solution.success();
             response.status = solution.status;
             response.solution = jointStateMsg(solution.q);
@@ -268,7 +281,10 @@ namespace gafro_ros
             using MotorBlades = gafro::Motor<double>::Base;
             target_msg.multivectors.push_back(toMsg(static_cast<const MotorBlades &>(target)));
             tool_msg.multivectors.push_back(toMsg(static_cast<const MotorBlades &>(solver_->getEEMotor(solution.q))));
-            publish(solution.q, target_msg, tool_msg);
+            if (solution.success())
+            {
+                publish(solution.q, target_msg, tool_msg);
+            }
         });
         return true;
     }
@@ -277,9 +293,9 @@ namespace gafro_ros
     {
         guarded(response, [&] {
             const gafro::Motor<double> root_from_frame = rootFromFrame(request.target.header.frame_id, request.target.header.stamp);
-            const TargetPrimitive target = moved(targetFromMsg(request.target.primitives), root_from_frame);
-            const ToolPrimitive tool = toolFromMsg(request.tool);
-            const InverseKinematicsSolution solution = solver_->solve(tool, target, seed(request.seed), options_);
+            const TargetPrimitive target = moved(field("target.primitives", [&] { return targetFromMsg(request.target.primitives); }), root_from_frame);
+            const ToolPrimitive tool = field("tool", [&] { return toolFromMsg(request.tool); });
+            const InverseKinematicsSolution solution = solver_->solve(tool, target, field("seed", [&] { return seed(request.seed); }), options_);
             response.success = solution.success();
             response.status = solution.status;
             response.solution = jointStateMsg(solution.q);
@@ -288,7 +304,10 @@ namespace gafro_ros
             response.tool_at_solution.header.stamp = response.solution.header.stamp;
             response.tool_at_solution.header.frame_id = solver_->getRootLink();
             response.tool_at_solution.primitives = primitivesMsg(moved(tool, solver_->getEEMotor(solution.q)));
-            publish(solution.q, primitivesMsg(target), response.tool_at_solution.primitives);
+            if (solution.success())
+            {
+                publish(solution.q, primitivesMsg(target), response.tool_at_solution.primitives);
+            }
         });
         if (!response.success)
         {

@@ -81,7 +81,8 @@ namespace gafro_ros
                 }
                 throw std::invalid_argument("end-effector joint '" + joint + "': the chain to it has " + std::to_string(dof) +
                                             " moving joints; this build of the solver handles chains of " + sizes +
-                                            " (rebuild gafro_ros with -DGAFRO_ROS_SOLVER_DOFS=\"...\" for others)");
+                                            " (another size is added to GAFRO_ROS_SOLVER_DOFS in gafro_ros/inverse_kinematics_solver.hpp "
+                                            "and gafro_ros/CMakeLists.txt)");
             }
             return std::move(*made);
         }

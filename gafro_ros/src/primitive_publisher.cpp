@@ -275,11 +275,18 @@ namespace gafro_ros
         {
             throw std::invalid_argument("parameter " + private_node.resolveName("rate") + ": expected a positive rate in Hz");
         }
-        for (const ListedPrimitive &e : entries_)
+        std::map<std::string, std::size_t> first_on_topic;
+        for (std::size_t k = 0; k < entries_.size(); ++k)
         {
-            if (publishers_.count(e.topic) != 0)
+            const ListedPrimitive &e = entries_[k];
+            const auto [at, inserted] = first_on_topic.emplace(e.topic, k);
+            if (!inserted)
             {
-                continue;
+                // A latched topic keeps one message: two entries on one topic would hide one of them, or send
+                // two message types on one publisher.
+                throw std::invalid_argument(private_node.resolveName("primitives") + "[" + std::to_string(k) + "]: topic '" + e.topic +
+                                            "' is already the topic of entry " + std::to_string(at->second) +
+                                            ": give each entry its own topic (the key 'topic')");
             }
             const gafro_msgs::Primitives &p = e.primitive;
             ros::Publisher publisher;
@@ -299,7 +306,8 @@ namespace gafro_ros
                 publisher = node_.advertise<gafro_msgs::MultivectorStamped>(e.topic, 10, true);
             publishers_[e.topic] = publisher;
         }
-        scene_publisher_ = node_.advertise<gafro_msgs::PrimitivesStamped>("primitives", 10, true);
+        // Not latched: one scene per frame is published each period, and a latched topic would keep only the last.
+        scene_publisher_ = node_.advertise<gafro_msgs::PrimitivesStamped>("primitives", 10);
         timer_ = node_.createTimer(ros::Duration(1.0 / rate), [this](const ros::TimerEvent &) { publish(); });
         publish();
     }

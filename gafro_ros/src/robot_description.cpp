@@ -26,33 +26,70 @@ namespace gafro_ros
         return slash == std::string::npos ? path : path + rest.substr(slash);
     }
 
+    namespace
+    {
+        /// Text for an XML attribute value.
+        std::string escaped(const std::string &text)
+        {
+            std::string out;
+            for (char c : text)
+            {
+                switch (c)
+                {
+                    case '&':
+                        out += "&amp;";
+                        break;
+                    case '"':
+                        out += "&quot;";
+                        break;
+                    case '\'':
+                        out += "&apos;";
+                        break;
+                    case '<':
+                        out += "&lt;";
+                        break;
+                    default:
+                        out += c;
+                }
+            }
+            return out;
+        }
+    }  // namespace
+
     std::string resolvePackageUris(const std::string &urdf, std::vector<std::string> *unresolved)
     {
-        const std::string attribute = "filename=\"package://";
+        // filename="package://..." or filename='package://...' (URIs need no unescaping: they hold no & or quotes).
         std::string out;
         out.reserve(urdf.size());
         std::size_t at = 0;
         while (true)
         {
-            const std::size_t found = urdf.find(attribute, at);
-            if (found == std::string::npos)
+            const std::size_t found = urdf.find("filename=", at);
+            if (found == std::string::npos || found + 10 > urdf.size())
             {
                 break;
             }
-            const std::size_t begin = found + std::string("filename=\"").size();
-            const std::size_t end = urdf.find('"', begin);
+            const char quote = urdf[found + 9];
+            const std::size_t begin = found + 10;
+            const std::size_t end = quote == '"' || quote == '\'' ? urdf.find(quote, begin) : std::string::npos;
             if (end == std::string::npos)
             {
-                break;  // not well formed; the loader reports it
+                out.append(urdf, at, begin - at);
+                at = begin;
+                continue;  // not an attribute value; the loader reports malformed XML
             }
             const std::string uri = urdf.substr(begin, end - begin);
-            const std::optional<std::string> path = resolvePackageUri(uri);
-            if (!path && unresolved != nullptr)
+            std::optional<std::string> path;
+            if (uri.rfind("package://", 0) == 0)
             {
-                unresolved->push_back(uri);
+                path = resolvePackageUri(uri);
+                if (!path && unresolved != nullptr)
+                {
+                    unresolved->push_back(uri);
+                }
             }
             out.append(urdf, at, begin - at);
-            out += path ? *path : uri;
+            out += path ? escaped(*path) : uri;
             at = end;
         }
         out.append(urdf, at, std::string::npos);

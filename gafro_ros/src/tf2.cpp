@@ -11,7 +11,15 @@ namespace gafro_ros
         {
             Primitive primitive;
             fromMsg(message, primitive);
-            return toMsg(motor.apply(primitive));
+            try
+            {
+                return toMsg(motor.apply(primitive));
+            }
+            catch (const std::domain_error &e)
+            {
+                // A primitive that converts in but not out (two points too close to resolve): bad input.
+                throw std::invalid_argument(e.what());
+            }
         }
 
         /// The coefficients of the blades of one grade, moved by the motor and written back.

@@ -153,15 +153,31 @@ TEST(Conversions, MessagesRoundTripWithinOneInATrillion)
         fromMsg(point, p);
         ASSERT_LT((position(toMsg(p).position) - position(point.position)).norm(), 1e-12);
 
+        // Two points at least 0.5 apart (closer pairs lose digits to the squared distance they are decoded from).
         gafro_msgs::PointPair pair;
-        pair.first = pointMsg(r.u(r.rng), r.u(r.rng), r.u(r.rng));
-        pair.second = pointMsg(r.u(r.rng), r.u(r.rng), r.u(r.rng));
+        const Vector3 first = r.vector();
+        const Vector3 second = first + (0.5 + std::abs(r.u(r.rng))) * r.unit();
+        pair.first = pointMsg(first.x(), first.y(), first.z());
+        pair.second = pointMsg(second.x(), second.y(), second.z());
         PointPair<double> pp;
         fromMsg(pair, pp);
         const gafro_msgs::PointPair pair2 = toMsg(pp);
-        const double separation = (position(pair.first) - position(pair.second)).norm();
-        ASSERT_LT((position(pair2.first) - position(pair.first)).norm(), 1e-12 / std::min(1.0, separation * separation)) << k;
-        ASSERT_LT((position(pair2.second) - position(pair.second)).norm(), 1e-12 / std::min(1.0, separation * separation)) << k;
+        ASSERT_LT((position(pair2.first) - first).norm(), 1e-12) << k;
+        ASSERT_LT((position(pair2.second) - second).norm(), 1e-12) << k;
+
+        // Twists, wrenches and multivectors are copied: exactly.
+        const Twist<double> twist(r.vector(), r.vector());
+        Twist<double> twist2;
+        fromMsg(toMsg(twist), twist2);
+        ASSERT_EQ(twist2.vector(), twist.vector());
+        const Wrench<double> wrench(r.vector(), r.vector());
+        Wrench<double> wrench2;
+        fromMsg(toMsg(wrench), wrench2);
+        ASSERT_EQ(wrench2.vector(), wrench.vector());
+        const Motor<double> motor = r.motor();
+        Motor<double> motor2;
+        fromMsg(toMsg(static_cast<const Motor<double>::Base &>(motor)), motor2);
+        ASSERT_EQ(motor2.vector(), motor.vector());
 
         gafro_msgs::Line line;
         const Vector3 d = r.unit();
@@ -424,22 +440,30 @@ TEST(Tf2, DoTransformEqualsMotorApply)
         ASSERT_LT((position(circle_moved.circle.center) - circle_expected.getCenter()).norm(), 1e-8);
         ASSERT_LT((position(circle_moved.circle.normal) - circle_expected.getNormal()).norm(), 1e-10);
 
+        ASSERT_NEAR(circle_moved.circle.radius, circle.circle.radius, 1e-9 * (1 + circle.circle.radius));
+
+        // Independent of gafro: Eigen's isometry of the transform message.
+        const auto &q = t.transform.rotation;
+        const Eigen::Isometry3d iso = Eigen::Translation3d(position(t.transform.translation)) * Eigen::Quaterniond(q.w, q.x, q.y, q.z);
+
         gafro_msgs::LineStamped line, line_moved;
         line.line = toMsg(Line<double>(a, b));
         tf2::doTransform(line, line_moved, t);
-        ASSERT_LT((position(line_moved.line.direction) - m.apply(Line<double>(a, b)).getDirection()).norm(), 1e-12);
+        const Vector3 direction = iso.linear() * (b.getEuclideanPoint() - a.getEuclideanPoint()).normalized();
+        const Vector3 through = iso * a.getEuclideanPoint();
+        ASSERT_LT((position(line_moved.line.direction) - direction).norm(), 1e-12);
+        ASSERT_LT((position(line_moved.line.point) - (through - through.dot(direction) * direction)).norm(), 1e-12);
 
         gafro_msgs::PlaneStamped plane, plane_moved;
         plane.plane = toMsg(Plane<double>(a, b, c));
         tf2::doTransform(plane, plane_moved, t);
-        ASSERT_NEAR(plane_moved.plane.distance, m.apply(Plane<double>(a, b, c)).getDistance(), 1e-10);
+        const Vector3 normal = iso.linear() * position(plane.plane.normal);
+        ASSERT_LT((position(plane_moved.plane.normal) - normal).norm(), 1e-10);
+        ASSERT_NEAR(plane_moved.plane.distance, normal.dot(iso * a.getEuclideanPoint()), 1e-10);
 
         gafro_msgs::PointStamped point, point_moved;
         point.point = toMsg(a);
         tf2::doTransform(point, point_moved, t);
-        // Independent of gafro: Eigen's isometry of the transform message.
-        const auto &q = t.transform.rotation;
-        const Eigen::Isometry3d iso = Eigen::Translation3d(position(t.transform.translation)) * Eigen::Quaterniond(q.w, q.x, q.y, q.z);
         ASSERT_LT((position(point_moved.point.position) - iso * a.getEuclideanPoint()).norm(), 1e-12);
 
         gafro_msgs::PointPairStamped pair, pair_moved;
@@ -468,6 +492,37 @@ TEST(Tf2, DoTransformEqualsMotorApply)
             ASSERT_NEAR(all(Line<double>::bladeList()[i]), lm.vector()(i), 1e-12);
         }
         EXPECT_EQ(mv_moved.multivector.blades.size(), 5u + 10u);  // every blade of grades 1 (5) and 3 (10)
+        for (const int blade : { 7, 11, 13, 14 })  // the grade-3 blades without ei, which a moved line has not
+        {
+            ASSERT_NEAR(all(blade), 0.0, 1e-12);
+        }
+
+        // Grades 2 and 4 of a multivector: a point pair and a sphere.
+        gafro_msgs::MultivectorStamped pair_sphere, pair_sphere_moved;
+        const PointPair<double> pp(a, b);
+        const Sphere<double> ball(c, 0.4);
+        pair_sphere.multivector = toMsg(static_cast<const PointPair<double>::Base &>(pp));
+        const gafro_msgs::Multivector ball_blades = toMsg(static_cast<const Sphere<double>::Base &>(ball));
+        pair_sphere.multivector.blades.insert(pair_sphere.multivector.blades.end(), ball_blades.blades.begin(), ball_blades.blades.end());
+        pair_sphere.multivector.values.insert(pair_sphere.multivector.values.end(), ball_blades.values.begin(), ball_blades.values.end());
+        tf2::doTransform(pair_sphere, pair_sphere_moved, t);
+        const Eigen::Matrix<double, 32, 1> moved_blades = gafro_ros::coefficients(pair_sphere_moved.multivector);
+        const PointPair<double> ppm = m.apply(pp);
+        const Sphere<double> ballm = m.apply(ball);
+        for (int i = 0; i < PointPair<double>::size; ++i)
+        {
+            ASSERT_NEAR(moved_blades(PointPair<double>::bladeList()[i]), ppm.vector()(i), 1e-12);
+        }
+        for (int i = 0; i < Sphere<double>::size; ++i)
+        {
+            ASSERT_NEAR(moved_blades(Sphere<double>::bladeList()[i]), ballm.vector()(i), 1e-12);
+        }
+
+        // In and out may be one message.
+        gafro_msgs::SphereStamped same = sphere;
+        tf2::doTransform(same, same, t);
+        ASSERT_EQ(same.header.frame_id, "world");
+        ASSERT_LT((position(same.sphere.center) - position(expected.center)).norm(), 1e-12);
     }
 }
 

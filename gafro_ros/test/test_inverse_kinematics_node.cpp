@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl_parser/kdl_parser.hpp>
+#include <mutex>
 #include <random>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
@@ -218,20 +219,28 @@ TEST_F(InverseKinematicsNode, ReachesPrimitivesWithATool)
 
 TEST_F(InverseKinematicsNode, SolvesPosesPublishedOnItsTopic)
 {
-    sensor_msgs::JointState::ConstPtr solution;
-    const ros::Subscriber sub = node_.subscribe<sensor_msgs::JointState>(
-      "inverse_kinematics_node/joint_states", 10, [&](const sensor_msgs::JointState::ConstPtr &m) { solution = m; });
+    // Received on the spinner's thread, read on this one.
+    std::mutex mutex;
+    sensor_msgs::JointState::ConstPtr received;
+    const ros::Subscriber sub = node_.subscribe<sensor_msgs::JointState>("inverse_kinematics_node/joint_states", 10,
+                                                                         [&](const sensor_msgs::JointState::ConstPtr &m) {
+                                                                             const std::lock_guard<std::mutex> lock(mutex);
+                                                                             received = m;
+                                                                         });
+    const auto latest = [&] {
+        const std::lock_guard<std::mutex> lock(mutex);
+        return received;
+    };
     const ros::Publisher pub = node_.advertise<geometry_msgs::PoseStamped>("inverse_kinematics_node/target_pose", 1, true);
     const Eigen::Isometry3d target = kdl_->pose(randomConfiguration());
     geometry_msgs::PoseStamped message;
     message.header.frame_id = "panda_link0";
     message.pose = poseMsg(target);
-    const ros::Time sent = ros::Time::now();
     pub.publish(message);
-    for (int k = 0; k < 100 && !(solution && solution->header.stamp >= sent && poseError(kdl_->pose(*solution), target) < 1e-6); ++k)
+    sensor_msgs::JointState::ConstPtr solution;
+    for (int k = 0; k < 100 && !((solution = latest()) && poseError(kdl_->pose(*solution), target) < 1e-6); ++k)
     {
         ros::Duration(0.05).sleep();
-        ros::spinOnce();
     }
     ASSERT_TRUE(solution);
     EXPECT_LT(poseError(kdl_->pose(*solution), target), 1e-6);
@@ -287,6 +296,24 @@ TEST_F(InverseKinematicsNode, StillAnswersAfterTenThousandMalformedMessages)
         ASSERT_TRUE(pose_.call(srv)) << "call " << k;
         refused += srv.response.success ? 0 : 1;
         EXPECT_TRUE(std::isinf(srv.response.residual)) << srv.response.status;
+        if (k % 100 == 0)
+        {
+            // Primitive requests: oversized, empty, NaN.
+            gafro_msgs::ReachPrimitive reach;
+            reach.request.tool.points.resize(1);
+            if (k % 300 == 0)
+            {
+                reach.request.target.primitives.spheres.resize(2000);
+            }
+            else if (k % 300 == 100)
+            {
+                reach.request.target.primitives.points.resize(1);
+                reach.request.target.primitives.points[0].position.x = nan;
+            }
+            ASSERT_TRUE(primitive_.call(reach));
+            EXPECT_FALSE(reach.response.success);
+            EXPECT_EQ(reach.response.status.rfind("invalid_input: ", 0), 0u) << reach.response.status;
+        }
     }
     EXPECT_EQ(refused, 10000);
     // Still correct.

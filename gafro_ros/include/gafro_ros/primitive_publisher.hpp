@@ -29,8 +29,8 @@ namespace gafro_ros
                                                     const std::string &where = "primitives");
 
     /// Parameters: ~primitives (the list), ~frame (default "world"), ~rate (Hz, default 1). Publishes each
-    /// entry as its Stamped message on its topic and all entries of a frame together as a
-    /// PrimitivesStamped on `primitives`.
+    /// entry as its Stamped message on its own topic (latched; two entries on one topic are an error) and,
+    /// each period, all entries of a frame together as a PrimitivesStamped on `primitives`.
     class PrimitivePublisher
     {
       public:

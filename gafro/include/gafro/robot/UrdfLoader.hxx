@@ -6,6 +6,7 @@
 #include <gafro/robot/SystemLoader.hxx>
 #include <gafro/robot/UrdfLoader.hpp>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
@@ -19,7 +20,8 @@ namespace gafro
         class UrdfMessageCollector : public console_bridge::OutputHandler
         {
           public:
-            UrdfMessageCollector()
+            /// console_bridge's handler is one per process: one collector at a time.
+            UrdfMessageCollector() : lock_(mutex())
             {
                 console_bridge::useOutputHandler(this);
             }
@@ -43,6 +45,12 @@ namespace gafro
             }
 
           private:
+            static std::mutex &mutex()
+            {
+                static std::mutex m;
+                return m;
+            }
+            std::lock_guard<std::mutex> lock_;
             std::string errors_;
         };
 
@@ -95,7 +103,9 @@ namespace gafro
                 bool xacro = name.rfind("xacro:", 0) == 0;
                 for (const tinyxml2::XMLAttribute *a = e->FirstAttribute(); a != nullptr && !xacro; a = a->Next())
                 {
-                    xacro = std::string(a->Value()).find("${") != std::string::npos || std::string(a->Name()).rfind("xacro:", 0) == 0;
+                    const std::string value = a->Value();
+                    xacro = value.find("${") != std::string::npos || value.find("$(") != std::string::npos ||
+                            std::string(a->Name()).rfind("xacro:", 0) == 0;
                 }
                 if (xacro)
                 {

@@ -48,7 +48,13 @@ namespace gafro
     template <class T>
     Eigen::Matrix<T, 3, 1> Line<T>::getClosestPointToOrigin() const
     {
-        return getDirection().cross(getMoment());
+        // d x m with d = D / |D|, m = M / |D|: one norm instead of two.
+        const Eigen::Matrix<T, 3, 1> D(this->template get<blades::e01i>(), this->template get<blades::e02i>(), this->template get<blades::e03i>());
+        const Eigen::Matrix<T, 3, 1> M(this->template get<blades::e23i>(), -this->template get<blades::e13i>(), this->template get<blades::e12i>());
+        const T n2 = D.squaredNorm();
+        using std::sqrt;
+        detail::requireWeight(T(sqrt(n2)), this->maxAbsCoefficient(), "Line::getClosestPointToOrigin");
+        return D.cross(M) / n2;
     }
 
 }  // namespace gafro

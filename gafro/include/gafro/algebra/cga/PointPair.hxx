@@ -14,21 +14,27 @@ namespace gafro
     std::pair<Point<T>, Point<T>> PointPair<T>::getPoints() const
     {
         using std::sqrt;
-        const Multivector<T, blades::ei> ei(Eigen::Matrix<T, 1, 1>(T(1)));
-        const auto direction = leftContraction(ei, *this).evaluate();  // P1 - P2 for unit weights
-        const T square = (*this * *this).template value<blades::scalar>();
+        using Vector3 = Eigen::Matrix<T, 3, 1>;
+        // For PP = w P1 ^ P2 with d = x2 - x1 and centre c = (x1 + x2) / 2, the blades hold
+        //   e0k: D = w d,   e0i: s = w (h2 - h1) = D . c,   e_jk: the bivector of c x D,
+        //   e_ki: E = s c - (|c|^2 + rho^2) D / 2,   hi = |xi|^2 / 2, rho = |d| / 2,
+        // so that c and rho^2 follow without a product of multivectors, and PP^2 = |D|^2 rho^2.
+        const Vector3 D(this->template get<blades::e01>(), this->template get<blades::e02>(), this->template get<blades::e03>());
+        const Vector3 M(this->template get<blades::e23>(), -this->template get<blades::e13>(), this->template get<blades::e12>());
+        const Vector3 E(this->template get<blades::e1i>(), this->template get<blades::e2i>(), this->template get<blades::e3i>());
+        const T s = this->template get<blades::e0i>();
         const auto scale = this->maxAbsCoefficient();
-        detail::requireNonDegenerate(direction.maxAbsCoefficient(), scale, Tolerance<T>::degenerate(), "PointPair::getPoints");
-        if (!(valueOf(square) > Tolerance<T>::roundoff() * scale * scale))
+        const T D2 = D.squaredNorm();
+        detail::requireNonDegenerate(valueOf(T(sqrt(D2))), scale, Tolerance<T>::degenerate(), "PointPair::getPoints");
+        const Vector3 c = (D.cross(M) + s * D) / D2;
+        const T rho2 = T(-2) * (E - s * c).dot(D) / D2 - c.squaredNorm();
+        if (!(valueOf(T(D2 * rho2)) > Tolerance<T>::roundoff() * scale * scale))
         {
             throw std::domain_error("PointPair::getPoints: PP^2 is not positive beyond rounding: the pair is imaginary, its points "
                                     "coincide, or they are too close for their distance from the origin");
         }
-        const T root = sqrt(square);
-        const Multivector<T, blades::scalar> s(root);
-        const Point<T> first = selectGrade<1>((*this - s) * direction);
-        const Point<T> second = selectGrade<1>((*this + s) * direction);
-        return { first.normalized(), second.normalized() };
+        const Vector3 half = D * (sqrt(rho2) / sqrt(D2));
+        return { Point<T>(Vector3(c - half)), Point<T>(Vector3(c + half)) };
     }
 
     template <class T>
