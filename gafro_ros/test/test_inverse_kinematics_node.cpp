@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <gafro_msgs/ReachPrimitive.h>
 #include <gafro_msgs/SolveInverseKinematics.h>
+#include "kdl_frame.hpp"
+
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl_parser/kdl_parser.hpp>
@@ -48,16 +50,7 @@ namespace
             KDL::ChainFkSolverPos_recursive fk(chain_);
             KDL::Frame f;
             fk.JntToCart(q, f);
-            Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-            for (int r = 0; r < 3; ++r)
-            {
-                for (int c = 0; c < 3; ++c)
-                {
-                    x.linear()(r, c) = f.M(r, c);
-                }
-                x.translation()(r) = f.p(r);
-            }
-            return x;
+            return gafro_ros_test::toIsometry(f);
         }
 
       private:

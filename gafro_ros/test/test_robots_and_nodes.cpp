@@ -1,5 +1,7 @@
 // Robots from URDF text and robot_description, the solver behind the inverse-kinematics node, the
 // primitive list of the primitive publisher, and the urdf_to_yaml converter (run as a program).
+#include "kdl_frame.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -48,16 +50,7 @@ namespace
         kq.data = q;
         KDL::Frame f;
         fk.JntToCart(kq, f);
-        Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
-        for (int r = 0; r < 3; ++r)
-        {
-            for (int c = 0; c < 3; ++c)
-            {
-                x.linear()(r, c) = f.M(r, c);
-            }
-            x.translation()(r) = f.p(r);
-        }
-        return x;
+        return gafro_ros_test::toIsometry(f);
     }
 }  // namespace
 

@@ -1,5 +1,6 @@
 // rosrun gafro_ros inverse_kinematics_node: see gafro_ros/inverse_kinematics_node.hpp and the README.
 #include <gafro_ros/inverse_kinematics_node.hpp>
+#include <iostream>
 
 int main(int argc, char **argv)
 {
@@ -11,6 +12,8 @@ int main(int argc, char **argv)
     }
     catch (const std::exception &e)
     {
+        // Printed directly as well: the process ends now, before rosconsole's output may reach the terminal.
+        std::cerr << "inverse_kinematics_node: " << e.what() << std::endl;
         ROS_FATAL("inverse_kinematics_node: %s", e.what());
         return 1;
     }

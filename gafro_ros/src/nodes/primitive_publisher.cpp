@@ -1,5 +1,6 @@
 // rosrun gafro_ros primitive_publisher: see gafro_ros/primitive_publisher.hpp and the README.
 #include <gafro_ros/primitive_publisher.hpp>
+#include <iostream>
 
 int main(int argc, char **argv)
 {
@@ -11,6 +12,8 @@ int main(int argc, char **argv)
     }
     catch (const std::exception &e)
     {
+        // Printed directly as well: the process ends now, before rosconsole's output may reach the terminal.
+        std::cerr << "primitive_publisher: " << e.what() << std::endl;
         ROS_FATAL("primitive_publisher: %s", e.what());
         return 1;
     }

@@ -71,7 +71,8 @@ namespace gafro
         static Real degenerate()
         {
             using std::sqrt;
-            return sqrt(epsilon());
+            static const Real value = sqrt(epsilon());  // computed once: it is on the path of every accessor
+            return value;
         }
 
         /// Angle below which exp, log and their Jacobians switch to Taylor series, which are kept to the

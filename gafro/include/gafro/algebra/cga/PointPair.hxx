@@ -25,15 +25,17 @@ namespace gafro
         const T s = this->template get<blades::e0i>();
         const auto scale = this->maxAbsCoefficient();
         const T D2 = D.squaredNorm();
-        detail::requireNonDegenerate(valueOf(T(sqrt(D2))), scale, Tolerance<T>::degenerate(), "PointPair::getPoints");
-        const Vector3 c = (D.cross(M) + s * D) / D2;
-        const T rho2 = T(-2) * (E - s * c).dot(D) / D2 - c.squaredNorm();
+        const T length = sqrt(D2);
+        detail::requireNonDegenerate(valueOf(length), scale, Tolerance<T>::degenerate(), "PointPair::getPoints");
+        const T inverse = T(1) / D2;  // one division: the rest multiplies
+        const Vector3 c = (D.cross(M) + s * D) * inverse;
+        const T rho2 = T(-2) * (E - s * c).dot(D) * inverse - c.squaredNorm();
         if (!(valueOf(T(D2 * rho2)) > Tolerance<T>::roundoff() * scale * scale))
         {
             throw std::domain_error("PointPair::getPoints: PP^2 is not positive beyond rounding: the pair is imaginary, its points "
                                     "coincide, or they are too close for their distance from the origin");
         }
-        const Vector3 half = D * (sqrt(rho2) / sqrt(D2));
+        const Vector3 half = D * (sqrt(rho2) * length * inverse);
         return { Point<T>(Vector3(c - half)), Point<T>(Vector3(c + half)) };
     }
 
