@@ -198,8 +198,9 @@ namespace gafro_ros
         target_pose_subscriber_ = private_node_.subscribe("target_pose", 10, &InverseKinematicsNode::targetPoseCallback, this);
         pose_service_ = node_.advertiseService("solve_inverse_kinematics", &InverseKinematicsNode::solvePose, this);
         primitive_service_ = node_.advertiseService("reach_primitive", &InverseKinematicsNode::reachPrimitive, this);
-        ROS_INFO("inverse kinematics: %d joints from '%s' to '%s' (joint '%s'), %d restarts", solver_->getDoF(), solver_->getRootLink().c_str(),
-                 solver_->getEELink().c_str(), end_effector.c_str(), options_.restarts);
+        ROS_INFO("inverse kinematics: %d joints from '%s' to '%s' (joint '%s'), %d restarts, %zu joints off the chain held", solver_->getDoF(),
+                 solver_->getRootLink().c_str(), solver_->getEELink().c_str(), end_effector.c_str(), options_.restarts,
+                 solver_->getHeldJoints().size());
     }
 
     const ManipulatorSolver &InverseKinematicsNode::solver() const
@@ -249,7 +250,10 @@ namespace gafro_ros
 
     void InverseKinematicsNode::publish(const Eigen::VectorXd &q, const gafro_msgs::Primitives &target, const gafro_msgs::Primitives &tool)
     {
-        const sensor_msgs::JointState state = jointStateMsg(q);
+        // With the held joints, so that robot_state_publisher places every link.
+        sensor_msgs::JointState state = jointStateMsg(q);
+        state.name.insert(state.name.end(), solver_->getHeldJoints().begin(), solver_->getHeldJoints().end());
+        state.position.insert(state.position.end(), solver_->getHeldPositions().begin(), solver_->getHeldPositions().end());
         joint_states_publisher_.publish(state);
         geometry_msgs::PoseStamped pose;
         pose.header.stamp = state.header.stamp;

@@ -67,6 +67,49 @@ namespace gafro_ros
             return static_cast<int>(copy.getKinematicChain(joint).getMovingJoints().size());
         }
 
+        /// The system with every moving joint off the chain to `joint` turned into a fixed joint at its held
+        /// position (0 clamped into its limits); their names and positions are appended to `held`.
+        gafro::System<double> holdingOffChainJoints(const gafro::System<double> &system, const std::string &joint, std::vector<std::string> &held,
+                                                    std::vector<double> &positions)
+        {
+            gafro::System<double> copy = system;
+            copy.addKinematicChain(joint, joint);
+            const std::vector<std::string> &chain = copy.getKinematicChain(joint).getMovingJoints();
+            for (const auto &j : system.getJoints())
+            {
+                if (j.isMoving() && std::find(chain.begin(), chain.end(), j.getName()) == chain.end())
+                {
+                    held.push_back(j.getName());
+                    positions.push_back(std::clamp(0.0, j.getLimits().lower, j.getLimits().upper));
+                }
+            }
+            if (held.empty())
+            {
+                return system;
+            }
+            gafro::System<double> out(system.getName());
+            for (const auto &link : system.getLinks())
+            {
+                out.addLink(link);
+            }
+            for (const auto &j : system.getJoints())
+            {
+                const auto at = std::find(held.begin(), held.end(), j.getName());
+                if (at == held.end())
+                {
+                    out.addJoint(j);
+                    continue;
+                }
+                gafro::Joint<double> fixed(j.getName(), gafro::JointType::fixed);
+                fixed.setFrame(j.getMotor(positions[static_cast<std::size_t>(at - held.begin())]));
+                fixed.setParentLink(j.getParentLink());
+                fixed.setChildLink(j.getChildLink());
+                out.addJoint(fixed);
+            }
+            out.finalize();
+            return out;
+        }
+
         template <int... N>
         SolverVariant<N...> makeSolver(const gafro::System<double> &system, const std::string &joint, int dof)
         {
@@ -89,12 +132,13 @@ namespace gafro_ros
     }  // namespace
 
     ManipulatorSolver::ManipulatorSolver(const gafro::System<double> &system, const std::string &end_effector_joint)
-      : solver_(makeSolver<GAFRO_ROS_SOLVER_DOFS>(system, end_effector_joint, chainDoF(system, end_effector_joint))),
-        joint_names_(system.getJointNames()), root_(system.getRootLink()), ee_joint_(end_effector_joint),
-        ee_link_(system.getJoint(end_effector_joint).getChildLink())
+      : solver_(makeSolver<GAFRO_ROS_SOLVER_DOFS>(holdingOffChainJoints(system, end_effector_joint, held_, held_positions_), end_effector_joint,
+                                                  chainDoF(system, end_effector_joint))),
+        root_(system.getRootLink()), ee_joint_(end_effector_joint), ee_link_(system.getJoint(end_effector_joint).getChildLink())
     {
         std::visit(
           [&](const auto &s) {
+              joint_names_ = s.manipulator().getJointNames();
               lower_ = s.manipulator().getJointLimitsMin();
               upper_ = s.manipulator().getJointLimitsMax();
           },
@@ -124,6 +168,16 @@ namespace gafro_ros
     const std::string &ManipulatorSolver::getEELink() const
     {
         return ee_link_;
+    }
+
+    const std::vector<std::string> &ManipulatorSolver::getHeldJoints() const
+    {
+        return held_;
+    }
+
+    const std::vector<double> &ManipulatorSolver::getHeldPositions() const
+    {
+        return held_positions_;
     }
 
     const Eigen::VectorXd &ManipulatorSolver::getJointLimitsMin() const

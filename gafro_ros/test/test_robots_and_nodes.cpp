@@ -117,6 +117,31 @@ TEST(RobotDescription, PackageUrisResolveThroughRosPackages)
     EXPECT_EQ(unresolved, (std::vector<std::string>{ "package://no_such_package_anywhere/y.stl" }));
 }
 
+TEST(ManipulatorSolver, HoldsMovingJointsOffTheChain)
+{
+    // The Panda with a moving finger (prismatic, limits [0.01, 0.04]): the arm is solved, the finger held
+    // at the limit nearest to 0, and the pose checked by KDL on the original file (the finger is off the chain).
+    std::string text = read(robots + "/panda.urdf");
+    const std::string fixed_finger = "<joint name=\"panda_finger_joint1\" type=\"fixed\">";
+    ASSERT_NE(text.find(fixed_finger), std::string::npos);
+    text.replace(text.find(fixed_finger), fixed_finger.size(), "<joint name=\"panda_finger_joint1\" type=\"prismatic\">");
+    text.replace(text.find("lower=\"0.0\" upper=\"0.04\""), std::string("lower=\"0.0\"").size(), "lower=\"0.01\"");
+    const gafro::System<double> gripper = gafro::loadSystemFromUrdfString<double>(text, "panda with a moving finger");
+    EXPECT_EQ(gripper.getDoF(), 8);
+    const gafro_ros::ManipulatorSolver solver(gripper, "panda_hand_tcp_joint");
+    EXPECT_EQ(solver.getDoF(), 7);
+    EXPECT_EQ(solver.getHeldJoints(), (std::vector<std::string>{ "panda_finger_joint1" }));
+    EXPECT_EQ(solver.getHeldPositions(), (std::vector<double>{ 0.01 }));
+    Eigen::VectorXd q(7);
+    q << 0.3, -0.4, 0.2, -2.0, 0.1, 1.8, 0.5;
+    const Eigen::Isometry3d target = kdlPose(robots + "/panda.urdf", "panda_hand_tcp", q);
+    gafro::InverseKinematicsOptions<double> options;
+    options.restarts = 20;
+    const gafro_ros::InverseKinematicsSolution s = solver.solve(gafro::Motor<double>(target), solver.getNeutralConfiguration(), options);
+    ASSERT_TRUE(s.success()) << s.status;
+    EXPECT_LT((kdlPose(robots + "/panda.urdf", "panda_hand_tcp", s.q).matrix() - target.matrix()).cwiseAbs().maxCoeff(), 1e-8);
+}
+
 TEST(ManipulatorSolver, SolvesThePandaFromItsUrdfCheckedByKdl)
 {
     const std::string urdf = robots + "/panda.urdf";

@@ -66,8 +66,9 @@ namespace gafro_ros
         /// The numbers of moving joints a chain may have.
         static constexpr std::array<int, std::variant_size_v<SolverVariant<GAFRO_ROS_SOLVER_DOFS>>> supported_dofs = { GAFRO_ROS_SOLVER_DOFS };
 
-        /// Throws std::invalid_argument naming the joint when the system has no such joint, or the chain
-        /// has a number of moving joints not in supported_dofs, or moving joints off the chain.
+        /// Moving joints off the chain (a gripper's fingers) are held at 0, or at the limit nearest to 0:
+        /// getHeldJoints() names them. Throws std::invalid_argument naming the joint when the system has
+        /// no such joint, or the chain has a number of moving joints not in supported_dofs.
         ManipulatorSolver(const gafro::System<double> &system, const std::string &end_effector_joint);
 
         int getDoF() const;
@@ -76,6 +77,9 @@ namespace gafro_ros
         const std::string &getEEJoint() const;
         /// The end-effector frame's link (the end-effector joint's child).
         const std::string &getEELink() const;
+        /// The moving joints off the chain and the positions they are held at.
+        const std::vector<std::string> &getHeldJoints() const;
+        const std::vector<double> &getHeldPositions() const;
         const Eigen::VectorXd &getJointLimitsMin() const;
         const Eigen::VectorXd &getJointLimitsMax() const;
         /// q clamped into the joint limits.
@@ -99,6 +103,9 @@ namespace gafro_ros
       private:
         using Variant = SolverVariant<GAFRO_ROS_SOLVER_DOFS>;
 
+        /// Before solver_: the system it is made of has the held joints fixed.
+        std::vector<std::string> held_;
+        std::vector<double> held_positions_;
         Variant solver_;
         std::vector<std::string> joint_names_;
         std::string root_, ee_joint_, ee_link_;
