@@ -1,0 +1,191 @@
+#include "primitive_visual.hpp"
+
+#include <OgreSceneManager.h>
+#include <OgreSceneNode.h>
+#include <rviz/ogre_helpers/billboard_line.h>
+#include <rviz/ogre_helpers/mesh_shape.h>
+
+#include <algorithm>
+
+namespace gafro_rviz_plugins
+{
+    namespace
+    {
+        Ogre::Vector3 ogre(const Vector3 &v)
+        {
+            return { static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()) };
+        }
+
+        Vector3 eigen(const Ogre::Vector3 &v)
+        {
+            return { v.x, v.y, v.z };
+        }
+
+        /// Points are small spheres: a coarse tessellation is enough.
+        int pointResolution(const Style &style)
+        {
+            return std::min(style.resolution, 12);
+        }
+
+        struct Builder
+        {
+            const Style &style;
+            const Ray &focus;
+            Mesh &mesh;
+            Polylines &curves;
+
+            void operator()(const PointShape &s) const
+            {
+                appendSphere(mesh, s.position, 0.5 * style.point_size, pointResolution(style));
+            }
+
+            void operator()(const PointPairShape &s) const
+            {
+                appendSphere(mesh, s.first, 0.5 * style.point_size, pointResolution(style));
+                appendSphere(mesh, s.second, 0.5 * style.point_size, pointResolution(style));
+                curves.push_back({ s.first, s.second });
+            }
+
+            void operator()(const LineShape &s) const
+            {
+                const auto segment = lineSegment(s.point, s.direction, focus, style.line_length);
+                curves.push_back({ segment[0], segment[1] });
+            }
+
+            void operator()(const CircleShape &s) const
+            {
+                curves.push_back(circlePolyline(s.center, s.normal, s.radius, style.resolution));
+            }
+
+            void operator()(const PlaneShape &s) const
+            {
+                appendPlaneSquare(mesh, s.normal, s.distance, focus, style.plane_size);
+            }
+
+            void operator()(const SphereShape &s) const
+            {
+                appendSphere(mesh, s.center, s.radius, style.resolution);
+            }
+        };
+    }  // namespace
+
+    PrimitiveVisual::PrimitiveVisual(Ogre::SceneManager *scene_manager, Ogre::SceneNode *parent)
+      : scene_manager_(scene_manager), node_(parent->createChildSceneNode())
+    {}
+
+    PrimitiveVisual::~PrimitiveVisual()
+    {
+        surfaces_.reset();
+        curves_.reset();
+        scene_manager_->destroySceneNode(node_);
+    }
+
+    void PrimitiveVisual::setFramePose(const Ogre::Vector3 &position, const Ogre::Quaternion &orientation)
+    {
+        node_->setPosition(position);
+        node_->setOrientation(orientation);
+    }
+
+    void PrimitiveVisual::setShapes(std::vector<Shape> shapes)
+    {
+        shapes_ = std::move(shapes);
+    }
+
+    Ray PrimitiveVisual::toFrame(const Ray &focus) const
+    {
+        const Ogre::Quaternion inverse = node_->getOrientation().Inverse();
+        return { eigen(inverse * (ogre(focus.origin) - node_->getPosition())), eigen(inverse * ogre(focus.direction)) };
+    }
+
+    void PrimitiveVisual::build(const Style &style, const Ray &focus)
+    {
+        Mesh mesh;
+        Polylines curves;
+        const Ray local = toFrame(focus);
+        const Builder builder{ style, local, mesh, curves };
+        for (const Shape &shape : shapes_)
+        {
+            std::visit(builder, shape);
+        }
+
+        if (mesh.triangles.empty())
+        {
+            surfaces_.reset();
+        }
+        else
+        {
+            if (!surfaces_)
+            {
+                surfaces_ = std::make_unique<rviz::MeshShape>(scene_manager_, node_);
+            }
+            else
+            {
+                surfaces_->clear();
+            }
+            surfaces_->estimateVertexCount(mesh.positions.size());
+            surfaces_->beginTriangles();
+            for (std::size_t k = 0; k < mesh.positions.size(); ++k)
+            {
+                surfaces_->addVertex(ogre(mesh.positions[k]), ogre(mesh.normals[k]));
+            }
+            for (const auto &t : mesh.triangles)
+            {
+                surfaces_->addTriangle(t[0], t[1], t[2]);
+            }
+            surfaces_->endTriangles();
+        }
+
+        if (curves.empty())
+        {
+            curves_.reset();
+        }
+        else
+        {
+            if (!curves_)
+            {
+                curves_ = std::make_unique<rviz::BillboardLine>(scene_manager_, node_);
+            }
+            curves_->clear();
+            std::size_t longest = 0;
+            for (const auto &c : curves)
+            {
+                longest = std::max(longest, c.size());
+            }
+            curves_->setNumLines(static_cast<std::uint32_t>(curves.size()));
+            curves_->setMaxPointsPerLine(static_cast<std::uint32_t>(longest));
+            curves_->setLineWidth(static_cast<float>(style.line_width));
+            for (std::size_t k = 0; k < curves.size(); ++k)
+            {
+                if (k != 0)
+                {
+                    curves_->newLine();
+                }
+                for (const Vector3 &p : curves[k])
+                {
+                    curves_->addPoint(ogre(p), style.color);
+                }
+            }
+        }
+        setColor(style.color);
+    }
+
+    void PrimitiveVisual::setColor(const Ogre::ColourValue &color)
+    {
+        color_ = color;
+        if (surfaces_)
+        {
+            surfaces_->setColor(color.r, color.g, color.b, color.a);
+        }
+        if (curves_)
+        {
+            curves_->setColor(color.r, color.g, color.b, color.a);
+        }
+    }
+
+    bool PrimitiveVisual::followsFocus() const
+    {
+        return std::any_of(shapes_.begin(), shapes_.end(), [](const Shape &s) {
+            return std::holds_alternative<LineShape>(s) || std::holds_alternative<PlaneShape>(s);
+        });
+    }
+}  // namespace gafro_rviz_plugins

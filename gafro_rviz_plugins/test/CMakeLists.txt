@@ -1,0 +1,5 @@
+# Unit tests of the geometry and of reading messages (no OGRE, no display), and the headless rviz test.
+catkin_add_gtest(gafro_rviz_test_geometry test_geometry.cpp)
+target_link_libraries(gafro_rviz_test_geometry gafro_rviz_geometry gtest_main)
+catkin_add_gtest(gafro_rviz_test_primitive_shape test_primitive_shape.cpp)
+target_link_libraries(gafro_rviz_test_primitive_shape gafro_rviz_geometry gtest_main)
