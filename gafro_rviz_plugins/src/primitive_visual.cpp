@@ -1,5 +1,6 @@
 #include "primitive_visual.hpp"
 
+#include <OgreMaterial.h>
 #include <OgreSceneManager.h>
 #include <OgreSceneNode.h>
 #include <rviz/ogre_helpers/billboard_line.h>
@@ -117,6 +118,9 @@ namespace gafro_rviz_plugins
             if (!surfaces_)
             {
                 surfaces_ = std::make_unique<rviz::MeshShape>(scene_manager_, node_);
+                // Every surface is closed (spheres) or has a face each way (planes): back faces are hidden,
+                // otherwise a plane's two coincident faces fight over the depth buffer.
+                surfaces_->getMaterial()->setCullingMode(Ogre::CULL_CLOCKWISE);
             }
             else
             {

@@ -3,3 +3,8 @@ catkin_add_gtest(gafro_rviz_test_geometry test_geometry.cpp)
 target_link_libraries(gafro_rviz_test_geometry gafro_rviz_geometry gtest_main)
 catkin_add_gtest(gafro_rviz_test_primitive_shape test_primitive_shape.cpp)
 target_link_libraries(gafro_rviz_test_primitive_shape gafro_rviz_geometry gtest_main)
+
+# rviz under Xvfb with Mesa's software GL: every display loads, draws where its primitive projects, and
+# survives invalid messages.
+find_package(rostest REQUIRED)
+add_rostest(rviz_displays.test DEPENDENCIES gafro_rviz_plugins)
