@@ -3,8 +3,11 @@ project(gafro_examples LANGUAGES CXX)
 
 # The tutorial programs of the paper, built by catkin (or standalone against an installed gafro).
 # Inside a catkin workspace the toplevel has defined CATKIN_DEVEL_PREFIX before this file runs.
+# The ROS example (visualizing_geometric_primitives) is built when the workspace also has gafro_ros.
 if(DEFINED CATKIN_DEVEL_PREFIX)
   find_package(catkin REQUIRED COMPONENTS gafro)
+  find_package(catkin QUIET COMPONENTS gafro gafro_msgs gafro_ros roscpp sensor_msgs visualization_msgs)
+  set(GAFRO_EXAMPLES_ROS ${gafro_ros_FOUND})
   catkin_package(CATKIN_DEPENDS gafro)
 endif()
 if(NOT TARGET gafro::gafro)
@@ -40,6 +43,16 @@ foreach(example IN LISTS GAFRO_EXAMPLES)
   install(TARGETS ${example} RUNTIME DESTINATION lib/gafro_examples)
 endforeach()
 
+if(GAFRO_EXAMPLES_ROS)
+  set(CMAKE_CXX_STANDARD 20)
+  add_executable(visualizing_geometric_primitives src/ros/visualizing_geometric_primitives.cpp)
+  target_include_directories(visualizing_geometric_primitives PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(visualizing_geometric_primitives PRIVATE gafro::gafro ${catkin_LIBRARIES})
+  add_dependencies(visualizing_geometric_primitives ${catkin_EXPORTED_TARGETS})
+  install(TARGETS visualizing_geometric_primitives RUNTIME DESTINATION lib/gafro_examples)
+  install(DIRECTORY launch config DESTINATION share/gafro_examples)
+endif()
+
 # Each example is run by a test that requires exit code 0 and its closing check line.
 if(NOT DEFINED CATKIN_ENABLE_TESTING OR CATKIN_ENABLE_TESTING)
   enable_testing()
@@ -48,4 +61,12 @@ if(NOT DEFINED CATKIN_ENABLE_TESTING OR CATKIN_ENABLE_TESTING)
       COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${example}> "-DEXPECT=check ${example}: max error"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_output.cmake)
   endforeach()
+  if(GAFRO_EXAMPLES_ROS)
+    # Without ROS: the six solves and their independent check.
+    add_test(NAME gafro_example_visualizing_geometric_primitives
+      COMMAND ${CMAKE_COMMAND} "-DPROGRAM=$<TARGET_FILE:visualizing_geometric_primitives>;--check"
+              "-DEXPECT=check visualizing_geometric_primitives: max error" -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_output.cmake)
+    find_package(roslaunch REQUIRED)
+    roslaunch_add_file_check(launch)
+  endif()
 endif()
