@@ -2,7 +2,7 @@
 """Runs rviz on a private Xvfb display with Mesa's software GL and takes screenshots of it.
 
 As a module: HeadlessRviz (start, capture, stop) and the pixel helpers the rviz test uses.
-As a program: headless_rviz.py CONFIG OUTPUT.png [--wait S] [--size WxH] [--crop WxH+X+Y]
+As a program: headless_rviz.py CONFIG OUTPUT.png [--wait S] [--size WxH] [--render-area] [--width W]
 renders CONFIG (a ROS master must be running) and writes the screenshot.
 """
 import argparse
@@ -110,13 +110,27 @@ def read_ppm(data):
     return width, height, data[position + 1:position + 1 + 3 * width * height]
 
 
+def render_area(width, height, data, background=(48, 48, 48)):
+    """The render panel in a screenshot: the rows and columns mostly of rviz's background colour,
+    as (x0, x1, y0, y1), inclusive."""
+    import numpy
+    pixels = numpy.frombuffer(data, dtype=numpy.uint8).reshape(height, width, 3).astype(int)
+    mask = numpy.all(numpy.abs(pixels - numpy.array(background)) <= 1, axis=2)
+    rows = numpy.nonzero(mask.mean(axis=1) > 0.5)[0]
+    columns = numpy.nonzero(mask.mean(axis=0) > 0.5)[0]
+    if len(rows) == 0 or len(columns) == 0:
+        raise RuntimeError("no render area of the background colour %s in the screenshot" % (background,))
+    return columns.min(), columns.max(), rows.min(), rows.max()
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("config")
     parser.add_argument("output")
     parser.add_argument("--wait", type=float, default=10.0, help="seconds between rviz's start and the screenshot")
     parser.add_argument("--size", default="1024x768")
-    parser.add_argument("--crop", help="ImageMagick geometry WxH+X+Y cut out of the screenshot")
+    parser.add_argument("--render-area", action="store_true", help="keep only rviz's render panel")
+    parser.add_argument("--width", type=int, help="scale the image to this width")
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
     with HeadlessRviz(os.path.abspath(args.config), width, height, debug=False) as rviz:
@@ -125,9 +139,14 @@ def main():
             sys.stderr.write(rviz.log_text())
             sys.exit("rviz exited early")
         raw = os.path.join(rviz.directory, "shot.png")
-        rviz.capture(raw)
-        command = ["convert", raw] + (["-crop", args.crop, "+repage"] if args.crop else []) + ["-strip", args.output]
-        subprocess.run(command, check=True)
+        shot = rviz.capture(raw)
+        command = ["convert", raw]
+        if args.render_area:
+            x0, x1, y0, y1 = render_area(*shot)
+            command += ["-crop", "%dx%d+%d+%d" % (x1 - x0 + 1, y1 - y0 + 1, x0, y0), "+repage"]
+        if args.width:
+            command += ["-resize", "%dx" % args.width]
+        subprocess.run(command + ["-strip", args.output], check=True)
 
 
 if __name__ == "__main__":

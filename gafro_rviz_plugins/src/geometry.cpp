@@ -157,6 +157,31 @@ namespace gafro_rviz_plugins
         }
     }
 
+    std::vector<std::uint8_t> sphereImpostorTexture(int size)
+    {
+        std::vector<std::uint8_t> texels(static_cast<std::size_t>(4 * size * size));
+        for (int row = 0; row < size; ++row)
+        {
+            for (int column = 0; column < size; ++column)
+            {
+                // The texel's centre in the unit disc.
+                const double x = (column + 0.5) / size * 2.0 - 1.0;
+                const double y = (row + 0.5) / size * 2.0 - 1.0;
+                const double r2 = x * x + y * y;
+                std::uint8_t *t = &texels[static_cast<std::size_t>(4 * (row * size + column))];
+                if (r2 > 1.0)
+                {
+                    t[0] = t[1] = t[2] = t[3] = 0;
+                    continue;
+                }
+                const double shade = 0.3 + 0.7 * std::sqrt(1.0 - r2);
+                t[0] = t[1] = t[2] = static_cast<std::uint8_t>(std::lround(255.0 * shade));
+                t[3] = 255;
+            }
+        }
+        return texels;
+    }
+
     Ray defaultFocusRay()
     {
         return { Vector3::Zero(), Vector3(0.0, 0.0, -1.0) };

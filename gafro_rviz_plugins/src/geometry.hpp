@@ -69,6 +69,11 @@ namespace gafro_rviz_plugins
     /// 4 triangles), so that it is seen from either side.
     void appendPlaneSquare(Mesh &mesh, const Vector3 &normal, double distance, const Ray &ray, double size);
 
+    /// The RGBA texture (size x size, rows from the top) of a sphere seen from anywhere: a disc, opaque inside
+    /// the circle of radius size / 2 and transparent outside, white shaded by the light of the viewer (the
+    /// cosine between the view and the normal, with an ambient floor). Spheres drawn as billboards wear it.
+    std::vector<std::uint8_t> sphereImpostorTexture(int size);
+
     /// The ray through the origin looking down -z: the focus used when no camera is known.
     Ray defaultFocusRay();
 }  // namespace gafro_rviz_plugins

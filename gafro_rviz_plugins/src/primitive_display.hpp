@@ -15,6 +15,7 @@
 namespace rviz
 {
     class BoolProperty;
+    class EnumProperty;
     class ColorProperty;
     class FloatProperty;
     class IntProperty;
@@ -32,6 +33,10 @@ namespace gafro_rviz_plugins
         resolution = 1u << 4,
         all_features = (1u << 5) - 1,
     };
+
+    /// With Sphere Style "Auto", a display draws its spheres and points as billboards once its history holds
+    /// more than this many of them (meshes of that many spheres are slow on software renderers).
+    inline constexpr std::size_t auto_billboard_threshold = 200;
 
     template <class StampedMessage>
     class PrimitiveDisplay : public rviz::MessageFilterDisplay<StampedMessage>
@@ -52,6 +57,8 @@ namespace gafro_rviz_plugins
         void rebuildAll();
         void recolorAll();
         void trimHistory();
+        /// Whether spheres are billboards, from the Sphere Style and the number of spheres held.
+        bool wantBillboards() const;
         void report(rviz::StatusProperty::Level level, const std::string &name, const std::string &text);
 
         unsigned features_;
@@ -64,6 +71,8 @@ namespace gafro_rviz_plugins
         rviz::FloatProperty *plane_size_property_ = nullptr;
         rviz::IntProperty *resolution_property_ = nullptr;
         rviz::BoolProperty *follow_focus_property_ = nullptr;
+        rviz::EnumProperty *sphere_style_property_ = nullptr;
+        bool billboards_ = false;
 
         std::deque<std::unique_ptr<PrimitiveVisual>> visuals_;
         Ray built_focus_;

@@ -7,6 +7,7 @@
 #include <rviz/frame_manager.h>
 #include <rviz/properties/bool_property.h>
 #include <rviz/properties/color_property.h>
+#include <rviz/properties/enum_property.h>
 #include <rviz/properties/float_property.h>
 #include <rviz/properties/int_property.h>
 #include <rviz/view_controller.h>
@@ -42,7 +43,13 @@ namespace gafro_rviz_plugins
         history_property_ = new rviz::IntProperty("History Length", 1, "Number of messages drawn: the last N.", this);
         history_property_->setMin(1);
         history_property_->setMax(100000);
-        QObject::connect(history_property_, &rviz::Property::changed, this, [this] { trimHistory(); });
+        QObject::connect(history_property_, &rviz::Property::changed, this, [this] {
+            trimHistory();
+            if (wantBillboards() != billboards_)
+            {
+                rebuildAll();
+            }
+        });
 
         auto length = [this, &on_geometry](const char *name, float value, const char *description) {
             auto *p = new rviz::FloatProperty(name, value, description, this);
@@ -76,6 +83,19 @@ namespace gafro_rviz_plugins
             resolution_property_->setMin(minimum_resolution);
             resolution_property_->setMax(1024);
             QObject::connect(resolution_property_, &rviz::Property::changed, this, on_geometry);
+        }
+        if (features & (Feature::point_size | Feature::resolution))
+        {
+            sphere_style_property_ = new rviz::EnumProperty(
+              "Sphere Style", "Auto",
+              "How spheres and points are drawn: Meshes (tessellated at Resolution), Billboards (a shaded disc facing the "
+              "camera, two triangles each), or Auto: meshes, and billboards once the display holds more than " +
+                QString::number(auto_billboard_threshold) + " of them.",
+              this);
+            sphere_style_property_->addOption("Auto", 0);
+            sphere_style_property_->addOption("Meshes", 1);
+            sphere_style_property_->addOption("Billboards", 2);
+            QObject::connect(sphere_style_property_, &rviz::Property::changed, this, on_geometry);
         }
         if (features & (Feature::line_length | Feature::plane_size))
         {
@@ -112,6 +132,7 @@ namespace gafro_rviz_plugins
         if (line_width_property_) s.line_width = line_width_property_->getFloat();
         if (plane_size_property_) s.plane_size = plane_size_property_->getFloat();
         if (resolution_property_) s.resolution = resolution_property_->getInt();
+        s.sphere_billboards = billboards_;
         return s;
     }
 
@@ -151,10 +172,9 @@ namespace gafro_rviz_plugins
         {
             report(reading.shapes.empty() ? rviz::StatusProperty::Warn : rviz::StatusProperty::Ok, "Recognised", reading.description);
         }
-        if (reading.shapes.empty())
+        if (reading.shapes.empty() && !reading.problems.empty())
         {
-            report(rviz::StatusProperty::Error, "Message",
-                   reading.problems.empty() ? std::string("the message holds no primitive") : "not drawn: " + reading.problems.front());
+            report(rviz::StatusProperty::Error, "Message", "not drawn: " + reading.problems.front());
             return;
         }
         Ogre::Vector3 position;
@@ -168,6 +188,7 @@ namespace gafro_rviz_plugins
         this->deleteStatusStd("Transform");
         if (reading.problems.empty())
         {
+            // An empty scene is a scene: it replaces what the history held before.
             report(rviz::StatusProperty::Ok, "Message", std::to_string(reading.shapes.size()) + (reading.shapes.size() == 1 ? " primitive" : " primitives") + " drawn");
         }
         else
@@ -180,10 +201,18 @@ namespace gafro_rviz_plugins
         auto visual = std::make_unique<PrimitiveVisual>(this->context_->getSceneManager(), this->scene_node_);
         visual->setFramePose(position, orientation);
         visual->setShapes(reading.shapes);
-        built_focus_ = focus();
-        visual->build(style(), built_focus_);
+        PrimitiveVisual &added = *visual;
         visuals_.push_back(std::move(visual));
         trimHistory();
+        if (wantBillboards() != billboards_)
+        {
+            rebuildAll();  // builds the new visual too
+        }
+        else
+        {
+            built_focus_ = focus();
+            added.build(style(), built_focus_);
+        }
         this->context_->queueRender();
     }
 
@@ -213,8 +242,25 @@ namespace gafro_rviz_plugins
     }
 
     template <class StampedMessage>
+    bool PrimitiveDisplay<StampedMessage>::wantBillboards() const
+    {
+        const int style = sphere_style_property_ ? sphere_style_property_->getOptionInt() : 1;
+        if (style != 0)
+        {
+            return style == 2;
+        }
+        std::size_t n = 0;
+        for (const auto &visual : visuals_)
+        {
+            n += visual->roundShapeCount();
+        }
+        return n > auto_billboard_threshold;
+    }
+
+    template <class StampedMessage>
     void PrimitiveDisplay<StampedMessage>::rebuildAll()
     {
+        billboards_ = wantBillboards();
         const Style s = style();
         built_focus_ = focus();
         for (auto &visual : visuals_)

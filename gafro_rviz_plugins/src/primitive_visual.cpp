@@ -1,6 +1,12 @@
 #include "primitive_visual.hpp"
 
+#include <OgreBillboard.h>
+#include <OgreBillboardSet.h>
+#include <OgreHardwarePixelBuffer.h>
 #include <OgreMaterial.h>
+#include <OgreMaterialManager.h>
+#include <OgreTechnique.h>
+#include <OgreTextureManager.h>
 #include <OgreSceneManager.h>
 #include <OgreSceneNode.h>
 #include <rviz/ogre_helpers/billboard_line.h>
@@ -28,22 +34,72 @@ namespace gafro_rviz_plugins
             return std::min(style.resolution, 12);
         }
 
+        /// A sphere in the billboard set: its centre and radius.
+        using Disc = std::pair<Vector3, double>;
+
+        /// The billboard material (opaque: alpha-tested, depth-writing; or blended for Alpha < 1), made once.
+        const std::string &impostorMaterial(bool transparent)
+        {
+            static const std::string opaque = "gafro_rviz_plugins/SphereImpostor", blended = "gafro_rviz_plugins/SphereImpostorBlended";
+            auto &materials = Ogre::MaterialManager::getSingleton();
+            if (!materials.resourceExists(opaque, Ogre::ResourceGroupManager::DEFAULT_RESOURCE_GROUP_NAME))
+            {
+                constexpr int size = 128;
+                const std::vector<std::uint8_t> texels = sphereImpostorTexture(size);
+                Ogre::TexturePtr texture = Ogre::TextureManager::getSingleton().createManual(
+                  "gafro_rviz_plugins/SphereImpostorTexture", Ogre::ResourceGroupManager::DEFAULT_RESOURCE_GROUP_NAME, Ogre::TEX_TYPE_2D, size, size,
+                  0, Ogre::PF_BYTE_RGBA);
+                const Ogre::PixelBox box(size, size, 1, Ogre::PF_BYTE_RGBA, const_cast<std::uint8_t *>(texels.data()));
+                texture->getBuffer()->blitFromMemory(box);
+                for (const std::string *name : { &opaque, &blended })
+                {
+                    Ogre::MaterialPtr m = materials.create(*name, Ogre::ResourceGroupManager::DEFAULT_RESOURCE_GROUP_NAME);
+                    Ogre::Pass *pass = m->getTechnique(0)->getPass(0);
+                    pass->setLightingEnabled(false);
+                    pass->createTextureUnitState()->setTexture(texture);
+                    if (name == &opaque)
+                    {
+                        pass->setAlphaRejectSettings(Ogre::CMPF_GREATER_EQUAL, 128);
+                    }
+                    else
+                    {
+                        pass->setSceneBlending(Ogre::SBT_TRANSPARENT_ALPHA);
+                        pass->setDepthWriteEnabled(false);
+                    }
+                }
+            }
+            return transparent ? blended : opaque;
+        }
+
         struct Builder
         {
             const Style &style;
             const Ray &focus;
             Mesh &mesh;
             Polylines &curves;
+            std::vector<Disc> &discs;
+
+            void round(const Vector3 &centre, double radius, int resolution) const
+            {
+                if (style.sphere_billboards)
+                {
+                    discs.emplace_back(centre, radius);
+                }
+                else
+                {
+                    appendSphere(mesh, centre, radius, resolution);
+                }
+            }
 
             void operator()(const PointShape &s) const
             {
-                appendSphere(mesh, s.position, 0.5 * style.point_size, pointResolution(style));
+                round(s.position, 0.5 * style.point_size, pointResolution(style));
             }
 
             void operator()(const PointPairShape &s) const
             {
-                appendSphere(mesh, s.first, 0.5 * style.point_size, pointResolution(style));
-                appendSphere(mesh, s.second, 0.5 * style.point_size, pointResolution(style));
+                round(s.first, 0.5 * style.point_size, pointResolution(style));
+                round(s.second, 0.5 * style.point_size, pointResolution(style));
                 curves.push_back({ s.first, s.second });
             }
 
@@ -65,7 +121,7 @@ namespace gafro_rviz_plugins
 
             void operator()(const SphereShape &s) const
             {
-                appendSphere(mesh, s.center, s.radius, style.resolution);
+                round(s.center, s.radius, style.resolution);
             }
         };
     }  // namespace
@@ -78,7 +134,17 @@ namespace gafro_rviz_plugins
     {
         surfaces_.reset();
         curves_.reset();
+        destroyBillboards();
         scene_manager_->destroySceneNode(node_);
+    }
+
+    void PrimitiveVisual::destroyBillboards()
+    {
+        if (billboards_)
+        {
+            scene_manager_->destroyBillboardSet(billboards_);
+            billboards_ = nullptr;
+        }
     }
 
     void PrimitiveVisual::setFramePose(const Ogre::Vector3 &position, const Ogre::Quaternion &orientation)
@@ -102,8 +168,9 @@ namespace gafro_rviz_plugins
     {
         Mesh mesh;
         Polylines curves;
+        std::vector<Disc> discs;
         const Ray local = toFrame(focus);
-        const Builder builder{ style, local, mesh, curves };
+        const Builder builder{ style, local, mesh, curves, discs };
         for (const Shape &shape : shapes_)
         {
             std::visit(builder, shape);
@@ -137,6 +204,20 @@ namespace gafro_rviz_plugins
                 surfaces_->addTriangle(t[0], t[1], t[2]);
             }
             surfaces_->endTriangles();
+        }
+
+        destroyBillboards();
+        if (!discs.empty())
+        {
+            billboards_ = scene_manager_->createBillboardSet(discs.size());
+            billboards_->setMaterialName(impostorMaterial(style.color.a < 1.0f));
+            billboards_->setCullIndividually(false);
+            for (const auto &[centre, radius] : discs)
+            {
+                Ogre::Billboard *b = billboards_->createBillboard(ogre(centre), style.color);
+                b->setDimensions(static_cast<float>(2 * radius), static_cast<float>(2 * radius));
+            }
+            node_->attachObject(billboards_);
         }
 
         if (curves.empty())
@@ -184,6 +265,24 @@ namespace gafro_rviz_plugins
         {
             curves_->setColor(color.r, color.g, color.b, color.a);
         }
+        if (billboards_)
+        {
+            billboards_->setMaterialName(impostorMaterial(color.a < 1.0f));
+            for (unsigned k = 0; k < billboards_->getNumBillboards(); ++k)
+            {
+                billboards_->getBillboard(k)->setColour(color);
+            }
+        }
+    }
+
+    std::size_t PrimitiveVisual::roundShapeCount() const
+    {
+        std::size_t n = 0;
+        for (const Shape &s : shapes_)
+        {
+            n += std::holds_alternative<PointShape>(s) || std::holds_alternative<SphereShape>(s) ? 1 : std::holds_alternative<PointPairShape>(s) ? 2 : 0;
+        }
+        return n;
     }
 
     bool PrimitiveVisual::followsFocus() const

@@ -14,6 +14,7 @@
 
 namespace Ogre
 {
+    class BillboardSet;
     class SceneManager;
     class SceneNode;
 }  // namespace Ogre
@@ -35,6 +36,9 @@ namespace gafro_rviz_plugins
         double line_width = 0.01;   // lines, circles and the segment of a point pair
         double plane_size = 1.0;    // side of the square drawn of a plane
         int resolution = 32;        // segments of a circle, of a sphere around its axis
+        /// Spheres (and points) as camera-facing billboards wearing a shaded disc (2 triangles each) instead
+        /// of tessellated meshes: what keeps thousands of them interactive on a software renderer.
+        bool sphere_billboards = false;
     };
 
     class PrimitiveVisual
@@ -53,14 +57,18 @@ namespace gafro_rviz_plugins
         void setColor(const Ogre::ColourValue &color);
         /// True when it holds a line or a plane, whose drawn piece follows the focus.
         bool followsFocus() const;
+        /// The spheres and points it draws (what decides between meshes and billboards).
+        std::size_t roundShapeCount() const;
 
       private:
         Ray toFrame(const Ray &focus) const;
+        void destroyBillboards();
 
         Ogre::SceneManager *scene_manager_;
         Ogre::SceneNode *node_;
         std::unique_ptr<rviz::MeshShape> surfaces_;
         std::unique_ptr<rviz::BillboardLine> curves_;
+        Ogre::BillboardSet *billboards_ = nullptr;
         std::vector<Shape> shapes_;
         Ogre::ColourValue color_;
     };

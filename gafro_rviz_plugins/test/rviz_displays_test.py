@@ -9,7 +9,6 @@ the multivector is a sphere built here by a brute-force outer product of four po
 must leave rviz running, with the display reporting why.
 """
 import colorsys
-import itertools
 import os
 import sys
 import time
@@ -26,33 +25,11 @@ from std_msgs.msg import Float32, Header
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))
-from headless_rviz import HeadlessRviz  # noqa: E402
+import conformal  # noqa: E402
+from headless_rviz import HeadlessRviz, render_area  # noqa: E402
 
 SCALE = 80.0  # pixels per metre (displays.rviz)
 MARGIN = 4    # pixels of antialiasing allowed around a footprint
-
-
-# ---- a brute-force outer product in the null basis (e0 = 1, e1 = 2, e2 = 4, e3 = 8, ei = 16) ----
-def blade_sign(a, b):
-    """The sign of moving the vectors of blade b past those of blade a into ascending order."""
-    swaps = 0
-    a >>= 1
-    while a:
-        swaps += bin(a & b).count("1")
-        a >>= 1
-    return -1.0 if swaps % 2 else 1.0
-
-
-def outer(x, y):
-    result = {}
-    for (a, u), (b, v) in itertools.product(x.items(), y.items()):
-        if a & b == 0:
-            result[a | b] = result.get(a | b, 0.0) + blade_sign(a, b) * u * v
-    return result
-
-
-def conformal_point(p):
-    return {1: 1.0, 2: p[0], 4: p[1], 8: p[2], 16: 0.5 * (p[0] ** 2 + p[1] ** 2 + p[2] ** 2)}
 
 
 def point(x, y, z=0.0):
@@ -78,11 +55,8 @@ def scene():
     # The sphere of centre (-3.5, -2.2) and radius 0.6 as P1 ^ P2 ^ P3 ^ P4 of four of its points.
     c, r = (-3.5, -2.2, 0.0), 0.6
     points = [(c[0] + r, c[1], c[2]), (c[0], c[1] + r, c[2]), (c[0] - r, c[1], c[2]), (c[0], c[1], c[2] + r)]
-    sphere = conformal_point(points[0])
-    for p in points[1:]:
-        sphere = outer(sphere, conformal_point(p))
-    blades = sorted(b for b in sphere if abs(sphere[b]) > 1e-15)
-    items.append(("multivector", MultivectorStamped(header, Multivector(blades, [sphere[b] for b in blades])), "orange",
+    blades, values = conformal.blades_and_values(conformal.join(*points))
+    items.append(("multivector", MultivectorStamped(header, Multivector(blades, values)), "orange",
                   (-3.5, -2.2, 0.6, 0.6), 0.6))
     mixed = Primitives(points=[Point(point(0.5, -2.2))], spheres=[Sphere(point(3.5, -2.2), 0.5)])
     items.append(("primitives", PrimitivesStamped(header, mixed), "white", None, None))
@@ -188,7 +162,7 @@ class RvizDisplays(unittest.TestCase):
             return failures
         ox = float(numpy.median([o[0] for o in offsets]))
         oy = float(numpy.median([o[1] for o in offsets]))
-        x0, x1, y0, y1 = self.render_area(pixels)
+        x0, x1, y0, y1 = render_area(pixels.shape[1], pixels.shape[0], pixels.tobytes())
         if abs(ox - (x0 + x1) / 2) > 3 or abs(oy - (y0 + y1) / 2) > 3:
             failures.append("the origin projects to (%.0f, %.0f), not to the centre of the render area [%d, %d] x [%d, %d]" % (
                 ox, oy, x0, x1, y0, y1))
@@ -225,20 +199,12 @@ class RvizDisplays(unittest.TestCase):
         for cx, cy, radius in ((0.5, -2.2, 0.25), (3.5, -2.2, 0.5)):
             far &= (xs - (ox + cx * SCALE)) ** 2 + (ys - (oy - cy * SCALE)) ** 2 > (radius * SCALE + MARGIN) ** 2
         # The menu bar, toolbar and borders of the window are light grey-white too: only the render area counts.
-        x0, x1, y0, y1 = self.render_area(pixels)
+        x0, x1, y0, y1 = render_area(pixels.shape[1], pixels.shape[0], pixels.tobytes())
         far &= (xs > x0) & (xs < x1) & (ys > y0) & (ys < y1)
         if far.sum() > 10:
             failures.append("white: %d pixels away from the mixed message's primitives, e.g. at (%d, %d)" % (
                 far.sum(), xs[far][0], ys[far][0]))
         return failures
-
-    @staticmethod
-    def render_area(pixels):
-        """The render panel: the rows and columns mostly of the background colour (48, 48, 48)."""
-        background = numpy.all(numpy.abs(pixels.astype(int) - 48) <= 1, axis=2)
-        rows = numpy.nonzero(background.mean(axis=1) > 0.5)[0]
-        columns = numpy.nonzero(background.mean(axis=0) > 0.5)[0]
-        return columns.min(), columns.max(), rows.min(), rows.max()
 
     def test_3_invalid_messages_leave_rviz_running_with_an_error_status(self):
         header = Header(frame_id="world")

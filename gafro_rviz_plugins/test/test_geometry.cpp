@@ -198,3 +198,30 @@ TEST(Geometry, SphereMeshIsClosedOutwardAndEnclosesTheBall)
     EXPECT_EQ(two.positions.size(), 2 * first);
     EXPECT_GE(two.triangles.back()[0], first);
 }
+
+TEST(Geometry, SphereImpostorIsAShadedDisc)
+{
+    const int n = 64;
+    const auto t = sphereImpostorTexture(n);
+    ASSERT_EQ(t.size(), static_cast<std::size_t>(4 * n * n));
+    int opaque = 0;
+    for (int row = 0; row < n; ++row)
+    {
+        for (int column = 0; column < n; ++column)
+        {
+            const std::uint8_t *p = &t[static_cast<std::size_t>(4 * (row * n + column))];
+            const double x = column + 0.5 - n / 2.0, y = row + 0.5 - n / 2.0;
+            const bool inside = x * x + y * y <= n * n / 4.0;
+            EXPECT_EQ(p[3], inside ? 255 : 0);
+            EXPECT_TRUE(p[0] == p[1] && p[1] == p[2]);  // white: the colour comes from the primitive
+            opaque += inside;
+            if (inside && column + 1 < n && column + 0.5 >= n / 2.0 && p[7] == 255)
+            {
+                EXPECT_GE(p[0], p[4]);  // darker towards the rim
+            }
+        }
+    }
+    EXPECT_NEAR(opaque, M_PI * n * n / 4.0, 2.0 * n);  // the disc's area
+    const std::uint8_t *centre = &t[static_cast<std::size_t>(4 * (n / 2 * n + n / 2))];
+    EXPECT_GE(centre[0], 250);
+}
