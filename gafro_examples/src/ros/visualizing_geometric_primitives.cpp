@@ -119,10 +119,11 @@ namespace
         return m;
     }
 
+    /// Two lines: the task, then the solver's status, residual and iterations.
     std::string summary(const Task &task, const gafro_ros::InverseKinematicsSolution &s)
     {
         char text[256];
-        std::snprintf(text, sizeof text, "%s: %s, residual %.1e after %d iterations", task.description.c_str(), s.status.c_str(), s.residual,
+        std::snprintf(text, sizeof text, "%s\n%s, residual %.1e, %d iterations", task.description.c_str(), s.status.c_str(), s.residual,
                       s.iterations);
         return text;
     }
@@ -134,7 +135,7 @@ namespace
         for (const Task &task : tasks())
         {
             const auto s = solver.solve(task.tool, task.target, ready(), options());
-            std::cout << summary(task, s) << "\n";
+            std::cout << task.name << ": " << s.status << ", residual " << s.residual << ", " << s.iterations << " iterations\n";
             const Eigen::Isometry3d pose = examples::dhPose(s.q.head<7>());
             const bool inside = ((s.q - solver.getJointLimitsMin()).array() >= 0).all() && ((solver.getJointLimitsMax() - s.q).array() >= 0).all();
             log.add(task.name + ": Euclidean incidence at the DH pose", s.success() && inside ? task.error(pose.translation(), pose.linear().col(2)) : NAN);
@@ -165,7 +166,7 @@ int main(int argc, char **argv)
             {
                 shown.push_back(task);
                 solutions.push_back(solver.solve(task.tool, task.target, ready(), options()));
-                ROS_INFO_STREAM(summary(task, solutions.back()));
+                ROS_INFO_STREAM(task.name << ": " << solutions.back().status << ", residual " << solutions.back().residual);
             }
         }
         if (shown.empty())
@@ -196,9 +197,9 @@ int main(int argc, char **argv)
             text.header.stamp = now;
             text.ns = "status";
             text.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
-            text.pose.position.z = 1.25;
+            text.pose.position.z = 1.15;
             text.pose.orientation.w = 1.0;
-            text.scale.z = 0.05;
+            text.scale.z = 0.045;
             text.color.r = text.color.g = text.color.b = text.color.a = 1.0;
             text.text = summary(shown[k], solutions[k]);
             status.publish(text);
