@@ -25,7 +25,9 @@ target_link_libraries(gafro_rviz_plugins gafro_rviz_geometry ${catkin_LIBRARIES}
 
 install(TARGETS gafro_rviz_plugins LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES plugin_description.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/headless_rviz.py scripts/showcase.py scripts/measure_frame_rate.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/conformal.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   add_subdirectory(test)

@@ -3,6 +3,7 @@
 #   display_<kind>.png   each gafro rviz display on an example scene (gafro_rviz_plugins/scripts/showcase.py)
 #   franka_<target>.png  the Panda at each solution of the ROS example visualizing_geometric_primitives
 # Builds the workspace first if needed; starts its own ROS master on a private port.
+# Usage: make_screenshots.sh [displays|franka]   (default: both)
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 "$REPO/scripts/build.sh" >/dev/null
@@ -32,7 +33,10 @@ shoot() {  # config output
   log "wrote ${2#"$REPO"/}"
 }
 
-for kind in $(python3 "$TOOLS/showcase.py" kinds); do
+what="${1:-all}"
+[ "$what" = all ] || [ "$what" = displays ] || [ "$what" = franka ] || { echo "usage: $0 [displays|franka]" >&2; exit 2; }
+
+[ "$what" = franka ] || for kind in $(python3 "$TOOLS/showcase.py" kinds); do
   python3 "$TOOLS/showcase.py" config "$kind" "$TMP/$kind.rviz"
   python3 "$TOOLS/showcase.py" publish "$kind" >"$TMP/publish_$kind.log" 2>&1 &
   publisher=$!
@@ -42,7 +46,7 @@ done
 
 # The example's rviz config, without the Displays panel (the picture is the render area).
 config="$(rospack find gafro_examples)/config/visualizing_geometric_primitives.rviz"
-for target in point line plane sphere circle point_pair; do
+[ "$what" = displays ] || for target in point line plane sphere circle point_pair; do
   roslaunch gafro_examples visualizing_geometric_primitives.launch target:="$target" rviz:=false >"$TMP/launch_$target.log" 2>&1 &
   launch=$!
   shoot "$config" "$OUT/franka_$target.png"

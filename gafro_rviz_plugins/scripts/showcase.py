@@ -22,7 +22,7 @@ DISPLAYS = {
     "sphere": ("Sphere", "SphereStamped", "200; 40; 200", {"Resolution": 64}),
     "multivector": ("Multivector", "MultivectorStamped", "255; 140; 0", {"Line Width": 0.02, "Resolution": 64}),
     "primitives": ("Primitives", "PrimitivesStamped", "230; 230; 230", {"Point Size": 0.14, "Line Length": 2.5, "Line Width": 0.02,
-                                                                       "Plane Size": 1.0, "Resolution": 64, "Alpha": 0.9}),
+                                                                       "Plane Size": 2.6, "Resolution": 64, "Alpha": 0.9}),
 }
 
 
@@ -94,7 +94,7 @@ def scene(kind):
     if kind == "point":
         return [Point(P(math.cos(t), math.sin(t), 0.1 + 0.12 * t)) for t in (k * 0.6 for k in range(12))]
     if kind == "point_pair":
-        return [PointPair(P(-1.2, -0.6, 0.3), P(-0.4, -1.2, 1.1)), PointPair(P(0.2, 0.4, 0.2), P(1.1, 0.9, 0.8)),
+        return [PointPair(P(-1.2, -0.6, 0.3), P(-0.4, -1.2, 1.1)), PointPair(P(0.4, 0.9, 0.3), P(1.1, -0.3, 0.6)),
                 PointPair(P(-1.0, 1.0, 1.4), P(0.2, 1.4, 1.4))]
     if kind == "line":
         return [Line(P(0, 0, 0.5), V(1, 0, 0)), Line(P(0, 0, 0.5), V(0, 1, 0)), Line(P(0.6, -0.6, 0.0), unit(0, 0.3, 1))]
@@ -112,7 +112,7 @@ def scene(kind):
     if kind == "primitives":
         return [Primitives(points=[Point(P(0.9, -0.9, 0.2))], point_pairs=[PointPair(P(-1.0, -0.8, 0.2), P(-0.4, -1.1, 0.7))],
                            lines=[Line(P(0, 0, 1.6), V(1, 0, 0))], circles=[Circle(P(0, 0, 0.05), V(0, 0, 1), 1.3)],
-                           planes=[Plane(unit(-1, -1, 0.2), 1.1)], spheres=[Sphere(P(0, 0, 0.6), 0.5)])]
+                           planes=[Plane(unit(0.6, 0.8, 0), -1.3)], spheres=[Sphere(P(0, 0, 0.6), 0.5)])]
     raise SystemExit("unknown kind %r: expected one of %s" % (kind, " ".join(DISPLAYS)))
 
 
