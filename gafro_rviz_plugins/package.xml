@@ -17,6 +17,11 @@
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rospy</test_depend>
+  <!-- The headless rviz test: an X server, Mesa's software GL, ImageMagick's import, numpy. -->
+  <test_depend>xvfb</test_depend>
+  <test_depend>libgl1-mesa-dri</test_depend>
+  <test_depend>imagemagick</test_depend>
+  <test_depend>python3-numpy</test_depend>
 
   <export>
     <build_type>catkin</build_type>

@@ -51,7 +51,8 @@ class HeadlessRviz:
                     raise RuntimeError("Xvfb exited before it reported its display")
                 number += chunk
         self.display = ":" + number.decode().strip()
-        env = dict(os.environ, DISPLAY=self.display, LIBGL_ALWAYS_SOFTWARE="1")
+        # rosconsole writes to a file in blocks unless told to flush each line: the test reads the log live.
+        env = dict(os.environ, DISPLAY=self.display, LIBGL_ALWAYS_SOFTWARE="1", ROSCONSOLE_STDOUT_LINE_BUFFERED="1")
         if self.debug:
             console = os.path.join(self.directory, "rosconsole.config")
             with open(console, "w") as f:

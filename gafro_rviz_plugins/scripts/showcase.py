@@ -2,7 +2,7 @@
 """Example scenes for each gafro display: what scripts/make_screenshots.sh pictures.
 
   showcase.py config KIND OUTPUT.rviz   an rviz config with a grid and the KIND display on /showcase/KIND
-  showcase.py publish KIND              publishes KIND's scene (latched) until interrupted
+  showcase.py publish KIND              publishes KIND's scene twice a second until interrupted
   showcase.py kinds                     the kinds: point point_pair line circle plane sphere multivector primitives
 """
 import math

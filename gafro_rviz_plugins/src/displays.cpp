@@ -17,12 +17,12 @@ namespace gafro_rviz_plugins
     template class PrimitiveDisplay<gafro_msgs::MultivectorStamped>;
     template class PrimitiveDisplay<gafro_msgs::PrimitivesStamped>;
 
-    PointDisplay::PointDisplay() : PrimitiveDisplay(point_size | resolution, QColor(255, 0, 0)) {}
-    PointPairDisplay::PointPairDisplay() : PrimitiveDisplay(point_size | line_width | resolution, QColor(255, 255, 0)) {}
+    PointDisplay::PointDisplay() : PrimitiveDisplay(point_size | resolution | sphere_style, QColor(255, 0, 0)) {}
+    PointPairDisplay::PointPairDisplay() : PrimitiveDisplay(point_size | line_width | resolution | sphere_style, QColor(255, 255, 0)) {}
     LineDisplay::LineDisplay() : PrimitiveDisplay(line_length | line_width, QColor(0, 255, 0)) {}
     CircleDisplay::CircleDisplay() : PrimitiveDisplay(line_width | resolution, QColor(0, 255, 255)) {}
     PlaneDisplay::PlaneDisplay() : PrimitiveDisplay(plane_size, QColor(0, 0, 255)) {}
-    SphereDisplay::SphereDisplay() : PrimitiveDisplay(resolution, QColor(255, 0, 255)) {}
+    SphereDisplay::SphereDisplay() : PrimitiveDisplay(resolution | sphere_style, QColor(255, 0, 255)) {}
     MultivectorDisplay::MultivectorDisplay() : PrimitiveDisplay(all_features, QColor(255, 128, 0)) {}
     PrimitivesDisplay::PrimitivesDisplay() : PrimitiveDisplay(all_features, QColor(255, 255, 255)) {}
 }  // namespace gafro_rviz_plugins

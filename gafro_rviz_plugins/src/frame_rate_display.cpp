@@ -34,7 +34,18 @@ namespace gafro_rviz_plugins
 
     void FrameRateDisplay::advertise()
     {
-        publisher_ = update_nh_.advertise<std_msgs::Float32>(topic_property_->getStdString(), 1);
+        publisher_.shutdown();
+        try
+        {
+            publisher_ = update_nh_.advertise<std_msgs::Float32>(topic_property_->getStdString(), 1);
+            deleteStatus("Topic");
+        }
+        catch (const ros::Exception &e)
+        {
+            setStatus(rviz::StatusProperty::Error, "Topic",
+                      QString("'%1' is not a valid topic name (letters, digits, _ and /, not starting with a digit): %2")
+                        .arg(topic_property_->getString(), e.what()));
+        }
     }
 
     void FrameRateDisplay::onEnable()

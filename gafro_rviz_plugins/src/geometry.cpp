@@ -24,34 +24,23 @@ namespace gafro_rviz_plugins
         return { u, v };
     }
 
-    Eigen::Quaterniond rotationFromZ(const Vector3 &normal)
-    {
-        const auto [u, v] = tangentBasis(normal);
-        Eigen::Matrix3d r;
-        r.col(0) = u;
-        r.col(1) = v;
-        r.col(2) = normal;
-        return Eigen::Quaterniond(r).normalized();
-    }
-
     Vector3 closestPointOnLine(const Vector3 &point, const Vector3 &direction, const Ray &ray)
     {
-        // Minimise |point + s direction - (origin + t d)| over s and t (t unconstrained: the focus lies on
-        // the whole view line).
+        // Minimise |point + s direction - (origin + t d)| over s and t >= 0. Without the bound, the nearest
+        // points of the two lines; with t < 0 there, the bound is active and the nearest point of the line to
+        // the origin is the answer (as it is for parallel lines).
         const Vector3 d = ray.direction.normalized();
         const Vector3 w = point - ray.origin;
         const double b = direction.dot(d);
         const double denominator = 1.0 - b * b;
-        double s;
-        if (denominator < 1e-9)
+        const double foot = -w.dot(direction);
+        if (denominator < 1e-6)
         {
-            s = -w.dot(direction);
+            return point + foot * direction;
         }
-        else
-        {
-            s = (b * w.dot(d) - w.dot(direction)) / denominator;
-        }
-        return point + s * direction;
+        const double s = (b * w.dot(d) - w.dot(direction)) / denominator;
+        const double t = (w + s * direction).dot(d);
+        return point + (t >= 0.0 ? s : foot) * direction;
     }
 
     Vector3 closestPointOnPlane(const Vector3 &normal, double distance, const Ray &ray)

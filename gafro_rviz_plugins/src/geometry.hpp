@@ -42,11 +42,9 @@ namespace gafro_rviz_plugins
     /// normal = +z or -z it is (x, y) or (x, -y).
     std::pair<Vector3, Vector3> tangentBasis(const Vector3 &normal);
 
-    /// The rotation taking +z onto the unit vector `normal`; the half turn about x for normal = -z.
-    Eigen::Quaterniond rotationFromZ(const Vector3 &normal);
-
-    /// The point of the line through `point` along the unit `direction` nearest to the ray (the point at
-    /// the ray's origin's foot when line and ray are parallel).
+    /// The point of the line through `point` along the unit `direction` nearest to the ray (the foot of the
+    /// ray's origin when the nearest points of the two lines would lie behind the ray's origin, or when line and
+    /// ray are parallel to within a milliradian).
     Vector3 closestPointOnLine(const Vector3 &point, const Vector3 &direction, const Ray &ray);
 
     /// The point of the plane normal . x = distance (normal unit) where the ray meets it, or the foot of

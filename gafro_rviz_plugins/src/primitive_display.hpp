@@ -31,7 +31,8 @@ namespace gafro_rviz_plugins
         line_width = 1u << 2,
         plane_size = 1u << 3,
         resolution = 1u << 4,
-        all_features = (1u << 5) - 1,
+        sphere_style = 1u << 5,
+        all_features = (1u << 6) - 1,
     };
 
     /// With Sphere Style "Auto", a display draws its spheres and points as billboards once its history holds
@@ -53,7 +54,8 @@ namespace gafro_rviz_plugins
 
       private:
         Style style() const;
-        Ray focus() const;
+        /// Where the camera looks, in the fixed frame; none when Follow Camera is off.
+        std::optional<Ray> focus() const;
         void rebuildAll();
         void recolorAll();
         void trimHistory();
@@ -75,6 +77,5 @@ namespace gafro_rviz_plugins
         bool billboards_ = false;
 
         std::deque<std::unique_ptr<PrimitiveVisual>> visuals_;
-        Ray built_focus_;
     };
 }  // namespace gafro_rviz_plugins

@@ -29,7 +29,7 @@ namespace gafro_rviz_plugins
 
     template <class StampedMessage>
     PrimitiveDisplay<StampedMessage>::PrimitiveDisplay(unsigned features, const QColor &default_color)
-      : features_(features), built_focus_(defaultFocusRay())
+      : features_(features)
     {
         // Properties call back through lambdas: moc does not see templates, so this class has no slots.
         auto on_color = [this] { recolorAll(); };
@@ -65,7 +65,7 @@ namespace gafro_rviz_plugins
         {
             line_length_property_ = length("Line Length", 2.0f,
                                            "Length of the segment drawn of an infinite line (m), centred on the line's point nearest "
-                                           "to where the camera looks (or to the origin).");
+                                           "to the camera's line of sight (with Follow Camera off: near the origin of the message's frame).");
         }
         if (features & Feature::line_width)
         {
@@ -74,8 +74,8 @@ namespace gafro_rviz_plugins
         if (features & Feature::plane_size)
         {
             plane_size_property_ = length("Plane Size", 1.0f,
-                                          "Side of the square drawn of an infinite plane (m), centred where the camera looks at "
-                                          "the plane (or on the plane's point nearest to the origin).");
+                                          "Side of the square drawn of an infinite plane (m), centred where the camera's line of sight "
+                                          "meets the plane (with Follow Camera off: near the origin of the message's frame).");
         }
         if (features & Feature::resolution)
         {
@@ -84,7 +84,7 @@ namespace gafro_rviz_plugins
             resolution_property_->setMax(1024);
             QObject::connect(resolution_property_, &rviz::Property::changed, this, on_geometry);
         }
-        if (features & (Feature::point_size | Feature::resolution))
+        if (features & Feature::sphere_style)
         {
             sphere_style_property_ = new rviz::EnumProperty(
               "Sphere Style", "Auto",
@@ -100,7 +100,8 @@ namespace gafro_rviz_plugins
         if (features & (Feature::line_length | Feature::plane_size))
         {
             follow_focus_property_ = new rviz::BoolProperty(
-              "Follow Camera", true, "Centre the drawn pieces of lines and planes where the camera looks; otherwise near the origin.", this);
+              "Follow Camera", true,
+              "Centre the drawn pieces of lines and planes where the camera looks; otherwise near the origin of the message's frame.", this);
             QObject::connect(follow_focus_property_, &rviz::Property::changed, this, on_geometry);
         }
     }
@@ -137,21 +138,21 @@ namespace gafro_rviz_plugins
     }
 
     template <class StampedMessage>
-    Ray PrimitiveDisplay<StampedMessage>::focus() const
+    std::optional<Ray> PrimitiveDisplay<StampedMessage>::focus() const
     {
         if (!follow_focus_property_ || !follow_focus_property_->getBool() || !this->context_ || !this->context_->getViewManager())
         {
-            return defaultFocusRay();
+            return std::nullopt;
         }
         rviz::ViewController *view = this->context_->getViewManager()->getCurrent();
         Ogre::Camera *camera = view ? view->getCamera() : nullptr;
         if (!camera)
         {
-            return defaultFocusRay();
+            return std::nullopt;
         }
         const Ogre::Vector3 o = camera->getDerivedPosition();
         const Ogre::Vector3 d = camera->getDerivedDirection();
-        return { Vector3(o.x, o.y, o.z), Vector3(d.x, d.y, d.z) };
+        return Ray{ Vector3(o.x, o.y, o.z), Vector3(d.x, d.y, d.z) };
     }
 
     template <class StampedMessage>
@@ -181,11 +182,11 @@ namespace gafro_rviz_plugins
         Ogre::Quaternion orientation;
         if (!this->context_->getFrameManager()->getTransform(message->header, position, orientation))
         {
-            report(rviz::StatusProperty::Error, "Transform",
-                   "no transform from frame '" + message->header.frame_id + "' to the fixed frame '" + this->fixed_frame_.toStdString() + "'");
+            report(rviz::StatusProperty::Error, "Message",
+                   "not drawn: no transform from its frame '" + message->header.frame_id + "' to the fixed frame '" +
+                     this->fixed_frame_.toStdString() + "'");
             return;
         }
-        this->deleteStatusStd("Transform");
         if (reading.problems.empty())
         {
             // An empty scene is a scene: it replaces what the history held before.
@@ -210,8 +211,7 @@ namespace gafro_rviz_plugins
         }
         else
         {
-            built_focus_ = focus();
-            added.build(style(), built_focus_);
+            added.build(style(), focus());
         }
         this->context_->queueRender();
     }
@@ -223,18 +223,14 @@ namespace gafro_rviz_plugins
         {
             return;
         }
-        // Rebuild lines and planes when the camera has moved by more than a hundredth of the drawn size.
-        const Ray f = focus();
-        const double size = std::max(style().line_length, style().plane_size);
-        if ((f.origin - built_focus_.origin).norm() < 0.01 * size && (f.direction.normalized() - built_focus_.direction.normalized()).norm() < 1e-3)
-        {
-            return;
-        }
-        built_focus_ = f;
+        // Rebuild what holds lines and planes when the camera has moved by more than a hundredth of the
+        // drawn size since that visual was built.
+        const std::optional<Ray> f = focus();
         const Style s = style();
+        const double tolerance = 0.01 * std::max(s.line_length, s.plane_size);
         for (auto &visual : visuals_)
         {
-            if (visual->followsFocus())
+            if (visual->followsFocus() && !visual->builtFor(f, tolerance))
             {
                 visual->build(s, f);
             }
@@ -262,10 +258,10 @@ namespace gafro_rviz_plugins
     {
         billboards_ = wantBillboards();
         const Style s = style();
-        built_focus_ = focus();
+        const std::optional<Ray> f = focus();
         for (auto &visual : visuals_)
         {
-            visual->build(s, built_focus_);
+            visual->build(s, f);
         }
         if (this->context_)
         {

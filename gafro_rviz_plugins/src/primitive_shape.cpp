@@ -66,16 +66,16 @@ namespace gafro_rviz_plugins
         }
 
         template <class Message>
-        std::string radiusProblem(const Message &m, const char *kind)
+        std::string radiusProblem(const Message &m, const char *type, const char *kind)
         {
             if (m.radius < 0)
             {
-                return std::string("an imaginary ") + kind + " (radius " + number(m.radius) + ", squared radius " +
-                       number(-m.radius * m.radius) + "): it has no real points, nothing is drawn";
+                return std::string(type) + ".radius is " + number(m.radius) + ": an imaginary " + kind + " (squared radius " +
+                       number(-m.radius * m.radius) + ") has no real points, nothing is drawn";
             }
             if (m.radius == 0)
             {
-                return std::string("a ") + kind + " of radius 0: nothing is drawn";
+                return std::string(type) + ".radius is 0: a " + kind + " of no extent, nothing is drawn";
             }
             return {};
         }
@@ -88,12 +88,12 @@ namespace gafro_rviz_plugins
 
         std::string problemOf(const gafro_msgs::Circle &m)
         {
-            return radiusProblem(m, "circle");
+            return radiusProblem(m, "gafro_msgs/Circle", "circle");
         }
 
         std::string problemOf(const gafro_msgs::Sphere &m)
         {
-            return radiusProblem(m, "sphere");
+            return radiusProblem(m, "gafro_msgs/Sphere", "sphere");
         }
 
         template <class Message, class Gafro>
@@ -178,6 +178,7 @@ namespace gafro_rviz_plugins
                 reading.description = std::string("a ") + kind + " (grade " + std::to_string(g) + ")";
                 if (std::string problem = problemOf(message); !problem.empty())
                 {
+                    problem = "gafro_msgs/Multivector: " + reading.description + " that is not drawn: " + problem;
                     reading.description = problem;
                     reading.problems.push_back(problem);
                     return true;
@@ -199,11 +200,11 @@ namespace gafro_rviz_plugins
             const double a = c(e0);
             const Vector3 x(c(2), c(4), c(8));
             const double b = c(ei);
-            if (std::abs(a) > floor)
+            if (std::abs(a) > weight_floor * c.cwiseAbs().maxCoeff())
             {
                 const Vector3 centre = x / a;
                 const double r2 = centre.squaredNorm() - 2.0 * b / a;
-                if (std::abs(r2) <= recognition_tolerance * (1.0 + centre.squaredNorm()))
+                if (std::abs(r2) <= point_tolerance * (1.0 + centre.squaredNorm()))
                 {
                     reading.description = "a point (grade 1)";
                     reading.shapes.push_back(PointShape{ centre });
@@ -215,7 +216,7 @@ namespace gafro_rviz_plugins
                 }
                 else
                 {
-                    reading.description = "the dual of an imaginary sphere (grade 1, squared radius " + number(r2) +
+                    reading.description = "gafro_msgs/Multivector: the dual of an imaginary sphere (grade 1, squared radius " + number(r2) +
                                           "): it has no real points, nothing is drawn";
                     reading.problems.push_back(reading.description);
                 }
@@ -227,7 +228,7 @@ namespace gafro_rviz_plugins
                 reading.shapes.push_back(PlaneShape{ x.normalized(), b / x.norm() });
                 return;
             }
-            reading.description = "a multiple of ei, the point at infinity (grade 1): nothing is drawn";
+            reading.description = "gafro_msgs/Multivector: a multiple of ei, the point at infinity (grade 1): nothing is drawn";
             reading.problems.push_back(reading.description);
         }
     }  // namespace
@@ -279,7 +280,7 @@ namespace gafro_rviz_plugins
         const double scale = c.cwiseAbs().maxCoeff();
         if (scale == 0)
         {
-            reading.description = "the zero multivector: nothing is drawn";
+            reading.description = "gafro_msgs/Multivector: the zero multivector: nothing is drawn";
             reading.problems.push_back(reading.description);
             return reading;
         }
@@ -306,7 +307,7 @@ namespace gafro_rviz_plugins
                 list += (list.empty() ? "" : ", ") + std::to_string(g);
                 even = even && g % 2 == 0;
             }
-            reading.description = std::string("a multivector of mixed grades (") + list + ")" +
+            reading.description = std::string("gafro_msgs/Multivector: a multivector of mixed grades (") + list + ")" +
                                   (even ? ", even like a versor (rotor, translator, motor)" : "") + ": not a primitive, nothing is drawn";
             reading.problems.push_back(reading.description);
             return reading;
@@ -348,7 +349,7 @@ namespace gafro_rviz_plugins
             static const char *const what[] = { "a scalar", "", "a grade-2 multivector that is not a real point pair (an imaginary pair, a dual line, a bivector)",
                                                 "a grade-3 multivector that is neither a line nor a circle",
                                                 "a grade-4 multivector that is neither a plane nor a sphere", "a multiple of the pseudoscalar" };
-            reading.description = std::string(what[g]) + ": nothing is drawn";
+            reading.description = std::string("gafro_msgs/Multivector: ") + what[g] + ": nothing is drawn";
             reading.problems.push_back(reading.description);
         }
         return reading;

@@ -69,14 +69,20 @@ namespace gafro_rviz_plugins
         std::vector<Shape> shapes;
         /// One line per element that is not drawn, naming it and saying why.
         std::vector<std::string> problems;
-        /// For a multivector: what it was recognised as ("a circle (grade 3)", "a motor-like even
-        /// multivector (grades 0, 2, 4): not a primitive").
+        /// For a multivector: what it was recognised as ("a circle (grade 3)", "gafro_msgs/Multivector: a
+        /// multivector of mixed grades (0, 2, 4), even like a versor (rotor, translator, motor): not a
+        /// primitive, nothing is drawn").
         std::string description;
     };
 
     /// A multivector is recognised as a primitive when rebuilding that primitive from the Euclidean data
     /// read off it gives the multivector back up to a scalar factor, with a relative error below this.
     inline constexpr double recognition_tolerance = 1e-6;
+    /// A grade-1 multivector with weight w (its e0 coefficient) is the point c when its squared radius
+    /// |c|^2 - 2 b / w is below this times 1 + |c|^2 (0.1 mm at 10 m); otherwise the dual of a sphere.
+    inline constexpr double point_tolerance = 1e-10;
+    /// A weight below this times the largest coefficient is zero: the vector is the dual of a plane.
+    inline constexpr double weight_floor = 1e-9;
 
     Reading read(const gafro_msgs::Point &message);
     Reading read(const gafro_msgs::PointPair &message);

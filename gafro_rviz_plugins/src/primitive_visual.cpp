@@ -164,12 +164,23 @@ namespace gafro_rviz_plugins
         return { eigen(inverse * (ogre(focus.origin) - node_->getPosition())), eigen(inverse * ogre(focus.direction)) };
     }
 
-    void PrimitiveVisual::build(const Style &style, const Ray &focus)
+    bool PrimitiveVisual::builtFor(const std::optional<Ray> &focus, double tolerance) const
     {
+        if (focus.has_value() != built_focus_.has_value())
+        {
+            return false;
+        }
+        return !focus || ((focus->origin - built_focus_->origin).norm() <= tolerance &&
+                          (focus->direction.normalized() - built_focus_->direction.normalized()).norm() <= 1e-3);
+    }
+
+    void PrimitiveVisual::build(const Style &style, const std::optional<Ray> &focus)
+    {
+        built_focus_ = focus;
         Mesh mesh;
         Polylines curves;
         std::vector<Disc> discs;
-        const Ray local = toFrame(focus);
+        const Ray local = focus ? toFrame(*focus) : defaultFocusRay();
         const Builder builder{ style, local, mesh, curves, discs };
         for (const Shape &shape : shapes_)
         {

@@ -8,6 +8,7 @@
 #include <OgreVector3.h>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "primitive_shape.hpp"
@@ -52,8 +53,11 @@ namespace gafro_rviz_plugins
         /// The pose of the message's frame in rviz's fixed frame.
         void setFramePose(const Ogre::Vector3 &position, const Ogre::Quaternion &orientation);
         void setShapes(std::vector<Shape> shapes);
-        /// Builds the Ogre geometry; `focus` (in the fixed frame) centres the pieces of lines and planes.
-        void build(const Style &style, const Ray &focus);
+        /// Builds the Ogre geometry; `focus` (in the fixed frame) centres the pieces of lines and planes,
+        /// without one they are centred near the origin of the message's frame (defaultFocusRay there).
+        void build(const Style &style, const std::optional<Ray> &focus);
+        /// Whether the pieces of its lines and planes were centred for a focus within `tolerance` of this one.
+        bool builtFor(const std::optional<Ray> &focus, double tolerance) const;
         void setColor(const Ogre::ColourValue &color);
         /// True when it holds a line or a plane, whose drawn piece follows the focus.
         bool followsFocus() const;
@@ -71,5 +75,6 @@ namespace gafro_rviz_plugins
         Ogre::BillboardSet *billboards_ = nullptr;
         std::vector<Shape> shapes_;
         Ogre::ColourValue color_;
+        std::optional<Ray> built_focus_;
     };
 }  // namespace gafro_rviz_plugins

@@ -8,20 +8,26 @@ projects is computed here from its definition (the sphere's centre and radius, t
 the multivector is a sphere built here by a brute-force outer product of four points. Then invalid messages
 must leave rviz running, with the display reporting why.
 """
-import colorsys
 import os
 import sys
 import time
 import unittest
 
-import numpy
-import rospy
-import rostest
-from geometry_msgs.msg import Point as PointMsg, Vector3
+# catkin caches the test environment when the workspace is configured; in a fresh workspace the devel space's
+# Python folder (with the gafro_msgs modules) does not exist yet then, so its path is added here.
+for prefix in filter(None, os.environ.get("CMAKE_PREFIX_PATH", "").split(":")):
+    folder = os.path.join(prefix, "lib", "python3", "dist-packages")
+    if os.path.isdir(folder) and folder not in sys.path:
+        sys.path.append(folder)
+
+import numpy  # noqa: E402
+import rospy  # noqa: E402
+import rostest  # noqa: E402
+from geometry_msgs.msg import Point as PointMsg, Vector3  # noqa: E402
 from gafro_msgs.msg import (Circle, CircleStamped, Line, LineStamped, Multivector, MultivectorStamped, Plane, PlaneStamped,
                             Point, PointPair, PointPairStamped, PointStamped, Primitives, PrimitivesStamped, Sphere,
-                            SphereStamped)
-from std_msgs.msg import Float32, Header
+                            SphereStamped)  # noqa: E402
+from std_msgs.msg import Float32, Header  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "scripts"))

@@ -49,19 +49,6 @@ TEST(Geometry, TangentBasisIsRightHandedAndOrthonormalForEveryNormal)
     }
 }
 
-TEST(Geometry, RotationFromZTakesZOntoTheNormalIncludingTheHalfTurn)
-{
-    for (const Vector3 &n : testNormals())
-    {
-        const Eigen::Quaterniond q = rotationFromZ(n);
-        EXPECT_NEAR(q.norm(), 1.0, 1e-12);
-        EXPECT_LT((q * Vector3::UnitZ() - n).norm(), 1e-12) << n.transpose();
-    }
-    // -z: a rotation by pi.
-    EXPECT_NEAR(Eigen::AngleAxisd(rotationFromZ(-Vector3::UnitZ())).angle(), M_PI, 1e-12);
-    EXPECT_NEAR(Eigen::AngleAxisd(rotationFromZ(Vector3::UnitZ())).angle(), 0.0, 1e-12);
-}
-
 TEST(Geometry, LineSegmentIsCentredOnThePointNearestTheViewLine)
 {
     std::mt19937 rng(3);
@@ -74,25 +61,24 @@ TEST(Geometry, LineSegmentIsCentredOnThePointNearestTheViewLine)
         const Vector3 q = closestPointOnLine(p, d, ray);
         // On the line.
         EXPECT_LT((q - p).cross(d).norm(), 1e-9);
-        // The shortest connection to the view line is perpendicular to both lines.
+        // No point of the line is nearer to the ray (brute force around q, near and far).
         const Vector3 e = ray.direction.normalized();
-        const Vector3 w = q - ray.origin;
-        const Vector3 connection = w - w.dot(e) * e;
-        if (std::abs(d.dot(e)) < 0.999)
+        auto distance = [&](const Vector3 &x) {
+            const Vector3 w = x - ray.origin;
+            return (w - std::max(0.0, w.dot(e)) * e).norm();
+        };
+        for (double s : { -1e-4, 1e-4, -1e-2, 1e-2, -0.5, 0.5, -10.0, 10.0 })
         {
-            EXPECT_NEAR(connection.dot(d), 0.0, 1e-9);
-        }
-        // No point of the line is nearer to the view line (brute force around q).
-        for (double s : { -1e-3, 1e-3, -0.5, 0.5 })
-        {
-            const Vector3 r = q + s * d - ray.origin;
-            EXPECT_GE((r - r.dot(e) * e).norm(), connection.norm() - 1e-12);
+            EXPECT_GE(distance(q + s * d), distance(q) - 1e-12) << k;
         }
         const auto segment = lineSegment(p, d, ray, 3.0);
         EXPECT_NEAR((segment[1] - segment[0]).norm(), 3.0, 1e-12);
         EXPECT_LT((0.5 * (segment[0] + segment[1]) - q).norm(), 1e-12);
         EXPECT_LT(((segment[1] - segment[0]).normalized() - d).norm(), 1e-12);
     }
+    // A line behind the camera: centred on its point nearest to the camera, not behind it.
+    const Ray forward{ Vector3(0, 0, 0), Vector3(1, 0, 0) };
+    EXPECT_LT((closestPointOnLine(Vector3(-5, 0, 1), Vector3(0.6, 0.8, 0), forward) - Vector3(-5, 0, 1) - 3.0 * Vector3(0.6, 0.8, 0)).norm(), 1e-12);
     // A line parallel to the view line: centred on the foot of the ray's origin.
     const Ray down{ Vector3(1, 2, 10), Vector3(0, 0, -1) };
     EXPECT_LT((closestPointOnLine(Vector3(1, 2, 0), Vector3::UnitZ(), down) - Vector3(1, 2, 10)).norm(), 1e-12);

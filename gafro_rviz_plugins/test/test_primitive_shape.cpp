@@ -103,7 +103,7 @@ TEST(ReadTyped, BadMessagesAreProblemsNamingTheField)
     sphere.radius = -0.5;
     r = read(sphere);
     EXPECT_TRUE(r.shapes.empty());
-    EXPECT_NE(r.problems.at(0).find("imaginary sphere"), std::string::npos) << r.problems[0];
+    EXPECT_NE(r.problems.at(0).find("gafro_msgs/Sphere.radius is -0.5: an imaginary sphere"), std::string::npos) << r.problems[0];
 
     gafro_msgs::Line line;
     line.direction = vector(0, 0, 0);
@@ -199,6 +199,13 @@ TEST(ReadMultivector, DualFormsAndNonPrimitivesSayWhatTheyAre)
     ASSERT_EQ(r.shapes.size(), 1u) << r.description;
     EXPECT_NEAR(std::get<SphereShape>(r.shapes[0]).radius, 0.5, 1e-12);
     EXPECT_NE(r.description.find("dual of a sphere"), std::string::npos);
+
+    // A sphere of 5 mm radius 10 m away is a sphere, not a point.
+    dual.blades = { 1, 2, 16 };
+    dual.values = { 1, 10, 0.5 * (100 - 0.005 * 0.005) };
+    r = read(dual);
+    ASSERT_EQ(r.shapes.size(), 1u) << r.description;
+    EXPECT_NEAR(std::get<SphereShape>(r.shapes[0]).radius, 0.005, 1e-9);
 
     // n + d ei: the plane z = 2.
     dual.blades = { 8, 16 };

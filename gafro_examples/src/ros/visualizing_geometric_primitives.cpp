@@ -28,6 +28,7 @@
 #include <sensor_msgs/JointState.h>
 #include <visualization_msgs/Marker.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -158,6 +159,10 @@ int main(int argc, char **argv)
         const gafro_ros::ManipulatorSolver solver(gafro_ros::loadSystemFromParameter(node), private_node.param<std::string>("end_effector_joint", "panda_hand_tcp_joint"));
         const std::string only = private_node.param<std::string>("target", "all");
         const double period = private_node.param("period", 4.0);
+        if (!(period > 0.0) || !std::isfinite(period))
+        {
+            throw std::invalid_argument("~period is " + std::to_string(period) + ": expected a positive number of seconds");
+        }
         std::vector<Task> shown;
         std::vector<gafro_ros::InverseKinematicsSolution> solutions;
         for (const Task &task : tasks())
