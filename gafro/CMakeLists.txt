@@ -21,7 +21,9 @@ target_include_directories(gafro INTERFACE
 target_link_libraries(gafro INTERFACE Eigen3::Eigen)
 
 # Robot files (YAML, with yaml-cpp): loadSystem, FrankaEmikaRobot, UR5. The shipped files are found through
-# GAFRO_ROBOT_DIRECTORY, the source tree when built, the install tree when installed.
+# GAFRO_ROBOT_DIRECTORY, the source tree when built, the install tree when installed ($<INSTALL_PREFIX> is where
+# the package is found, so a prefix chosen at install time or a moved installation works; the environment
+# variable GAFRO_ROBOT_DIRECTORY overrides, and without the target the headers look beside themselves).
 find_package(yaml-cpp QUIET)
 if(yaml-cpp_FOUND)
   target_link_libraries(gafro INTERFACE yaml-cpp)
@@ -30,7 +32,7 @@ endif()
 include(GNUInstallDirs)
 target_compile_definitions(gafro INTERFACE
   $<BUILD_INTERFACE:GAFRO_ROBOT_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/robots">
-  $<INSTALL_INTERFACE:GAFRO_ROBOT_DIRECTORY="${CMAKE_INSTALL_FULL_DATADIR}/gafro/robots">)
+  $<INSTALL_INTERFACE:GAFRO_ROBOT_DIRECTORY="$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/gafro/robots">)
 # Only the language level is required of users; no optimisation or architecture flags.
 target_compile_features(gafro INTERFACE cxx_std_20)
 
@@ -66,9 +68,12 @@ configure_package_config_file(cmake/gafroConfig.cmake.in ${CMAKE_CURRENT_BINARY_
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gafroConfigVersion.cmake COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gafroConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/gafroConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gafro)
+configure_file(cmake/gafro.pc.in ${CMAKE_CURRENT_BINARY_DIR}/gafro.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gafro.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 
 option(GAFRO_BUILD_TESTS "Build the gafro tests" ON)
-option(GAFRO_BUILD_BENCHMARKS "Build the gafro benchmarks (needs Google Benchmark)" ON)
+# The benchmarks are built only on request (scripts/run_benchmarks.sh asks): they are no test.
+option(GAFRO_BUILD_BENCHMARKS "Build the gafro benchmarks (needs Google Benchmark)" OFF)
 
 if(GAFRO_BUILD_TESTS AND (NOT GAFRO_CATKIN OR CATKIN_ENABLE_TESTING))
   if(NOT GAFRO_CATKIN)

@@ -3,7 +3,7 @@
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 PACKAGES=(
-  g++ cmake make
+  g++ cmake make pkgconf
   catkin ros-core-dev python3-rostest
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev

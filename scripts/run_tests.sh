@@ -14,12 +14,28 @@ catkin_test_results build/test_results
 log "CTest: compile-fail tests and tutorial programs"
 (cd build && ctest --output-on-failure -j"$JOBS")
 
-log "standalone CMake package: install gafro and build a consumer with find_package(gafro)"
+log "standalone CMake package: install with --prefix, move the installation, find it with find_package and pkg-config"
 rm -rf "$WORKSPACE/standalone"
-cmake -S "$REPO/gafro" -B "$WORKSPACE/standalone/gafro" -DGAFRO_BUILD_TESTS=OFF -DGAFRO_BUILD_BENCHMARKS=OFF \
-  -DCMAKE_INSTALL_PREFIX="$WORKSPACE/standalone/prefix" >/dev/null
-cmake --install "$WORKSPACE/standalone/gafro" >/dev/null
+mkdir -p "$WORKSPACE/standalone"
+# The README's commands: configure with the default prefix, choose the prefix at install time.
+cmake -S "$REPO/gafro" -B "$WORKSPACE/standalone/gafro" -DGAFRO_BUILD_TESTS=OFF >/dev/null
+cmake --install "$WORKSPACE/standalone/gafro" --prefix "$WORKSPACE/standalone/installed" >/dev/null
+# A moved installation must still find its robot files.
+mv "$WORKSPACE/standalone/installed" "$WORKSPACE/standalone/prefix"
 cmake -S "$REPO/gafro_examples" -B "$WORKSPACE/standalone/examples" -DCMAKE_PREFIX_PATH="$WORKSPACE/standalone/prefix" \
   -DCATKIN_ENABLE_TESTING=OFF >/dev/null
 cmake --build "$WORKSPACE/standalone/examples" --target demo -j"$JOBS" >/dev/null
 "$WORKSPACE/standalone/examples/demo" | tail -n 1
+# Without CMake: pkg-config's flags only.
+export PKG_CONFIG_PATH="$WORKSPACE/standalone/prefix/share/pkgconfig"
+# shellcheck disable=SC2046
+c++ -std=c++20 -O1 $(pkg-config --cflags gafro) "$REPO/gafro/tests/install/robot_directory_consumer.cpp" \
+  -o "$WORKSPACE/standalone/consumer" $(pkg-config --libs gafro)
+"$WORKSPACE/standalone/consumer"
+# GAFRO_ROBOT_DIRECTORY overrides, and a wrong one is an error that names it.
+GAFRO_ROBOT_DIRECTORY="$REPO/gafro/robots" "$WORKSPACE/standalone/consumer"
+if GAFRO_ROBOT_DIRECTORY=/nonexistent "$WORKSPACE/standalone/consumer" 2>"$WORKSPACE/standalone/error.txt"; then
+  echo "a wrong GAFRO_ROBOT_DIRECTORY was accepted" >&2
+  exit 1
+fi
+grep -q "GAFRO_ROBOT_DIRECTORY is '/nonexistent'" "$WORKSPACE/standalone/error.txt"

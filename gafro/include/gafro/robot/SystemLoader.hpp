@@ -23,7 +23,9 @@ namespace gafro
     template <class T>
     System<T> loadSystemFromString(const std::string &yaml, const std::string &source = "<string>");
 
-    /// The directory of the robot files installed with gafro (panda.yaml, ur5.yaml, and their URDFs).
+    /// The directory of the shipped robot files: $GAFRO_ROBOT_DIRECTORY when set (an error when it does not
+    /// hold them), else the one the CMake target names, else the one beside the headers
+    /// (<prefix>/share/gafro/robots for <prefix>/include). Throws RobotFileError naming the places tried.
     std::string robotDirectory();
 
 }  // namespace gafro

@@ -1,0 +1,20 @@
+// Compiled by scripts/run_tests.sh against an installed (and moved) gafro without its CMake target, with
+// only `pkg-config --cflags gafro`: the shipped robots must be found beside the installed headers.
+#include <gafro/robot.hpp>
+
+#include <iostream>
+
+int main()
+{
+    try
+    {
+        const gafro::System<double> panda = gafro::loadSystem<double>(gafro::robotDirectory() + "/panda.yaml");
+        std::cout << "robot directory " << gafro::robotDirectory() << ": panda with " << panda.getJoints().size() << " joints\n";
+        return 0;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << e.what() << "\n";
+        return 1;
+    }
+}
