@@ -55,6 +55,15 @@ if(GAFRO_HAS_YAML)
   endif()
 endif()
 
+# The README's C++ blocks compile as written (the ROS one is compiled by gafro_ros' tests).
+set(GAFRO_README ${CMAKE_CURRENT_SOURCE_DIR}/../../README.md)
+if(GAFRO_HAS_YAML AND EXISTS ${GAFRO_README})
+  include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/gafroReadmeSnippets.cmake)
+  gafro_readme_snippets(${GAFRO_README} ${CMAKE_CURRENT_BINARY_DIR} GAFRO_README_SNIPPETS "#include <gafro/" "gafro_ros")
+  add_library(gafro_readme_snippets OBJECT ${GAFRO_README_SNIPPETS})
+  target_link_libraries(gafro_readme_snippets PRIVATE gafro::gafro)
+endif()
+
 # Compile-fail tests: each source must fail to compile with the stated diagnostic when
 # GAFRO_EXPECT_COMPILE_ERROR is defined, and compile cleanly without it (the control, which shows the
 # failure comes from the checked line and not from something else in the file).

@@ -17,3 +17,13 @@ add_rostest_gtest(gafro_ros_test_inverse_kinematics_node inverse_kinematics_node
 target_link_libraries(gafro_ros_test_inverse_kinematics_node ${catkin_LIBRARIES} ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES})
 target_include_directories(gafro_ros_test_inverse_kinematics_node PRIVATE ${catkin_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
 add_dependencies(gafro_ros_test_inverse_kinematics_node ${catkin_EXPORTED_TARGETS} inverse_kinematics_node)
+
+# The README's gafro_ros block compiles as written (the core's blocks are compiled by gafro's tests).
+set(GAFRO_ROS_README ${CMAKE_CURRENT_SOURCE_DIR}/../../README.md)
+set(GAFRO_SNIPPETS_CMAKE ${CMAKE_CURRENT_SOURCE_DIR}/../../gafro/cmake/gafroReadmeSnippets.cmake)
+if(EXISTS ${GAFRO_ROS_README} AND EXISTS ${GAFRO_SNIPPETS_CMAKE})
+  include(${GAFRO_SNIPPETS_CMAKE})
+  gafro_readme_snippets(${GAFRO_ROS_README} ${CMAKE_CURRENT_BINARY_DIR} GAFRO_ROS_README_SNIPPETS "#include <gafro_ros/" "^$")
+  add_library(gafro_ros_readme_snippets OBJECT ${GAFRO_ROS_README_SNIPPETS})
+  target_link_libraries(gafro_ros_readme_snippets PRIVATE gafro_ros)
+endif()
