@@ -39,3 +39,11 @@ if GAFRO_ROBOT_DIRECTORY=/nonexistent "$WORKSPACE/standalone/consumer" 2>"$WORKS
   exit 1
 fi
 grep -q "GAFRO_ROBOT_DIRECTORY is '/nonexistent'" "$WORKSPACE/standalone/error.txt"
+
+log "standalone configure with a foreign python3 first on PATH (as pyenv or conda put it)"
+# A python3 that cannot see Debian's modules (no site-packages), first on PATH.
+mkdir -p "$WORKSPACE/standalone/foreign_python"
+printf '#!/bin/sh\nexec /usr/bin/python3 -S "$@"\n' >"$WORKSPACE/standalone/foreign_python/python3"
+chmod +x "$WORKSPACE/standalone/foreign_python/python3"
+PATH="$WORKSPACE/standalone/foreign_python:$PATH" cmake -S "$REPO/gafro" -B "$WORKSPACE/standalone/foreign" >/dev/null
+echo "configured with python3 = $(PATH="$WORKSPACE/standalone/foreign_python:$PATH" command -v python3)"

@@ -35,6 +35,21 @@ endif()
 
 # Robots against Orocos KDL, built from the same URDF files. This test must not be compiled with
 # -march=native: the prebuilt KDL then crashes in its destructors (Eigen alignment mismatch).
+# kdl_parser's configuration pulls in pluginlib and ament, which run a Python interpreter that must import
+# the ROS modules (ament_package): pick one that can, before they take the first python3 on PATH (a pyenv or
+# conda interpreter there lacks them).
+if(NOT TARGET Python3::Interpreter AND NOT DEFINED Python3_EXECUTABLE)
+  find_program(GAFRO_PATH_PYTHON3 python3)
+  foreach(candidate IN ITEMS ${GAFRO_PATH_PYTHON3} /usr/bin/python3)
+    if(EXISTS "${candidate}")
+      execute_process(COMMAND "${candidate}" -c "import ament_package" RESULT_VARIABLE imports OUTPUT_QUIET ERROR_QUIET)
+      if(imports EQUAL 0)
+        set(Python3_EXECUTABLE "${candidate}" CACHE FILEPATH "The Python interpreter of the ROS CMake modules")
+        break()
+      endif()
+    endif()
+  endforeach()
+endif()
 find_package(orocos_kdl QUIET)
 find_package(kdl_parser QUIET)
 if(GAFRO_HAS_YAML)
