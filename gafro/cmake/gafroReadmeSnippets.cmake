@@ -3,6 +3,8 @@
 # #include lines first, the rest as the body of main(). The file names land in <variable>; compiling them
 # (an object library) proves that the README's code compiles as written.
 function(gafro_readme_snippets readme directory variable include exclude)
+  # Editing the README re-runs the extraction.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${readme}")
   file(READ "${readme}" text)
   set(files)
   set(index 0)
