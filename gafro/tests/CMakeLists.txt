@@ -30,7 +30,8 @@ include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native GAFRO_COMPILER_HAS_MARCH_NATIVE)
 gafro_add_gtest(gafro_test_vector_kernels test_vector_kernels.cpp)
 if(GAFRO_COMPILER_HAS_MARCH_NATIVE)
-  target_compile_options(gafro_test_vector_kernels PRIVATE -march=native)
+  gafro_add_gtest(gafro_test_vector_kernels_native test_vector_kernels.cpp)
+  target_compile_options(gafro_test_vector_kernels_native PRIVATE -march=native)
 endif()
 
 # Robots against Orocos KDL, built from the same URDF files. This test must not be compiled with

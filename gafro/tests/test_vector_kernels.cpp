@@ -1,6 +1,6 @@
 // The hand-vectorised kernels (ProductKernels.hpp) against the per-blade term lists they replace. This
-// file is compiled with the host's vector instructions so that the kernels are the ones taken; the other
-// tests are compiled without them and exercise the portable paths.
+// file is compiled twice: without architecture flags (the two-lane kernels every x86-64 build takes) and with
+// the host's vector instructions (the four-lane AVX kernels where the host has AVX).
 #include "test_support.hpp"
 
 #include <gafro/algebra/ProductKernels.hpp>
@@ -16,10 +16,14 @@ namespace
 
 TEST(VectorKernels, AreTakenWhereTheHostHasThem)
 {
-#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
+#if defined(GAFRO_VECTOR_KERNELS)
     EXPECT_TRUE((detail::ProductKernel<detail::ProductKind::geometric, detail::motor_mask, detail::motor_mask, double>::available));
+#if defined(__x86_64__)
+    // The two-lane kernels need nothing beyond the x86-64 baseline.
+    EXPECT_TRUE(GAFRO_VECTOR_KERNELS);
+#endif
 #else
-    GTEST_SKIP() << "this compiler or host has no AVX: the portable paths are the only ones";
+    GTEST_SKIP() << "this compiler has no vector extensions: the per-blade term lists are the only path";
 #endif
 }
 

@@ -18,12 +18,41 @@ namespace gafro::detail
     inline constexpr BladeMask motor_mask = (1u << blades::scalar) | (1u << blades::e12) | (1u << blades::e13) | (1u << blades::e23) |
                                             (1u << blades::e1i) | (1u << blades::e2i) | (1u << blades::e3i) | (1u << blades::e123i);
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
-    /// Four doubles in one AVX register, and index vectors for their shuffles.
-    using V4 = double __attribute__((vector_size(32)));
-    using I4 = long long __attribute__((vector_size(32)));
+// The kernels use the vector extensions that GCC (12 and later) and clang share: two doubles are the SSE2
+// register every x86-64 has (and a NEON register on 64-bit ARM), so a build without architecture flags gets
+// them; four doubles are used where AVX is enabled.
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 12)
+#define GAFRO_VECTOR_KERNELS 1
+    /// Two doubles in one 128-bit register.
+    using V2 = double __attribute__((vector_size(16)));
 
-    /// An unaligned load of four doubles.
+    inline V2 load2(const double *p)
+    {
+        V2 v;
+        __builtin_memcpy(&v, p, sizeof(v));
+        return v;
+    }
+
+    inline void store2(double *p, const V2 &v)
+    {
+        __builtin_memcpy(p, &v, sizeof(v));
+    }
+
+    inline V2 splat2(double a)
+    {
+        return V2{ a, a };
+    }
+
+    /// (v1, v0)
+    inline V2 swap2(const V2 &v)
+    {
+        return __builtin_shufflevector(v, v, 1, 0);
+    }
+
+#if defined(__AVX__)
+    /// Four doubles in one AVX register.
+    using V4 = double __attribute__((vector_size(32)));
+
     inline V4 load4(const double *p)
     {
         V4 v;
@@ -46,14 +75,16 @@ namespace gafro::detail
         {
             const V4 br = load4(b), bd = load4(b + 4);
             const V4 s1 = { -1.0, 1.0, 1.0, -1.0 }, s2 = { -1.0, -1.0, 1.0, 1.0 }, s3 = { -1.0, 1.0, -1.0, 1.0 };
-            const V4 p1r = __builtin_shuffle(br, I4{ 1, 0, 3, 2 }) * s1;
-            const V4 p2r = __builtin_shuffle(br, I4{ 2, 3, 0, 1 }) * s2;
-            const V4 p3r = __builtin_shuffle(br, I4{ 3, 2, 1, 0 }) * s3;
-            const V4 p1d = __builtin_shuffle(bd, I4{ 1, 0, 3, 2 }) * s1;
-            const V4 p2d = __builtin_shuffle(bd, I4{ 2, 3, 0, 1 }) * s2;
-            const V4 p3d = __builtin_shuffle(bd, I4{ 3, 2, 1, 0 }) * s3;
-            const V4 r = (a[0] * br + a[1] * p1r) + (a[2] * p2r + a[3] * p3r);
-            const V4 d = ((a[0] * bd - a[1] * p1d) + (a[3] * p3d - a[2] * p2d)) + ((a[4] * br + a[5] * p1r) + (a[6] * p2r + a[7] * p3r));
+            const V4 p1r = __builtin_shufflevector(br, br, 1, 0, 3, 2) * s1;
+            const V4 p2r = __builtin_shufflevector(br, br, 2, 3, 0, 1) * s2;
+            const V4 p3r = __builtin_shufflevector(br, br, 3, 2, 1, 0) * s3;
+            const V4 p1d = __builtin_shufflevector(bd, bd, 1, 0, 3, 2) * s1;
+            const V4 p2d = __builtin_shufflevector(bd, bd, 2, 3, 0, 1) * s2;
+            const V4 p3d = __builtin_shufflevector(bd, bd, 3, 2, 1, 0) * s3;
+            const auto at = [](double x) { return V4{ x, x, x, x }; };
+            const V4 r = (at(a[0]) * br + at(a[1]) * p1r) + (at(a[2]) * p2r + at(a[3]) * p3r);
+            const V4 d = ((at(a[0]) * bd - at(a[1]) * p1d) + (at(a[3]) * p3d - at(a[2]) * p2d)) +
+                         ((at(a[4]) * br + at(a[5]) * p1r) + (at(a[6]) * p2r + at(a[7]) * p3r));
             __builtin_memcpy(out, &r, sizeof(r));
             __builtin_memcpy(out + 4, &d, sizeof(d));
         }
@@ -70,7 +101,7 @@ namespace gafro::detail
     {
         static V4 yzx(const V4 &v)
         {
-            return __builtin_shuffle(v, I4{ 0, 2, 3, 1 });
+            return __builtin_shufflevector(v, v, 0, 2, 3, 1);
         }
 
         static void evaluate(const double *m, const double *p, double *out)
@@ -78,14 +109,14 @@ namespace gafro::detail
             const V4 br = load4(m), bd = load4(m + 4);
             const double s = m[0], w = p[0];
             const V4 y = load4(p);  // (w, y1, y2, y3): q's first lane is zero, so w drops out of the cross products
-            const V4 q = __builtin_shuffle(br, I4{ 0, 3, 2, 1 }) * V4{ 0.0, -1.0, 1.0, -1.0 };
+            const V4 q = __builtin_shufflevector(br, br, 0, 3, 2, 1) * V4{ 0.0, -1.0, 1.0, -1.0 };
             const V4 q_yzx = yzx(q);
             const V4 c = yzx(q * yzx(y) - q_yzx * y) * 2.0;
             const V4 r = y + s * c + yzx(q * yzx(c) - q_yzx * c);
-            const V4 u0 = __builtin_shuffle(bd, I4{ 3, 0, 1, 2 });
-            const V4 u1 = __builtin_shuffle(bd, I4{ 0, 1, 0, 3 }) * V4{ 0.0, 1.0, -1.0, 1.0 };
-            const V4 u2 = __builtin_shuffle(bd, I4{ 0, 2, 3, 0 }) * V4{ 0.0, 1.0, -1.0, -1.0 };
-            const V4 u3 = __builtin_shuffle(bd, I4{ 0, 3, 2, 1 }) * V4{ 0.0, 1.0, 1.0, -1.0 };
+            const V4 u0 = __builtin_shufflevector(bd, bd, 3, 0, 1, 2);
+            const V4 u1 = __builtin_shufflevector(bd, bd, 0, 1, 0, 3) * V4{ 0.0, 1.0, -1.0, 1.0 };
+            const V4 u2 = __builtin_shufflevector(bd, bd, 0, 2, 3, 0) * V4{ 0.0, 1.0, -1.0, -1.0 };
+            const V4 u3 = __builtin_shufflevector(bd, bd, 0, 3, 2, 1) * V4{ 0.0, 1.0, 1.0, -1.0 };
             const V4 t = ((s * u0 + m[1] * u1) + (m[2] * u2 + m[3] * u3)) * V4{ 0.0, -2.0, -2.0, -2.0 };
             const V4 position = r + w * t;  // lane 0: w, since c and t vanish there
             const V4 z = (r + (0.5 * w) * t) * t;
@@ -93,6 +124,31 @@ namespace gafro::detail
             out[4] = p[4] + ((z[1] + z[2]) + z[3]);
         }
     };
+#else
+    /// Motor * motor in double precision, two lanes at a time. The signed permutations above act on the halves
+    /// lo = (v0, v1), hi = (v2, v3) of a 4-vector as P1: (S sw(lo), -S sw(hi)), P2: (-hi, lo), P3: (S sw(hi),
+    /// S sw(lo)) for S = (-1, 1) and sw the swap of a pair, so that c0 v + c1 P1 v + c2 P2 v + c3 P3 v is
+    ///   lo' = c0 lo - c2 hi + S (c1 sw(lo) + c3 sw(hi)),   hi' = c0 hi + c2 lo + S (c3 sw(lo) - c1 sw(hi)):
+    /// 24 two-wide products instead of 64 scalar ones, with one sign flip per half.
+    template <>
+    struct ProductKernel<ProductKind::geometric, motor_mask, motor_mask, double>
+    {
+        static constexpr bool available = true;
+
+        static void evaluate(const double *a, const double *b, double *out)
+        {
+            const V2 lo = load2(b), hi = load2(b + 2), dlo = load2(b + 4), dhi = load2(b + 6);
+            const V2 slo = swap2(lo), shi = swap2(hi), sdlo = swap2(dlo), sdhi = swap2(dhi);
+            const V2 a0 = splat2(a[0]), a1 = splat2(a[1]), a2 = splat2(a[2]), a3 = splat2(a[3]);
+            const V2 a4 = splat2(a[4]), a5 = splat2(a[5]), a6 = splat2(a[6]), a7 = splat2(a[7]);
+            const V2 sign = { -1.0, 1.0 };
+            store2(out, (a0 * lo - a2 * hi) + sign * (a1 * slo + a3 * shi));
+            store2(out + 2, (a0 * hi + a2 * lo) + sign * (a3 * slo - a1 * shi));
+            store2(out + 4, ((a0 * dlo + a2 * dhi) + (a4 * lo - a6 * hi)) + sign * ((a3 * sdhi - a1 * sdlo) + (a5 * slo + a7 * shi)));
+            store2(out + 6, ((a0 * dhi - a2 * dlo) + (a4 * hi + a6 * lo)) + sign * ((a3 * sdlo + a1 * sdhi) + (a7 * slo - a5 * shi)));
+        }
+    };
+#endif
 #endif
 
 }  // namespace gafro::detail
