@@ -1,6 +1,8 @@
 // Serial manipulators with N degrees of freedom: fixed-size kinematics and dynamics.
 #pragma once
 
+#include <array>
+
 #include <gafro/robot/System.hpp>
 #include <random>
 
@@ -78,6 +80,8 @@ namespace gafro
 
       private:
         detail::BodyArray<detail::Vector6<T>, N> endEffectorForces(const Wrench<T> &wrench) const;
+        /// The motor of each joint at its angle, in its parent's frame.
+        std::array<Motor<T>, N> jointMotors(const Vector &q) const;
 
         std::string ee_joint_;
         detail::RigidBodyModel<T, N> chain_;

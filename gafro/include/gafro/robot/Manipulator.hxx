@@ -6,6 +6,30 @@
 
 namespace gafro
 {
+    namespace detail
+    {
+        /// R a for the rotation R of a motor and a joint axis a. A coordinate axis e_k (the axis_index of the
+        /// body) gives column k of R, read off the rotor's quaternion (w, x, y, z) = (s, -e23, e13, -e12) in a
+        /// third of the arithmetic of a rotation.
+        template <class T>
+        GAFRO_ALWAYS_INLINE Eigen::Matrix<T, 3, 1> rotateAxis(const Motor<T> &m, const Body<T> &body)
+        {
+            const auto &v = m.vector();
+            const T w = v(0), x = -v(3), y = v(2), z = -v(1);
+            switch (body.axis_index)
+            {
+                case 0:
+                    return { T(1) - T(2) * (y * y + z * z), T(2) * (x * y + w * z), T(2) * (x * z - w * y) };
+                case 1:
+                    return { T(2) * (x * y - w * z), T(1) - T(2) * (x * x + z * z), T(2) * (y * z + w * x) };
+                case 2:
+                    return { T(2) * (x * z + w * y), T(2) * (y * z - w * x), T(1) - T(2) * (x * x + y * y) };
+                default:
+                    return m.getRotor().quaternion() * body.axis;
+            }
+        }
+    }  // namespace detail
+
     template <class T, int N>
     Manipulator<T, N>::Manipulator(System<T> system, const std::string &end_effector_joint)
       : System<T>(std::move(system)), ee_joint_(end_effector_joint)
@@ -61,12 +85,26 @@ namespace gafro
     }
 
     template <class T, int N>
+    auto Manipulator<T, N>::jointMotors(const Vector &q) const -> std::array<Motor<T>, N>
+    {
+        // All joint motors before any product: they are independent of each other, and apart from the chain of
+        // products their trigonometric calls overlap instead of stalling it (a fifth of forward kinematics).
+        std::array<Motor<T>, N> joints;
+        for (int k = 0; k < N; ++k)
+        {
+            joints[k] = chain_.jointMotor(k, q(k));
+        }
+        return joints;
+    }
+
+    template <class T, int N>
     Motor<T> Manipulator<T, N>::getEEMotor(const Vector &q) const
     {
-        Motor<T> m = chain_.jointMotor(0, q(0));
+        const std::array<Motor<T>, N> joints = jointMotors(q);
+        Motor<T> m = joints[0];
         for (int k = 1; k < N; ++k)
         {
-            m = m * chain_.jointMotor(k, q(k));
+            m = m * joints[k];
         }
         return m * ee_offset_;
     }
@@ -85,11 +123,12 @@ namespace gafro
         // Column i is M_i B_i ~M_i. Written out: a revolute joint's axis a turned by the joint frame's rotation is
         // w = R a, and its screw is (w; p x w) for the frame origin p; a prismatic joint's is (0; R a).
         GeometricJacobian j;
+        const std::array<Motor<T>, N> joints = jointMotors(q);
         Motor<T> m;
         for (int i = 0; i < N; ++i)
         {
-            m = i == 0 ? chain_.jointMotor(0, q(0)) : Motor<T>(m * chain_.jointMotor(i, q(i)));
-            const Vector3 axis = m.getRotor().quaternion() * chain_.bodies[i].axis;
+            m = i == 0 ? joints[0] : Motor<T>(m * joints[i]);
+            const Vector3 axis = detail::rotateAxis(m, chain_.bodies[i]);
             if (chain_.bodies[i].type == JointType::prismatic)
             {
                 j.col(i) << T(0), T(0), T(0), axis;
@@ -130,17 +169,44 @@ namespace gafro
     template <class T, int N>
     auto Manipulator<T, N>::getEEFrameJacobian(const Vector &q, Motor<T> &ee) const -> GeometricJacobian
     {
-        const GeometricJacobian g = getEEGeometricJacobian(q, ee);
-        const Eigen::Matrix<T, 3, 3> rt = ee.getRotor().toRotationMatrix().transpose();
-        const Vector3 p = ee.getTranslation();
+        // One pass from the end effector to the base. E_i = J_{i+1} ... J_{N-1} O, the motor of the end effector
+        // in the frame of joint i (O the end-effector offset), maps end-effector coordinates x to R x + p in that
+        // frame. Joint i's unit screw, the axis a through the frame's origin, is in end-effector coordinates the
+        // direction w = R^T a through the point -R^T p: its body twist is (w; R^T (a x p)). The rotations by R^T
+        // are written out with the conjugate of the rotor's quaternion (vector part (e23, -e13, e12)), and the
+        // last product J_0 E_0 is the end-effector motor: no forward pass is needed.
         GeometricJacobian j;
-        for (int i = 0; i < N; ++i)
+        const std::array<Motor<T>, N> joints = jointMotors(q);
+        Motor<T> e = ee_offset_;
+        for (int i = N - 1; i >= 0; --i)
         {
-            const Vector3 w(g(2, i), -g(1, i), g(0, i));
-            const Vector3 v = g.col(i).template tail<3>();
-            const Vector3 wb = rt * w;
-            j.col(i) << wb.z(), -wb.y(), wb.x(), rt * (v + w.cross(p));
+            const auto &m = e.vector();
+            T px, py, pz;
+            detail::motorTranslation(m.data(), px, py, pz);
+            const T s = m(0), qx = m(3), qy = -m(2), qz = m(1);  // R^T: the conjugate quaternion's vector part
+            // x -> x + 2 s (q x x) + 2 q x (q x x)
+            const auto rotate = [&](const T &x, const T &y, const T &z, T &ox, T &oy, T &oz) {
+                const T cx = T(2) * (qy * z - qz * y), cy = T(2) * (qz * x - qx * z), cz = T(2) * (qx * y - qy * x);
+                ox = x + s * cx + (qy * cz - qz * cy);
+                oy = y + s * cy + (qz * cx - qx * cz);
+                oz = z + s * cz + (qx * cy - qy * cx);
+            };
+            const Vector3 &a = chain_.bodies[i].axis;
+            T wx, wy, wz;
+            rotate(a.x(), a.y(), a.z(), wx, wy, wz);
+            if (chain_.bodies[i].type == JointType::prismatic)
+            {
+                j.col(i) << T(0), T(0), T(0), wx, wy, wz;
+            }
+            else
+            {
+                T vx, vy, vz;
+                rotate(a.y() * pz - a.z() * py, a.z() * px - a.x() * pz, a.x() * py - a.y() * px, vx, vy, vz);
+                j.col(i) << wz, -wy, wx, vx, vy, vz;
+            }
+            e = Motor<T>(joints[i] * e);
         }
+        ee = e;
         return j;
     }
 

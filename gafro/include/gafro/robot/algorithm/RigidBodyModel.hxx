@@ -194,6 +194,38 @@ namespace gafro::detail
         return { v.template head<3>(), v.template tail<3>() };
     }
 
+    /// v x (a d) for a revolute body's joint axis a. A coordinate axis e_k (axis_index k) makes it two
+    /// products; the branch takes the same way for a body on every call.
+    template <class T>
+    GAFRO_ALWAYS_INLINE Eigen::Matrix<T, 3, 1> crossAxis(const Eigen::Matrix<T, 3, 1> &v, const Body<T> &b, const T &d)
+    {
+        switch (b.axis_index)
+        {
+            case 0:
+                return { T(0), v.z() * d, -v.y() * d };
+            case 1:
+                return { -v.z() * d, T(0), v.x() * d };
+            case 2:
+                return { v.y() * d, -v.x() * d, T(0) };
+            default:
+                return v.cross(Eigen::Matrix<T, 3, 1>(b.axis * d));
+        }
+    }
+
+    /// v += a d for a revolute body's joint axis a.
+    template <class T>
+    GAFRO_ALWAYS_INLINE void addAxis(Eigen::Matrix<T, 3, 1> &v, const Body<T> &b, const T &d)
+    {
+        if (b.axis_index >= 0)
+        {
+            v(b.axis_index) += d;
+        }
+        else
+        {
+            v += b.axis * d;
+        }
+    }
+
     template <class T, int N>
     auto RigidBodyModel<T, N>::inverseDynamics(const Vector &q, const Vector &dq, const Vector &ddq, const Eigen::Matrix<T, 3, 1> &gravity,
                                                const BodyArray<Vector6<T>, N> *external) const -> Vector
@@ -209,10 +241,15 @@ namespace gafro::detail
             a.resize(n);
             f.resize(n);
         }
+        // The joint transforms first: they are independent of each other, and out of the recursion their
+        // trigonometric calls overlap instead of stalling its dependency chain.
+        for (int i = 0; i < n; ++i)
+        {
+            x[i] = jointTransform(i, q(i));
+        }
         for (int i = 0; i < n; ++i)
         {
             const Body<T> &b = bodies[i];
-            x[i] = jointTransform(i, q(i));
             Pair3<T> vi, ai;
             if (b.parent < 0)
             {
@@ -226,17 +263,18 @@ namespace gafro::detail
                 ai = transformMotion(x[i], a[b.parent]);
             }
             // v += S dq, a += S ddq + v x (S dq).
-            const Vector3 sdq = b.axis * dq(i), sddq = b.axis * ddq(i);
             if (b.type == JointType::prismatic)
             {
+                const Vector3 sdq = b.axis * dq(i), sddq = b.axis * ddq(i);
                 vi.bottom += sdq;
                 ai.bottom += sddq + vi.top.cross(sdq);
             }
             else
             {
-                ai.top += sddq + vi.top.cross(sdq);
-                ai.bottom += vi.bottom.cross(sdq);
-                vi.top += sdq;
+                ai.top += crossAxis(vi.top, b, dq(i));
+                addAxis(ai.top, b, ddq(i));
+                ai.bottom += crossAxis(vi.bottom, b, dq(i));
+                addAxis(vi.top, b, dq(i));
             }
             v[i] = vi;
             a[i] = ai;
@@ -254,7 +292,7 @@ namespace gafro::detail
         for (int i = n - 1; i >= 0; --i)
         {
             const Body<T> &b = bodies[i];
-            tau(i) = b.axis.dot(b.type == JointType::prismatic ? f[i].bottom : f[i].top);
+            tau(i) = b.axis_index >= 0 ? f[i].top(b.axis_index) : b.axis.dot(b.type == JointType::prismatic ? f[i].bottom : f[i].top);
             if (b.parent >= 0)
             {
                 addTransposeForce(x[i], f[i], f[b.parent]);
@@ -317,10 +355,19 @@ namespace gafro::detail
             d.resize(n);
             u.resize(n);
         }
+        BodyArray<SpatialTransform<T>, N> transforms;
+        if constexpr (N == Eigen::Dynamic)
+        {
+            transforms.resize(n);
+        }
+        for (int i = 0; i < n; ++i)
+        {
+            transforms[i] = jointTransform(i, q(i));  // all first: see inverseDynamics
+        }
         for (int i = 0; i < n; ++i)
         {
             const Body<T> &b = bodies[i];
-            const SpatialTransform<T> x = jointTransform(i, q(i));
+            const SpatialTransform<T> &x = transforms[i];
             if (b.parent < 0)
             {
                 rotation[i] = x.E.transpose();
@@ -464,8 +511,14 @@ namespace gafro::detail
         }
         for (int i = 0; i < n; ++i)
         {
-            const Motor<T> joint = jointMotor(i, q(i));
-            m[i] = bodies[i].parent < 0 ? joint : Motor<T>(m[bodies[i].parent] * joint);
+            m[i] = jointMotor(i, q(i));  // all first: see inverseDynamics
+        }
+        for (int i = 0; i < n; ++i)
+        {
+            if (bodies[i].parent >= 0)
+            {
+                m[i] = Motor<T>(m[bodies[i].parent] * m[i]);
+            }
         }
         return m;
     }
