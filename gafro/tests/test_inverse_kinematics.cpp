@@ -2,6 +2,7 @@
 // incidence, and the bounded solver on reachable, singular, limit and unreachable targets.
 #include <gafro/robot.hpp>
 #include <gtest/gtest.h>
+#include <map>
 #include <unsupported/Eigen/AutoDiff>
 
 using namespace gafro;
@@ -22,7 +23,9 @@ namespace
         typename Cost::Residual r;
         typename Cost::Jacobian j;
         cost.getErrorAndJacobian(q, r, j);
-        ASSERT_LT((r - cost.getError(q)).cwiseAbs().maxCoeff(), 1e-15);
+        // The same residual up to rounding: the Jacobian's pass multiplies the joint motors from the end effector
+        // to the base, forward kinematics from the base.
+        ASSERT_LT((r - cost.getError(q)).cwiseAbs().maxCoeff(), 1e-14);
         const double h = 1e-6;
         for (int i = 0; i < 7; ++i)
         {
@@ -136,18 +139,18 @@ TEST(InverseKinematicsCosts, EveryPrimitivePairIsZeroAtIncidenceAndHasAnExactJac
     }
 }
 
-TEST(InverseKinematicsSolver, ReachablePosesConvergeWithinTheLimits)
+TEST(InverseKinematicsSolver, TheCallWithoutOptionsSolvesReachablePosesWithinTheLimits)
 {
+    // The defaults are the product: at least 99.9 % of random reachable poses from random starts, every
+    // answer finite and within the limits, every converged one at the target (checked on the 4x4 matrices).
     std::mt19937 rng(4);
-    InverseKinematicsOptions<double> options;
-    options.restarts = 10;
     int converged = 0;
-    const int trials = 300;
+    const int trials = 2000;
     for (int k = 0; k < trials; ++k)
     {
         const Vector7 qt = robot().getRandomConfiguration(rng), q0 = robot().getRandomConfiguration(rng);
         const Motor<double> target = robot().getEEMotor(qt);
-        const auto result = solveInverseKinematics(robot(), target, q0, options);
+        const auto result = solveInverseKinematics(robot(), target, q0);
         ASSERT_TRUE(result.q.allFinite());
         ASSERT_TRUE((result.q.array() >= robot().getJointLimitsMin().array()).all());
         ASSERT_TRUE((result.q.array() <= robot().getJointLimitsMax().array()).all());
@@ -158,13 +161,48 @@ TEST(InverseKinematicsSolver, ReachablePosesConvergeWithinTheLimits)
             ASSERT_LT(error.cwiseAbs().maxCoeff(), 1e-8);
         }
     }
-    EXPECT_GE(converged, trials - 3);
+    EXPECT_GE(converged, trials - trials / 1000);
+}
+
+TEST(InverseKinematicsSolver, TheCallWithoutOptionsSolvesEveryPrimitivePair)
+{
+    std::mt19937 rng(6);
+    const Scene s;
+    const int trials = 200;
+    std::map<std::string, int> converged;
+    for (int k = 0; k < trials; ++k)
+    {
+        const Vector7 qt = robot().getRandomConfiguration(rng), q0 = robot().getRandomConfiguration(rng);
+        const Motor<double> m = robot().getEEMotor(qt);
+        const Point<double> p = m.apply(s.tool_point);
+        const Line<double> l = m.apply(s.tool_line);
+        const Eigen::Vector3d x = p.getEuclideanPoint(), d = l.getDirection();
+        const Eigen::Vector3d u = d.unitOrthogonal(), w = d.cross(u);
+        const auto at = [](const Eigen::Vector3d &v) { return Point<double>(Eigen::Vector3d(v)); };
+        const auto solve = [&](const auto &cost, const std::string &name) {
+            const auto result = solveInverseKinematics(robot(), cost, q0);
+            ASSERT_TRUE(result.q.allFinite()) << name;
+            ASSERT_TRUE((result.q.array() >= robot().getJointLimitsMin().array()).all()) << name;
+            ASSERT_TRUE((result.q.array() <= robot().getJointLimitsMax().array()).all()) << name;
+            converged[name] += result.converged() && cost.getError(result.q).norm() <= 1e-9 ? 1 : 0;
+        };
+        solve(SingleManipulatorTarget<double, 7, Point<double>, Point<double>>(robot(), s.tool_point, p), "point-point");
+        solve(SingleManipulatorTarget<double, 7, Point<double>, Line<double>>(robot(), s.tool_point, Line<double>(p, at(x + u))), "point-line");
+        solve(SingleManipulatorTarget<double, 7, Point<double>, Circle<double>>(robot(), s.tool_point, Circle<double>(p, at(x + 0.2 * u), at(x + 0.1 * w))),
+              "point-circle");
+        solve(SingleManipulatorTarget<double, 7, Point<double>, Sphere<double>>(robot(), s.tool_point, Sphere<double>(at(x + 0.2 * u), 0.2)), "point-sphere");
+        solve(SingleManipulatorTarget<double, 7, Line<double>, Line<double>>(robot(), s.tool_line, l), "line-line");
+        solve(SingleManipulatorTarget<double, 7, Plane<double>, Plane<double>>(robot(), s.tool_plane, m.apply(s.tool_plane)), "plane-plane");
+    }
+    for (const auto &[name, count] : converged)
+    {
+        EXPECT_GE(count, trials - 1) << name;
+    }
 }
 
 TEST(InverseKinematicsSolver, SingularConfigurationsAndTargetsAtTheLimits)
 {
-    InverseKinematicsOptions<double> options;
-    options.restarts = 10;
+    const InverseKinematicsOptions<double> options;  // the defaults
     // The arm stretched upright (joints 2, 4, 6 at the straight configuration within their limits) and a
     // target there: the Jacobian loses rank at the solution.
     Vector7 straight;

@@ -14,10 +14,8 @@ namespace
     template <class Cost>
     double solveAndPrint(const char *kind, const gafro::FrankaEmikaRobot<double> &robot, const Cost &cost, const Eigen::Matrix<double, 7, 1> &q0)
     {
-        gafro::InverseKinematicsOptions<double> options;
-        options.restarts = 20;
         const auto start = std::chrono::steady_clock::now();
-        const auto result = gafro::solveInverseKinematics(robot, cost, q0, options);
+        const auto result = gafro::solveInverseKinematics(robot, cost, q0);  // the default options
         const double microseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
         std::cout << std::left << std::setw(8) << kind << std::setw(12) << gafro::toString(result.status) << std::right << std::setw(6)
                   << result.iterations << std::setw(10) << std::fixed << std::setprecision(1) << microseconds << " us" << std::setw(12)

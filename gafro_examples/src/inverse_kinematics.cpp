@@ -14,8 +14,9 @@
 // solveInverseKinematics minimises 0.5 |r|^2 within the joint limits with a bounded Gauss-Newton /
 // Levenberg-Marquardt iteration: each step solves (J^T J + lambda I) dq = -J^T r, the damping lambda
 // shrinks while the steps are good (Gauss-Newton) and grows when they fail (gradient descent), joints at a
-// limit are held there, and no joint moves more than max_step at once. When a start does not converge,
-// options.restarts further starts from random configurations are tried.
+// limit are held there, and no joint moves more than max_step at once. When a start does not converge or
+// stops making progress far from the target, further starts are tried (options.restarts, 50 by default: the
+// middle of the joint ranges, then random configurations).
 //
 // The target is made reachable by construction: the pose of a random configuration. The program checks the
 // cost at the start (its gradient against central differences of its value, its Jacobian and Hessian
@@ -128,9 +129,7 @@ int main()
         log.add("Hessian against J^T J of the finite-difference Jacobian", maxAbsDiff(hessian, Eigen::Matrix<double, 7, 7>(jacobian_fd.transpose() * jacobian_fd)));
 
         // --- Solve ---
-        InverseKinematicsOptions<double> options;
-        options.restarts = 10;
-        const InverseKinematicsResult<double, 7> result = solveInverseKinematics(robot, cost, q0, options);
+        const InverseKinematicsResult<double, 7> result = solveInverseKinematics(robot, cost, q0);  // the default options
         std::cout << "\n=== Gauss-Newton / Levenberg-Marquardt ===\n";
         std::cout << "status: " << toString(result.status) << "\n";
         std::cout << "iterations: " << result.iterations << " (restarts used: " << result.restarts << ")\n";

@@ -90,9 +90,7 @@ int runInverseKinematicsExample(const std::string &name)
         log.add("Jacobian at the start against central differences of getError", maxAbsDiff(cost.getJacobian(q0), jacobian_fd));
 
         // Solve.
-        InverseKinematicsOptions<double> options;
-        options.restarts = 10;
-        const InverseKinematicsResult<double, 7> result = solveInverseKinematics(robot, cost, q0, options);
+        const InverseKinematicsResult<double, 7> result = solveInverseKinematics(robot, cost, q0);  // the default options
         std::cout << "\n=== Gauss-Newton / Levenberg-Marquardt ===\n";
         std::cout << "status: " << toString(result.status) << "\n";
         std::cout << "iterations: " << result.iterations << " (restarts used: " << result.restarts << ")\n";

@@ -4,7 +4,7 @@
        Services: solve_inverse_kinematics, reach_primitive. Each solution is published on
        inverse_kinematics_node/joint_states, which robot_state_publisher renders as tf. -->
   <arg name="rviz" default="false" doc="start rviz with the gafro_rviz_plugins configuration"/>
-  <arg name="restarts" default="20" doc="random restarts of the solver when a start does not converge"/>
+  <arg name="restarts" default="50" doc="random restarts of the solver when a start does not converge"/>
 
   <param name="robot_description" textfile="$(find gafro)/robots/panda.urdf"/>
 

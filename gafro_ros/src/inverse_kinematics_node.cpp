@@ -180,11 +180,14 @@ namespace gafro_ros
         }
         solver_ = std::make_unique<ManipulatorSolver>(system, end_effector);
 
-        options_.max_iterations = parameter<int>(private_node_, "max_iterations", 100, [](int v) { return v >= 1; }, "an integer >= 1");
-        options_.restarts = parameter<int>(private_node_, "restarts", 20, [](int v) { return v >= 0; }, "an integer >= 0");
-        options_.seed = static_cast<std::uint64_t>(parameter<int>(private_node_, "random_seed", 1, [](int v) { return v >= 0; }, "an integer >= 0"));
+        // Every parameter defaults to the library's default.
+        options_.max_iterations =
+          parameter<int>(private_node_, "max_iterations", options_.max_iterations, [](int v) { return v >= 1; }, "an integer >= 1");
+        options_.restarts = parameter<int>(private_node_, "restarts", options_.restarts, [](int v) { return v >= 0; }, "an integer >= 0");
+        options_.seed = static_cast<std::uint64_t>(
+          parameter<int>(private_node_, "random_seed", static_cast<int>(options_.seed), [](int v) { return v >= 0; }, "an integer >= 0"));
         const auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-        options_.tolerance = parameter<double>(private_node_, "tolerance", 1e-10, positive, "a positive number");
+        options_.tolerance = parameter<double>(private_node_, "tolerance", options_.tolerance, positive, "a positive number");
         options_.initial_damping = parameter<double>(private_node_, "initial_damping", options_.initial_damping, positive, "a positive number");
         options_.max_step = parameter<double>(private_node_, "max_step", options_.max_step, positive, "a positive number");
         transform_timeout_ = ros::Duration(parameter<double>(private_node_, "transform_timeout", 0.05,

@@ -135,8 +135,7 @@ TEST(ManipulatorSolver, HoldsMovingJointsOffTheChain)
     Eigen::VectorXd q(7);
     q << 0.3, -0.4, 0.2, -2.0, 0.1, 1.8, 0.5;
     const Eigen::Isometry3d target = kdlPose(robots + "/panda.urdf", "panda_hand_tcp", q);
-    gafro::InverseKinematicsOptions<double> options;
-    options.restarts = 20;
+    const gafro::InverseKinematicsOptions<double> options;  // the defaults
     const gafro_ros::InverseKinematicsSolution s = solver.solve(gafro::Motor<double>(target), solver.getNeutralConfiguration(), options);
     ASSERT_TRUE(s.success()) << s.status;
     EXPECT_LT((kdlPose(robots + "/panda.urdf", "panda_hand_tcp", s.q).matrix() - target.matrix()).cwiseAbs().maxCoeff(), 1e-8);
@@ -149,8 +148,7 @@ TEST(ManipulatorSolver, SolvesThePandaFromItsUrdfCheckedByKdl)
     EXPECT_EQ(solver.getDoF(), 7);
     EXPECT_EQ(solver.getRootLink(), "panda_link0");
     EXPECT_EQ(solver.getEELink(), "panda_hand_tcp");
-    gafro::InverseKinematicsOptions<double> options;
-    options.restarts = 20;
+    const gafro::InverseKinematicsOptions<double> options;  // the defaults
     std::mt19937 rng(3);
     for (int k = 0; k < 20; ++k)
     {

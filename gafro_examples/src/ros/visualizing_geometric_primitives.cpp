@@ -93,9 +93,7 @@ namespace
 
     gafro::InverseKinematicsOptions<double> options()
     {
-        gafro::InverseKinematicsOptions<double> o;
-        o.restarts = 10;
-        return o;
+        return {};  // the defaults
     }
 
     template <class Primitive>

@@ -28,8 +28,16 @@ namespace gafro
         /// Largest change of any joint in one step (radians or metres): a trust region that keeps the
         /// linearisation meaningful far from the solution.
         T max_step = T(1.0);
-        /// Further starts from random configurations within the limits when a start does not converge.
-        int restarts = 0;
+        /// Further starts when a start does not converge: the first from the middle of the joint ranges, the
+        /// others from random configurations within the limits (drawn with seed). Half of the reachable poses
+        /// of a 7-joint arm are not reached from a random start alone: the limits hold it in a local minimum.
+        int restarts = 50;
+        /// A start still far from the target (|r| > far_residual) that has not halved 0.5 |r|^2 over the last
+        /// progress_window accepted iterations is abandoned for the next start (status stalled); so is one
+        /// whose damping passes 1e6 there (1e12 near the target, where convergence can be slow but sure).
+        /// progress_window = 0 switches the progress test off.
+        int progress_window = 2;
+        T far_residual = T(1e-3);
         std::uint64_t seed = 1;
     };
 

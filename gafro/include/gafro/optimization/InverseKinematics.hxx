@@ -25,54 +25,62 @@ namespace gafro
 
     namespace detail
     {
-        /// Solves a x = b for a symmetric positive-definite a by Cholesky, in place (a becomes its factor,
-        /// b the solution); false when a pivot is not positive. Fixed-size loops that the compiler unrolls:
-        /// for the 7x7 systems of an arm a third faster than Eigen's general LLT.
+        /// Solves a x = b for a symmetric positive-definite a by the root-free Cholesky factorisation
+        /// a = L D L^T, in place (a's upper triangle becomes L^T, b the solution); false when a pivot is not
+        /// positive. Fixed-size loops that the compiler unrolls, the rows of L read along their storage (a is
+        /// symmetric: L(i, k) is kept in a(k, i)), no square root and one division per pivot, whose reciprocal
+        /// the solves multiply by: the dependency chains of these small systems, not their arithmetic, set
+        /// their time.
         template <class T, int N>
         bool choleskySolveInPlace(Eigen::Matrix<T, N, N> &a, Eigen::Matrix<T, N, 1> &b)
         {
-            using std::sqrt;
             const int n = static_cast<int>(b.size());
+            Eigen::Matrix<T, N, 1> diagonal(n), reciprocal(n);  // D and 1 / D
+            Eigen::Matrix<T, N, 1> scaled(n);                   // L(j, k) D(k) of the current row j
             for (int j = 0; j < n; ++j)
             {
+                // Row j of L is kept in column j of a, above the diagonal: a(k, j) = L(j, k).
                 T d = a(j, j);
                 for (int k = 0; k < j; ++k)
                 {
-                    d -= a(j, k) * a(j, k);
+                    scaled(k) = a(k, j) * diagonal(k);
+                    d -= a(k, j) * scaled(k);
                 }
                 if (!(valueOf(d) > 0))
                 {
                     return false;
                 }
-                a(j, j) = sqrt(d);
-                const T inverse = T(1) / a(j, j);
+                const T r = T(1) / d;
+                diagonal(j) = d;
+                reciprocal(j) = r;
                 for (int i = j + 1; i < n; ++i)
                 {
-                    T s = a(i, j);
+                    T s = a(j, i);
                     for (int k = 0; k < j; ++k)
                     {
-                        s -= a(i, k) * a(j, k);
+                        s -= a(k, i) * scaled(k);
                     }
-                    a(i, j) = s * inverse;
+                    a(j, i) = s * r;
                 }
             }
+            // L y = b, D z = y, L^T x = z.
             for (int i = 0; i < n; ++i)
             {
                 T s = b(i);
                 for (int k = 0; k < i; ++k)
                 {
-                    s -= a(i, k) * b(k);
+                    s -= a(k, i) * b(k);
                 }
-                b(i) = s / a(i, i);
+                b(i) = s;
             }
             for (int i = n - 1; i >= 0; --i)
             {
-                T s = b(i);
+                T s = b(i) * reciprocal(i);
                 for (int k = i + 1; k < n; ++k)
                 {
-                    s -= a(k, i) * b(k);
+                    s -= a(i, k) * b(k);
                 }
-                b(i) = s / a(i, i);
+                b(i) = s;
             }
             return true;
         }
@@ -101,8 +109,19 @@ namespace gafro
             T growth = T(2);  // Nielsen: the damping grows by 2, 4, 8, ... over consecutive rejections
             const T boundary = T(1e-12);
             result.status = InverseKinematicsStatus::iteration_limit;
+            T window_value = value;
             for (result.iterations = 0; result.iterations < options.max_iterations; ++result.iterations)
             {
+                const bool far = valueOf(value) > valueOf(T(options.far_residual * options.far_residual));
+                if (options.progress_window > 0 && result.iterations > 0 && result.iterations % options.progress_window == 0)
+                {
+                    if (far && valueOf(value) > valueOf(T(T(0.5) * window_value)))
+                    {
+                        result.status = InverseKinematicsStatus::stalled;
+                        break;
+                    }
+                    window_value = value;
+                }
                 if (valueOf(T(sqrt(value))) <= valueOf(options.tolerance))
                 {
                     result.status = InverseKinematicsStatus::converged;
@@ -217,7 +236,7 @@ namespace gafro
                     {
                         damping *= growth;
                         growth *= T(2);
-                        if (valueOf(damping) > 1e12)
+                        if (valueOf(damping) > (far ? 1e6 : 1e12))
                         {
                             result.status = InverseKinematicsStatus::stalled;
                             result.residual = sqrt(value);
@@ -257,10 +276,20 @@ namespace gafro
         }
         InverseKinematicsResult<T, N> best = detail::solveFrom<T, N>(cost, q0, lower, upper, options);
         std::mt19937_64 generator(options.seed);
+        Eigen::Matrix<T, N, 1> middle = q0;  // a joint without finite limits keeps its start
+        for (int i = 0; i < N; ++i)
+        {
+            if (std::isfinite(valueOf(lower(i))) && std::isfinite(valueOf(upper(i))))
+            {
+                middle(i) = T(0.5) * (lower(i) + upper(i));
+            }
+        }
         int iterations = best.iterations;
         for (int restart = 1; restart <= options.restarts && !best.converged(); ++restart)
         {
-            InverseKinematicsResult<T, N> attempt = detail::solveFrom<T, N>(cost, manipulator.getRandomConfiguration(generator), lower, upper, options);
+            // The middle of the joint ranges first: the configuration farthest from every limit.
+            const Eigen::Matrix<T, N, 1> start = restart == 1 ? middle : manipulator.getRandomConfiguration(generator);
+            InverseKinematicsResult<T, N> attempt = detail::solveFrom<T, N>(cost, start, lower, upper, options);
             iterations += attempt.iterations;
             attempt.restarts = restart;
             if (attempt.converged() || best.status == InverseKinematicsStatus::invalid_input || valueOf(attempt.residual) < valueOf(best.residual))

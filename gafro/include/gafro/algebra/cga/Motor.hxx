@@ -49,11 +49,15 @@ namespace gafro
                     const T t = sqrt(theta2);
                     const T s = sin(t);
                     const T co = cos(t);
-                    a = (T(1) - co) / theta2;
-                    b = (t - s) / (theta2 * t);
-                    c = (T(1) - T(0.5) * t * s / (T(1) - co)) / theta2;
-                    q2 = (theta2 + T(2) * co - T(2)) / (T(2) * theta2 * theta2);
-                    q3 = (T(2) * t - T(3) * s + t * co) / (T(2) * theta2 * theta2 * t);
+                    // Two divisions instead of six: 1 / t = t / t^2, and the powers of 1 / t^2.
+                    const T inverse2 = T(1) / theta2;
+                    const T inverse_t = t * inverse2;
+                    const T half_inverse4 = T(0.5) * inverse2 * inverse2;
+                    a = (T(1) - co) * inverse2;
+                    b = (t - s) * inverse2 * inverse_t;
+                    c = (T(1) - T(0.5) * t * s / (T(1) - co)) * inverse2;
+                    q2 = (theta2 + T(2) * co - T(2)) * half_inverse4;
+                    q3 = (T(2) * t - T(3) * s + t * co) * half_inverse4 * inverse_t;
                 }
             }
         };
@@ -65,14 +69,25 @@ namespace gafro
             return Eigen::Matrix<T, 3, 3>::Identity() + k.a * w + k.b * w * w;
         }
 
-        /// The coupling block Q(rho, phi) of the SE(3) left Jacobian (Barfoot and Furgale, IEEE T-RO 2014).
+        /// The coupling block Q(rho, phi) of the SE(3) left Jacobian (Barfoot and Furgale, IEEE T-RO 2014),
+        ///   Q = [r]/2 + b ([w][r] + [r][w] + [w][r][w]) + q2 ([w]^2[r] + [r][w]^2 - 3 [w][r][w])
+        ///       + q3 ([w][r][w]^2 + [w]^2[r][w]),
+        /// with the products of skew matrices in closed form (c = w.r, u = w x r): [w][r] = r w^T - c I,
+        /// [r][w] = w r^T - c I, [w][r][w] = -c [w], [w]^2[r] = u w^T - c [w], [r][w]^2 = -w u^T - c [w] and
+        /// [w][r][w]^2 = [w]^2[r][w] = -c [w]^2: outer products instead of seven 3x3 matrix products.
         template <class T>
-        Eigen::Matrix<T, 3, 3> se3Coupling(const Eigen::Matrix<T, 3, 3> &r, const Eigen::Matrix<T, 3, 3> &w, const ScrewCoefficients<T> &k)
+        Eigen::Matrix<T, 3, 3> se3Coupling(const Eigen::Matrix<T, 3, 1> &r, const Eigen::Matrix<T, 3, 1> &w, const ScrewCoefficients<T> &k)
         {
-            const Eigen::Matrix<T, 3, 3> wr = w * r;
-            const Eigen::Matrix<T, 3, 3> rw = r * w;
-            const Eigen::Matrix<T, 3, 3> wrw = wr * w;
-            return T(0.5) * r + k.b * (wr + rw + wrw) + k.q2 * (w * wr + rw * w - T(3) * wrw) + k.q3 * (wrw * w + w * wrw);
+            const T c = w.dot(r);
+            const Eigen::Matrix<T, 3, 1> u = w.cross(r);
+            const Eigen::Matrix<T, 3, 3> hw = hat<T>(w);
+            Eigen::Matrix<T, 3, 3> q = T(0.5) * hat<T>(r);
+            q.noalias() += k.b * (r * w.transpose() + w * r.transpose());
+            q.noalias() += k.q2 * (u * w.transpose() - w * u.transpose());
+            q.noalias() -= (T(2) * k.q3 * c) * (w * w.transpose());
+            q += (k.q2 * c - k.b * c) * hw;
+            q.diagonal().array() += T(2) * k.q3 * c * w.squaredNorm() - T(2) * k.b * c;
+            return q;
         }
 
         /// The translation t = -2 U ~R of a unit motor M = R + U ei with coefficients m = (s, b12, b13, b23,
@@ -281,13 +296,14 @@ namespace gafro
         const Eigen::Matrix<T, 6, 6> p = detail::generatorToTwist<T>();
         const Eigen::Matrix<T, 6, 1> xi = p * generator.vector();
         // Right Jacobian J_r(xi) = J_l(-xi).
-        const Eigen::Matrix<T, 3, 3> r = detail::hat<T>(-xi.template head<3>());
-        const Eigen::Matrix<T, 3, 3> w = detail::hat<T>(-xi.template tail<3>());
+        const Eigen::Matrix<T, 3, 1> r = -xi.template head<3>();
+        const Eigen::Matrix<T, 3, 1> wv = -xi.template tail<3>();
+        const Eigen::Matrix<T, 3, 3> w = detail::hat<T>(wv);
         const detail::ScrewCoefficients<T> k(xi.template tail<3>().squaredNorm());
         Jacobian j = Jacobian::Zero();
         j.template topLeftCorner<3, 3>() = detail::so3LeftJacobian(w, k);
         j.template bottomRightCorner<3, 3>() = j.template topLeftCorner<3, 3>();
-        j.template topRightCorner<3, 3>() = detail::se3Coupling(r, w, k);
+        j.template topRightCorner<3, 3>() = detail::se3Coupling<T>(r, wv, k);
         return p.transpose() * j * p;
     }
 
@@ -308,15 +324,16 @@ namespace gafro
         {
             xi(k) = T(sign[k]) * generator.vector()(source[k]);
         }
-        const Eigen::Matrix<T, 3, 3> r = detail::hat<T>(-xi.template head<3>());
-        const Eigen::Matrix<T, 3, 3> w = detail::hat<T>(-xi.template tail<3>());
+        const Eigen::Matrix<T, 3, 1> r = -xi.template head<3>();
+        const Eigen::Matrix<T, 3, 1> wv = -xi.template tail<3>();
+        const Eigen::Matrix<T, 3, 3> w = detail::hat<T>(wv);
         const detail::ScrewCoefficients<T> k(xi.template tail<3>().squaredNorm());
         // Inverse of the SO(3) left Jacobian: I - [w] / 2 + c [w]^2.
         const Eigen::Matrix<T, 3, 3> inverse = Eigen::Matrix<T, 3, 3>::Identity() - T(0.5) * w + k.c * w * w;
         Jacobian j = Jacobian::Zero();
         j.template topLeftCorner<3, 3>() = inverse;
         j.template bottomRightCorner<3, 3>() = inverse;
-        j.template topRightCorner<3, 3>() = -inverse * detail::se3Coupling(r, w, k) * inverse;
+        j.template topRightCorner<3, 3>() = -inverse * detail::se3Coupling<T>(r, wv, k) * inverse;
         // P^T j P by reindexing: (P^T j P)(a, b) = sign(a) sign(b) j(row(a), row(b)), row the inverse of source.
         constexpr int row[6] = { 5, 4, 3, 0, 1, 2 };
         constexpr int column_sign[6] = { 1, -1, 1, 1, 1, 1 };
@@ -344,7 +361,7 @@ namespace gafro
     {
         if constexpr (X::blade_mask == Point<T>::blade_mask)
         {
-#if defined(__GNUC__) && !defined(__clang__) && defined(__AVX__)
+#if defined(GAFRO_VECTOR_KERNELS) && defined(__AVX__)
             if constexpr (std::is_same_v<T, double>)
             {
                 X result;
