@@ -1,11 +1,39 @@
-# Google Benchmark of the algebra beside Eigen. Only this target uses -O3 -march=native; the library
-# imposes no flags on its users.
-add_executable(gafro_benchmark_algebra algebra_benchmark.cpp)
-target_link_libraries(gafro_benchmark_algebra PRIVATE gafro::gafro benchmark::benchmark)
-target_compile_options(gafro_benchmark_algebra PRIVATE -O3 -march=native -ffp-contract=fast)
+# Google Benchmark of gafro beside its peers (Eigen, Orocos KDL, MuJoCo) in the same process. Every benchmark is
+# built twice: first as a user's catkin Release package builds it (-O3 -DNDEBUG, no architecture flag: the
+# baseline x86-64 instruction set, the same as Debian's prebuilt peers), then with -march=native as a bonus row.
+# Each program prints the flags its gafro side had. The library itself imposes no flags on its users.
+set(GAFRO_BENCHMARK_DEFAULT_FLAGS -O3 -DNDEBUG)
+set(GAFRO_BENCHMARK_NATIVE_FLAGS -O3 -DNDEBUG -march=native)
 
-# The robot benchmark beside Orocos KDL and MuJoCo. The peers' translation unit is built without
-# -march=native (Debian's prebuilt KDL crashes in its destructors otherwise); only plain arrays cross.
+# gafro_add_benchmark(<name> SOURCES <files> [OBJECTS <object libraries>] [LIBRARIES <libraries>])
+# defines <name> (default flags) and <name>_native.
+function(gafro_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;OBJECTS;LIBRARIES" ${ARGN})
+  set(objects)
+  foreach(object IN LISTS ARG_OBJECTS)
+    list(APPEND objects $<TARGET_OBJECTS:${object}>)
+  endforeach()
+  foreach(variant default native)
+    if(variant STREQUAL "default")
+      set(target ${name})
+      set(flags ${GAFRO_BENCHMARK_DEFAULT_FLAGS})
+    else()
+      set(target ${name}_native)
+      set(flags ${GAFRO_BENCHMARK_NATIVE_FLAGS})
+    endif()
+    add_executable(${target} ${ARG_SOURCES} ${objects})
+    target_link_libraries(${target} PRIVATE gafro::gafro ${ARG_LIBRARIES})
+    target_compile_options(${target} PRIVATE ${flags})
+    list(JOIN flags " " flag_text)
+    target_compile_definitions(${target} PRIVATE GAFRO_BENCHMARK_FLAGS="${flag_text}")
+  endforeach()
+endfunction()
+
+gafro_add_benchmark(gafro_benchmark_algebra SOURCES algebra_benchmark.cpp LIBRARIES benchmark::benchmark)
+
+# The robot benchmark beside Orocos KDL and MuJoCo. The peers' translation unit is built once with -O3 and no
+# architecture flag (Debian's prebuilt KDL crashes in its destructors when Eigen's alignment differs); only plain
+# arrays cross between the two sides.
 find_package(orocos_kdl QUIET)
 find_package(kdl_parser QUIET)
 # Debian's mujoco::mujoco target names an include directory of qhull that its package does not bring: use the
@@ -18,10 +46,8 @@ if(GAFRO_HAS_YAML AND orocos_kdl_FOUND AND kdl_parser_FOUND AND GAFRO_MUJOCO_LIB
   target_link_libraries(gafro_benchmark_robot_peers PRIVATE benchmark::benchmark)
   target_compile_options(gafro_benchmark_robot_peers PRIVATE -O3)
   target_compile_features(gafro_benchmark_robot_peers PRIVATE cxx_std_20)
-
-  add_executable(gafro_benchmark_robot robot_benchmark.cpp $<TARGET_OBJECTS:gafro_benchmark_robot_peers>)
-  target_link_libraries(gafro_benchmark_robot PRIVATE gafro::gafro benchmark::benchmark ${GAFRO_MUJOCO_LIBRARY} ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
-  target_compile_options(gafro_benchmark_robot PRIVATE -O3 -march=native -ffp-contract=fast)
+  gafro_add_benchmark(gafro_benchmark_robot SOURCES robot_benchmark.cpp OBJECTS gafro_benchmark_robot_peers
+    LIBRARIES benchmark::benchmark ${GAFRO_MUJOCO_LIBRARY} ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
 else()
   message(STATUS "gafro: KDL, kdl_parser or MuJoCo not found, the robot benchmark is not built")
 endif()
@@ -33,7 +59,6 @@ if(GAFRO_HAS_YAML AND orocos_kdl_FOUND AND kdl_parser_FOUND)
   target_include_directories(gafro_benchmark_ik_peers PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS})
   target_compile_options(gafro_benchmark_ik_peers PRIVATE -O3)
   target_compile_features(gafro_benchmark_ik_peers PRIVATE cxx_std_20)
-  add_executable(gafro_benchmark_inverse_kinematics ik_benchmark.cpp $<TARGET_OBJECTS:gafro_benchmark_ik_peers>)
-  target_link_libraries(gafro_benchmark_inverse_kinematics PRIVATE gafro::gafro ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
-  target_compile_options(gafro_benchmark_inverse_kinematics PRIVATE -O3 -march=native -ffp-contract=fast)
+  gafro_add_benchmark(gafro_benchmark_inverse_kinematics SOURCES ik_benchmark.cpp OBJECTS gafro_benchmark_ik_peers
+    LIBRARIES ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
 endif()

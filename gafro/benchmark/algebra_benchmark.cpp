@@ -235,6 +235,7 @@ BENCHMARK(eigenIsometryFromAngleAxis)->Name("eigen/isometry_from_angle_axis");
 int main(int argc, char **argv)
 {
     benchmark::Initialize(&argc, argv);
+    benchmark::AddCustomContext("flags (gafro and Eigen, one translation unit)", GAFRO_BENCHMARK_FLAGS);
     Collector collector;
     benchmark::RunSpecifiedBenchmarks(&collector);
     std::cout << "\n" << std::left << std::setw(28) << "operation" << std::right << std::setw(12) << "gafro ns" << std::setw(12) << "Eigen ns"

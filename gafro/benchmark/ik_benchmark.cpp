@@ -49,13 +49,13 @@ namespace
     }
 
     template <class Cost>
-    void run(Stats &stats, const gafro::FrankaEmikaRobot<double> &robot, const Cost &cost, const Vector7 &q0, const gafro::InverseKinematicsOptions<double> &options,
-             double tolerance)
+    void run(Stats &stats, const gafro::FrankaEmikaRobot<double> &robot, const Cost &cost, const Vector7 &q0, double tolerance, const auto &check)
     {
         const auto start = std::chrono::steady_clock::now();
-        const auto result = gafro::solveInverseKinematics(robot, cost, q0, options);
+        const auto result = gafro::solveInverseKinematics(robot, cost, q0);
         stats.times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
         stats.iterations.push_back(result.iterations);
+        check(result.q);
         if (result.converged() && cost.getError(result.q).norm() <= tolerance)
         {
             ++stats.successes;
@@ -68,9 +68,13 @@ int main(int argc, char **argv)
     const int samples = argc > 1 ? std::atoi(argv[1]) : 10000;
     const std::string urdf = gafro::robotDirectory() + "/panda.urdf";
     const gafro::FrankaEmikaRobot<double> robot;
-    gafro::InverseKinematicsOptions<double> options;
-    options.restarts = 20;
-    options.tolerance = 1e-12;
+    // The defaults are what is measured: every call below passes no options.
+    const gafro::InverseKinematicsOptions<double> options;
+    int non_finite = 0, outside = 0;
+    const auto check = [&](const Vector7 &q) {
+        non_finite += q.allFinite() ? 0 : 1;
+        outside += ((q - robot.getJointLimitsMin()).minCoeff() < 0 || (robot.getJointLimitsMax() - q).minCoeff() < 0) ? 1 : 0;
+    };
 
     std::mt19937_64 rng(2024);
     Stats gafro_stats, kdl_stats;
@@ -81,9 +85,10 @@ int main(int argc, char **argv)
         const Eigen::Matrix4d goal = target.toTransformationMatrix();
 
         const auto start = std::chrono::steady_clock::now();
-        const auto result = gafro::solveInverseKinematics(robot, target, q0, options);
+        const auto result = gafro::solveInverseKinematics(robot, target, q0);
         gafro_stats.times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
         gafro_stats.iterations.push_back(result.iterations);
+        check(result.q);
         const auto [dp, da] = poseError(robot.getEEMotor(result.q).toTransformationMatrix(), goal);
         if (result.converged() && dp <= 1e-6 && da <= 1e-6)
         {
@@ -113,8 +118,9 @@ int main(int argc, char **argv)
             ++kdl_stats.successes;
         }
     }
-    std::cout << "Franka Emika Panda, " << samples << " reachable poses from random starts (gafro: " << options.restarts
-              << " restarts at most)\n";
+    std::cout << "gafro built with " << GAFRO_BENCHMARK_FLAGS << "; KDL is Debian's generic x86-64 build\n";
+    std::cout << "Franka Emika Panda, " << samples << " reachable poses from random starts, gafro with default options (" << options.restarts
+              << " restarts at most, " << options.max_iterations << " iterations per start, |r| <= " << options.tolerance << ")\n";
     std::cout << std::left << std::setw(22) << "solver" << std::right << std::setw(11) << "success" << std::setw(11) << "median us" << std::setw(11)
               << "p95 us" << std::setw(9) << "it med" << std::setw(9) << "it p95\n";
     gafro_stats.print("gafro pose (LM)");
@@ -140,7 +146,7 @@ int main(int argc, char **argv)
         int row = 0;
         const auto go = [&](const char *name, const auto &cost) {
             rows[row].first = name;
-            run(rows[row].second, robot, cost, q0, options, 1e-9);
+            run(rows[row].second, robot, cost, q0, 1e-9, check);
             ++row;
         };
         go("point-point", gafro::SingleManipulatorTarget<double, 7, Point<double>, Point<double>>(robot, tip, p));
@@ -161,5 +167,6 @@ int main(int argc, char **argv)
     {
         stats.print(name);
     }
-    return 0;
+    std::cout << "\nsolutions with a NaN: " << non_finite << ", outside the joint limits: " << outside << "\n";
+    return non_finite == 0 && outside == 0 ? 0 : 1;
 }

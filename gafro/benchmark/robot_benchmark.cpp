@@ -162,6 +162,8 @@ BENCHMARK(gafroMassMatrix)->Name("gafro/mass_matrix");
 int main(int argc, char **argv)
 {
     benchmark::Initialize(&argc, argv);
+    benchmark::AddCustomContext("gafro flags", GAFRO_BENCHMARK_FLAGS);
+    benchmark::AddCustomContext("KDL, MuJoCo", "Debian's prebuilt libraries (generic x86-64), called from a -O3 translation unit");
     peers::Samples samples;
     for (int k = 0; k < count; ++k)
     {
@@ -178,6 +180,7 @@ int main(int argc, char **argv)
         { "forward kinematics (EE)", "forward_kinematics" }, { "Jacobian 6x7", "jacobian" },     { "inverse dynamics (RNEA)", "inverse_dynamics" },
         { "forward dynamics", "forward_dynamics" },         { "mass matrix", "mass_matrix" },
     };
+    std::cout << "\ngafro built with " << GAFRO_BENCHMARK_FLAGS << "; KDL and MuJoCo are Debian's generic x86-64 builds";
     std::cout << "\nFranka Emika Panda, ns per call (KDL: recursive solvers, ChainFdSolver_RNE for forward dynamics; MuJoCo: "
                  "mj_kinematics, +mj_comPos+mj_jacBody, mj_inverse, mj_forward, +mj_crb)\n";
     std::cout << std::left << std::setw(26) << "algorithm" << std::right << std::setw(10) << "gafro" << std::setw(10) << "KDL" << std::setw(10)
