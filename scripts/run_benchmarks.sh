@@ -5,9 +5,14 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 "$REPO/scripts/install_dependencies.sh"
 "$REPO/scripts/build.sh"
-"$WORKSPACE/devel/lib/gafro/gafro_benchmark_algebra" "$@"
-"$WORKSPACE/devel/lib/gafro/gafro_benchmark_robot" "$@"
-"$WORKSPACE/devel/lib/gafro/gafro_benchmark_inverse_kinematics"
+# Each benchmark twice: as a user's catkin Release package builds gafro (no architecture flag), then with
+# -march=native. The peers are Debian's generic x86-64 builds in both.
+for build in "" _native; do
+  log "gafro benchmarks${build:+ (-march=native)}"
+  "$WORKSPACE/devel/lib/gafro/gafro_benchmark_algebra$build" "$@"
+  "$WORKSPACE/devel/lib/gafro/gafro_benchmark_robot$build" "$@"
+  "$WORKSPACE/devel/lib/gafro/gafro_benchmark_inverse_kinematics$build"
+done
 
 log "gafro_ros: conversions and URDF loading (catkin Release flags)"
 "$WORKSPACE/devel/lib/gafro_ros/gafro_ros_benchmark_conversions" "$@"
