@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <gafro/algebra/cga/Motor.hxx>
 #include <gafro/robot/Manipulator.hpp>
 #include <gafro/robot/System.hxx>
 
