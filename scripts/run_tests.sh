@@ -22,10 +22,13 @@ cmake -S "$REPO/gafro" -B "$WORKSPACE/standalone/gafro" -DGAFRO_BUILD_TESTS=OFF 
 cmake --install "$WORKSPACE/standalone/gafro" --prefix "$WORKSPACE/standalone/installed" >/dev/null
 # A moved installation must still find its robot files.
 mv "$WORKSPACE/standalone/installed" "$WORKSPACE/standalone/prefix"
+# With find_package and the gafro::gafro target.
+cmake -S "$REPO/gafro/tests/install" -B "$WORKSPACE/standalone/consumer_cmake" -DCMAKE_PREFIX_PATH="$WORKSPACE/standalone/prefix" >/dev/null
+cmake --build "$WORKSPACE/standalone/consumer_cmake" -j"$JOBS" >/dev/null
+"$WORKSPACE/standalone/consumer_cmake/robot_directory_consumer"
+# The tutorials configure against the installed package too (building them is the catkin build's part).
 cmake -S "$REPO/gafro_examples" -B "$WORKSPACE/standalone/examples" -DCMAKE_PREFIX_PATH="$WORKSPACE/standalone/prefix" \
   -DCATKIN_ENABLE_TESTING=OFF >/dev/null
-cmake --build "$WORKSPACE/standalone/examples" --target demo -j"$JOBS" >/dev/null
-"$WORKSPACE/standalone/examples/demo" | tail -n 1
 # Without CMake: pkg-config's flags only.
 export PKG_CONFIG_PATH="$WORKSPACE/standalone/prefix/share/pkgconfig"
 # shellcheck disable=SC2046

@@ -1,12 +1,14 @@
 # gafro_readme_snippets(<readme> <output directory> <variable> <INCLUDE regex> <EXCLUDE regex>)
-# Writes each ```cpp block of <readme> whose text matches INCLUDE and not EXCLUDE as a program: its
-# #include lines first, the rest as the body of main(). The file names land in <variable>; compiling them
-# (an object library) proves that the README's code compiles as written.
+# Writes the ```cpp blocks of <readme> whose text matches INCLUDE and not EXCLUDE into one translation unit:
+# the #include lines of all blocks first, then each block's other lines as the body of a function of its own
+# (as they would be the body of main(); one unit, because the blocks instantiate the same templates). The file
+# name lands in <variable>; compiling it (an object library) proves that the README's code compiles as written.
 function(gafro_readme_snippets readme directory variable include exclude)
   # Editing the README re-runs the extraction.
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${readme}")
   file(READ "${readme}" text)
-  set(files)
+  set(all_includes)
+  set(bodies)
   set(index 0)
   while(TRUE)
     string(FIND "${text}" "```cpp\n" start)
@@ -27,11 +29,13 @@ function(gafro_readme_snippets readme directory variable include exclude)
     endif()
     string(REGEX MATCHALL "#include <[^>\n]+>" includes "${snippet}")
     string(REGEX REPLACE "#include <[^>\n]+>" "" body "${snippet}")
-    string(REPLACE ";" "\n" includes "${includes}")
-    set(file "${directory}/readme_snippet_${index}.cpp")
-    file(WRITE "${file}.in" "// ```cpp block ${index} of ${readme}\n${includes}\n\nint main()\n{\n${body}}\n")
-    configure_file("${file}.in" "${file}" COPYONLY)
-    list(APPEND files "${file}")
+    list(APPEND all_includes ${includes})
+    string(APPEND bodies "\n// ```cpp block ${index}\nvoid readme_snippet_${index}()\n{\n${body}}\n")
   endwhile()
-  set(${variable} ${files} PARENT_SCOPE)
+  list(REMOVE_DUPLICATES all_includes)
+  string(REPLACE ";" "\n" all_includes "${all_includes}")
+  set(file "${directory}/readme_snippets.cpp")
+  file(WRITE "${file}.in" "// The C++ blocks of ${readme}\n${all_includes}\n${bodies}")
+  configure_file("${file}.in" "${file}" COPYONLY)
+  set(${variable} ${file} PARENT_SCOPE)
 endfunction()
