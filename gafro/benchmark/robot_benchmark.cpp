@@ -146,6 +146,11 @@ namespace
         {
             for (const Run &run : runs)
             {
+                // With --benchmark_repetitions the median of the repetitions, not the mean or the deviation.
+                if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median")
+                {
+                    continue;
+                }
                 nanoseconds[run.run_name.function_name] = run.GetAdjustedCPUTime();
             }
             ConsoleReporter::ReportRuns(runs);
