@@ -6,5 +6,9 @@ target_link_libraries(gafro_rviz_test_primitive_shape gafro_rviz_geometry gtest_
 
 # rviz under Xvfb with Mesa's software GL: every display loads, draws where its primitive projects, and
 # survives invalid messages.
-find_package(rostest REQUIRED)
-add_rostest(rviz_displays.test DEPENDENCIES gafro_rviz_plugins)
+# Off in the sanitizer build (scripts/run_sanitizers.sh): Debian's rviz cannot load a sanitized plugin.
+option(GAFRO_RVIZ_HEADLESS_TEST "Run rviz headless with the gafro displays as a rostest" ON)
+if(GAFRO_RVIZ_HEADLESS_TEST)
+  find_package(rostest REQUIRED)
+  add_rostest(rviz_displays.test DEPENDENCIES gafro_rviz_plugins)
+endif()
