@@ -25,7 +25,8 @@ gafro_add_gtest(gafro_test_multivector test_multivector.cpp)
 gafro_add_gtest(gafro_test_primitives test_primitives.cpp)
 gafro_add_gtest(gafro_test_versors test_versors.cpp)
 
-# The vectorised kernels are taken only where the compiler targets AVX: this test is built for the host.
+# The vectorised kernels: two-lane at the baseline (this test as every other), four-lane where AVX is enabled
+# (the second program, built for the host).
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native GAFRO_COMPILER_HAS_MARCH_NATIVE)
 gafro_add_gtest(gafro_test_vector_kernels test_vector_kernels.cpp)

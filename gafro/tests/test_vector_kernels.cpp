@@ -16,14 +16,15 @@ namespace
 
 TEST(VectorKernels, AreTakenWhereTheHostHasThem)
 {
-#if defined(GAFRO_VECTOR_KERNELS)
-    EXPECT_TRUE((detail::ProductKernel<detail::ProductKind::geometric, detail::motor_mask, detail::motor_mask, double>::available));
-#if defined(__x86_64__)
-    // The two-lane kernels need nothing beyond the x86-64 baseline.
-    EXPECT_TRUE(GAFRO_VECTOR_KERNELS);
+    // GCC 12 and later and clang have the shared vector built-ins; the two-lane kernels then need nothing
+    // beyond the x86-64 baseline, so a build without architecture flags must take them.
+#if defined(__clang__) || (defined(__GNUC__) && __GNUC__ >= 12)
+#if !defined(GAFRO_VECTOR_KERNELS)
+    FAIL() << "GAFRO_VECTOR_KERNELS is not defined although the compiler has the vector built-ins";
 #endif
+    EXPECT_TRUE((detail::ProductKernel<detail::ProductKind::geometric, detail::motor_mask, detail::motor_mask, double>::available));
 #else
-    GTEST_SKIP() << "this compiler has no vector extensions: the per-blade term lists are the only path";
+    GTEST_SKIP() << "this compiler lacks __builtin_shufflevector: the per-blade term lists are the only path";
 #endif
 }
 

@@ -129,7 +129,8 @@ namespace gafro::detail
     /// lo = (v0, v1), hi = (v2, v3) of a 4-vector as P1: (S sw(lo), -S sw(hi)), P2: (-hi, lo), P3: (S sw(hi),
     /// S sw(lo)) for S = (-1, 1) and sw the swap of a pair, so that c0 v + c1 P1 v + c2 P2 v + c3 P3 v is
     ///   lo' = c0 lo - c2 hi + S (c1 sw(lo) + c3 sw(hi)),   hi' = c0 hi + c2 lo + S (c3 sw(lo) - c1 sw(hi)):
-    /// 24 two-wide products instead of 64 scalar ones, with one sign flip per half.
+    /// 24 two-wide products instead of 48 scalar ones (the same multiplications, two at a time), with one sign
+    /// flip per half.
     template <>
     struct ProductKernel<ProductKind::geometric, motor_mask, motor_mask, double>
     {

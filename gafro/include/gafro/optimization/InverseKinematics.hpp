@@ -32,10 +32,12 @@ namespace gafro
         /// others from random configurations within the limits (drawn with seed). Half of the reachable poses
         /// of a 7-joint arm are not reached from a random start alone: the limits hold it in a local minimum.
         int restarts = 50;
-        /// A start still far from the target (|r| > far_residual) that has not halved 0.5 |r|^2 over the last
-        /// progress_window accepted iterations is abandoned for the next start (status stalled); so is one
-        /// whose damping passes 1e6 there (1e12 near the target, where convergence can be slow but sure).
-        /// progress_window = 0 switches the progress test off.
+        /// When another start follows, a start still far from the target (|r| > far_residual) that has not
+        /// halved 0.5 |r|^2 over the last progress_window accepted iterations is abandoned for it (status
+        /// stalled), and so is one whose damping passes 1e6 there. Otherwise (near the target, where
+        /// convergence can be slow but sure, and on the last start) a start ends at convergence, at
+        /// max_iterations, or when its damping passes 1e12. progress_window = 0 switches the progress test off;
+        /// far_residual = infinity switches both early ends off.
         int progress_window = 2;
         T far_residual = T(1e-3);
         std::uint64_t seed = 1;

@@ -87,7 +87,8 @@ namespace gafro
 
         template <class T, int N, class Cost>
         InverseKinematicsResult<T, N> solveFrom(const Cost &cost, const Eigen::Matrix<T, N, 1> &start, const Eigen::Matrix<T, N, 1> &lower,
-                                                const Eigen::Matrix<T, N, 1> &upper, const InverseKinematicsOptions<T> &options)
+                                                const Eigen::Matrix<T, N, 1> &upper, const InverseKinematicsOptions<T> &options,
+                                                bool another_start_follows)
         {
             using std::isfinite;
             using std::sqrt;
@@ -112,7 +113,8 @@ namespace gafro
             T window_value = value;
             for (result.iterations = 0; result.iterations < options.max_iterations; ++result.iterations)
             {
-                const bool far = valueOf(value) > valueOf(T(options.far_residual * options.far_residual));
+                // Giving up early pays only when another start follows; the last start runs to its end.
+                const bool far = another_start_follows && valueOf(value) > valueOf(T(options.far_residual * options.far_residual));
                 if (options.progress_window > 0 && result.iterations > 0 && result.iterations % options.progress_window == 0)
                 {
                     if (far && valueOf(value) > valueOf(T(T(0.5) * window_value)))
@@ -274,7 +276,7 @@ namespace gafro
                 return invalid;
             }
         }
-        InverseKinematicsResult<T, N> best = detail::solveFrom<T, N>(cost, q0, lower, upper, options);
+        InverseKinematicsResult<T, N> best = detail::solveFrom<T, N>(cost, q0, lower, upper, options, options.restarts > 0);
         std::mt19937_64 generator(options.seed);
         Eigen::Matrix<T, N, 1> middle = q0;  // a joint without finite limits keeps its start
         for (int i = 0; i < N; ++i)
@@ -289,7 +291,7 @@ namespace gafro
         {
             // The middle of the joint ranges first: the configuration farthest from every limit.
             const Eigen::Matrix<T, N, 1> start = restart == 1 ? middle : manipulator.getRandomConfiguration(generator);
-            InverseKinematicsResult<T, N> attempt = detail::solveFrom<T, N>(cost, start, lower, upper, options);
+            InverseKinematicsResult<T, N> attempt = detail::solveFrom<T, N>(cost, start, lower, upper, options, restart < options.restarts);
             iterations += attempt.iterations;
             attempt.restarts = restart;
             if (attempt.converged() || best.status == InverseKinematicsStatus::invalid_input || valueOf(attempt.residual) < valueOf(best.residual))

@@ -248,8 +248,10 @@ namespace gafro
         Vector q;
         for (int i = 0; i < N; ++i)
         {
-            const double lo = isfinite(valueOf(lower_(i))) ? double(valueOf(lower_(i))) : -M_PI;
-            const double hi = isfinite(valueOf(upper_(i))) ? double(valueOf(upper_(i))) : M_PI;
+            // An infinite side is replaced by a turn from the finite one (or by -pi, pi when both are infinite).
+            const bool finite_lower = isfinite(valueOf(lower_(i))), finite_upper = isfinite(valueOf(upper_(i)));
+            const double lo = finite_lower ? double(valueOf(lower_(i))) : (finite_upper ? double(valueOf(upper_(i))) - 2 * M_PI : -M_PI);
+            const double hi = finite_upper ? double(valueOf(upper_(i))) : (finite_lower ? double(valueOf(lower_(i))) + 2 * M_PI : M_PI);
             q(i) = T(std::uniform_real_distribution<double>(lo, hi)(generator));
         }
         return q;

@@ -63,7 +63,8 @@ namespace gafro::detail
             b.axis_index = -1;
             for (int k = 0; k < 3; ++k)
             {
-                if (b.type != JointType::prismatic && valueOf(b.axis(k)) == 1 && valueOf(T(b.axis.squaredNorm())) == 1)
+                // Exactly e_k: an axis with tiny other components (whose squared norm still rounds to 1) is not one.
+                if (b.type != JointType::prismatic && valueOf(b.axis(k)) == 1 && valueOf(b.axis((k + 1) % 3)) == 0 && valueOf(b.axis((k + 2) % 3)) == 0)
                 {
                     b.axis_index = k;
                 }
