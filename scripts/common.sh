@@ -15,3 +15,14 @@ CATKIN_ARGS=(-DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DP
   -DGAFRO_BUILD_BENCHMARKS="${GAFRO_BUILD_BENCHMARKS:-OFF}")
 
 log() { printf '\n==> %s\n' "$*"; }
+
+# Runs every test of the workspace in the current directory, built with the given catkin arguments: the
+# GoogleTest suites and rostests, then CTest (compile-fail tests, tutorial programs). Exits on any failure.
+run_workspace_tests() {
+  log "GoogleTest suites and rostests (catkin_make run_tests)"
+  # run_tests exits 0 even when tests fail: catkin_test_results is the gate.
+  catkin_make run_tests -j"$JOBS" "$@" || true
+  catkin_test_results build/test_results
+  log "CTest: compile-fail tests and tutorial programs"
+  (cd build && ctest --output-on-failure -j"$JOBS")
+}

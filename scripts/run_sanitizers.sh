@@ -38,11 +38,6 @@ export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$REPO/scripts/sanitizers.supp}
 log "catkin_make with $FLAGS in $SANITIZER_WORKSPACE"
 catkin_make -j"$JOBS" "${SANITIZER_ARGS[@]}"
 
-log "GoogleTest suites and rostests, sanitized"
-catkin_make run_tests -j"$JOBS" "${SANITIZER_ARGS[@]}" || true
-catkin_test_results build/test_results
-
-log "CTest: compile-fail tests and tutorial programs, sanitized"
-(cd build && ctest --output-on-failure -j"$JOBS")
+run_workspace_tests "${SANITIZER_ARGS[@]}"
 
 log "sanitizers: every test passed"

@@ -6,13 +6,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 "$REPO/scripts/build.sh"
 cd "$WORKSPACE"
 
-log "GoogleTest suites (catkin_make run_tests)"
-# run_tests exits 0 even when tests fail: catkin_test_results is the gate.
-catkin_make run_tests -j"$JOBS" "${CATKIN_ARGS[@]}" || true
-catkin_test_results build/test_results
-
-log "CTest: compile-fail tests and tutorial programs"
-(cd build && ctest --output-on-failure -j"$JOBS")
+run_workspace_tests "${CATKIN_ARGS[@]}"
 
 log "standalone CMake package: install with --prefix, move the installation, find it with find_package and pkg-config"
 rm -rf "$WORKSPACE/standalone"
