@@ -186,7 +186,7 @@ TEST(SystemValidation, EachViolationNamesTheElement)
     };
     {
         System<double> s = base();
-        EXPECT_THROW(s.addLink(link("a")), SystemError);
+        EXPECT_THROW((void)s.addLink(link("a")), SystemError);
     }
     {
         System<double> s = base();
@@ -241,11 +241,21 @@ TEST(SystemValidation, EachViolationNamesTheElement)
         EXPECT_NE(errorOf(t).find("not positive semi-definite"), std::string::npos) << errorOf(t);
     }
     {
+        // An axis of any length is normalised; a zero axis is an error.
         System<double> s = base();
         Joint<double> j = revolute("j", "a", "b", Eigen::Vector3d::Zero());
         j.setAxis(Eigen::Vector3d(0, 0, 2));
+        EXPECT_EQ(j.getAxis(), Eigen::Vector3d(0, 0, 1));
+        j.setAxis(Eigen::Vector3d::Zero());
         s.addJoint(j);
-        EXPECT_NE(errorOf(s).find("joint 'j': the axis must be a unit vector"), std::string::npos) << errorOf(s);
+        EXPECT_NE(errorOf(s).find("joint 'j': the axis must be a non-zero finite vector, got (0, 0, 0)"), std::string::npos) << errorOf(s);
+    }
+    {
+        System<double> s = base();
+        Joint<double> j = revolute("j", "a", "b", Eigen::Vector3d::Zero());
+        j.setLimits(JointLimits<double>{ -1.0, 1.0, -2.0, 1.0 });
+        s.addJoint(j);
+        EXPECT_NE(errorOf(s).find("joint 'j': velocity limit must be >= 0"), std::string::npos) << errorOf(s);
     }
     {
         System<double> s = base();
@@ -258,14 +268,14 @@ TEST(SystemValidation, EachViolationNamesTheElement)
     const System<double> arm = planarArm();
     try
     {
-        arm.getMassMatrix(Eigen::VectorXd::Zero(3));
+        (void)arm.getMassMatrix(Eigen::VectorXd::Zero(3));
         FAIL() << "no exception";
     }
     catch (const std::invalid_argument &e)
     {
         EXPECT_NE(std::string(e.what()).find("q has size 3, expected 2"), std::string::npos) << e.what();
     }
-    EXPECT_THROW((Manipulator<double, 3>(planarArm(), "tool_joint")), std::invalid_argument);
+    EXPECT_THROW((void)(Manipulator<double, 3>(planarArm(), "tool_joint")), std::invalid_argument);
 }
 
 TEST(RobotFiles, MalformedFilesAreRejectedWithFileLineAndKey)
@@ -279,24 +289,25 @@ TEST(RobotFiles, MalformedFilesAreRejectedWithFileLineAndKey)
     };
     const std::vector<Case> cases = {
         { "links: [\n", "broken.yaml:2: not valid YAML" },
-        { "- 1\n- 2\n", "broken.yaml:1: expected a map with the keys 'links' and 'joints'" },
+        { "- 1\n- 2\n", "broken.yaml:1: the robot file: expected a map with the keys 'links' and 'joints'" },
         { "joints: []\n", "missing key 'links'" },
         { good_links, "missing key 'joints'" },
         { good_links + "joints:\n  - name: j\n    type: spherical\n    parent: a\n    child: b\n",
           "broken.yaml:6: joint 'j': key 'type': unknown joint type 'spherical' (expected fixed, revolute, continuous or prismatic)" },
         { good_links + "joints:\n  - name: j\n    type: revolute\n    parent: a\n    child: b\n    axis: [0, 0, one]\n    limits: {lower: -1, upper: 1}\n",
-          "broken.yaml:9: key 'axis': expected a number, got 'one'" },
+          "broken.yaml:9: joint 'j': key 'axis': expected a number, got 'one'" },
         { good_links + "joints:\n  - name: j\n    type: revolute\n    parent: a\n    child: b\n    axis: [0, 1]\n    limits: {lower: -1, upper: 1}\n",
-          "broken.yaml:9: key 'axis': expected a list of 3 numbers" },
+          "broken.yaml:9: joint 'j': key 'axis': expected a list of 3 numbers" },
         { good_links + "joints:\n  - name: j\n    type: revolute\n    parent: a\n    child: b\n    axis: [0, 0, 1]\n",
           "broken.yaml:5: joint 'j': missing key 'limits'" },
         { good_links + "joints:\n  - name: j\n    type: fixed\n    child: b\n", "joint 'j': missing key 'parent'" },
         { good_links + "joints:\n  - name: j\n    type: fixed\n    parent: a\n    child: c\n", "broken.yaml:5: joint 'j': its child link 'c' does not exist" },
         { good_links + "joints:\n  - name: j\n    type: fixed\n    parent: a\n    child: b\n  - name: k\n    type: fixed\n    parent: b\n    child: a\n",
           "cycle" },
-        { "links:\n  - name: a\n    inertial: {mass: heavy, inertia: [1, 0, 0, 1, 0, 1]}\njoints: []\n", "broken.yaml:3: key 'mass': expected a number, got 'heavy'" },
+        { "links:\n  - name: a\n    inertial: {mass: heavy, inertia: [1, 0, 0, 1, 0, 1]}\njoints: []\n",
+          "broken.yaml:3: the inertial of link 'a': key 'mass': expected a number, got 'heavy'" },
         { "links:\n  - name: a\n    inertial: {mass: 1, inertia: [1, 0, 0, 1, 0, .nan]}\njoints: []\n", "key 'inertia': expected a finite number" },
-        { "links:\n  - name: a\n  - name: a\njoints: []\n", "broken.yaml:3: link 'a' is defined twice" },
+        { "links:\n  - name: a\n  - name: a\njoints: []\n", "broken.yaml:3: link 'a' is defined twice (first at line 2)" },
     };
     for (const Case &c : cases)
     {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <gafro/robot/SystemWriter.hxx>
 #include <gafro/urdf.hpp>
 
@@ -97,7 +98,7 @@ TEST(UrdfLoader, SaveSystemWritesAtomically)
     EXPECT_EQ(loadSystem<double>(path).getDoF(), 4);
     // Only the file itself is left, no temporary beside it.
     EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()), 1);
-    EXPECT_THROW(saveSystem(loadSystemFromUrdf<double>(test_arm), (folder / "missing" / "arm.yaml").string()), RobotFileError);
+    EXPECT_THROW((void)saveSystem(loadSystemFromUrdf<double>(test_arm), (folder / "missing" / "arm.yaml").string()), RobotFileError);
     std::filesystem::remove_all(folder);
 }
 
@@ -135,7 +136,7 @@ namespace
               "4: not a valid URDF robot" },
             { "missing child link", arm_head + "  <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>\n</robot>",
               "not a valid URDF robot" },
-            { "two roots", arm_head + "</robot>", "not a valid URDF robot" },
+            { "two roots", arm_head + "</robot>", "2: not a valid URDF robot: Failed to find root link: Two root links found: [a] and [b]" },
             { "a cycle", "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n"
                          "  <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
                          "  <joint name=\"k\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>\n</robot>",
@@ -145,14 +146,45 @@ namespace
             { "garbage number", arm_head + "  <joint name=\"j\" type=\"fixed\"><origin xyz=\"1 two 3\"/><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>",
               "not a valid URDF robot" },
             { "negative mass", "<robot name=\"r\">\n  <link name=\"a\">\n    <inertial><mass value=\"-1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n  </link>\n</robot>",
-              "2: link 'a'" },
+              "3: link 'a': mass must be in [0, 1e6] kg, got -1" },
             { "inertia breaking the triangle inequality", "<robot name=\"r\">\n  <link name=\"a\">\n    <inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"5\"/></inertial>\n  </link>\n</robot>",
-              "2: link 'a'" },
+              "3: link 'a'" },
             { "link defined twice", "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"a\"/>\n</robot>", "3: link 'a' is defined twice (first at line 2)" },
+            { "NaN axis", arm_head + "  <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 nan 1\"/></joint>\n</robot>",
+              "4: not a valid URDF robot" },
+            { "absurd origin", arm_head + "  <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/>\n    <origin xyz=\"0 0 1e308\"/></joint>\n</robot>",
+              "5: joint 'j': origin xyz must be in [-1e6, 1e6] m, got 1e308" },
+            { "negative velocity limit", arm_head + "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>\n    <limit lower=\"-1\" upper=\"1\" velocity=\"-2\" effort=\"1\"/></joint>\n</robot>",
+              "5: joint 'j': velocity limit must be >= 0, got -2" },
+            { "negative effort limit", arm_head + "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>\n    <limit lower=\"-1\" upper=\"1\" velocity=\"2\" effort=\"-1\"/></joint>\n</robot>",
+              "5: joint 'j': effort limit must be >= 0, got -1" },
+            { "lower limit above upper (found by finalize)", arm_head + "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>\n    <limit lower=\"1\" upper=\"-1\" velocity=\"2\" effort=\"1\"/></joint>\n</robot>",
+              "4: joint 'j': lower limit 1 is above upper limit -1" },
+            { "absurd mass", "<robot name=\"r\">\n  <link name=\"a\">\n    <inertial>\n      <mass value=\"2e7\"/>\n      <inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>\n  </link>\n</robot>",
+              "4: link 'a': mass must be in [0, 1e6] kg, got 2e7" },
+            { "negative visual radius", "<robot name=\"r\">\n  <link name=\"a\">\n    <visual>\n      <geometry><sphere radius=\"-1\"/></geometry></visual>\n  </link>\n</robot>",
+              "4: link 'a': visual radius must be in [0, 1e6] m, got -1" },
             { "joint without a name", arm_head + "  <joint type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>", "4: <joint> without a name" },
         };
     }
 }  // namespace
+
+// Real URDFs write axes such as 0 0.7071 0.7071: normalised, as URDF parsers and KDL do, and the joint turns
+// about the unit axis.
+TEST(UrdfLoader, AnAxisOfAnyLengthIsNormalised)
+{
+    const std::string xml = arm_head + "  <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\n"
+                                       "    <origin xyz=\"0.1 0 0.2\"/><axis xyz=\"0 0.7071 0.7071\"/></joint>\n</robot>";
+    const System<double> system = loadSystemFromUrdfString<double>(xml, "oblique.urdf");
+    const Eigen::Vector3d unit = Eigen::Vector3d(0, 1, 1).normalized();
+    EXPECT_LT((system.getJoint("j").getAxis() - unit).norm(), 1e-15);
+    for (const double q : { -2.1, -0.5, 0.3, 1.2 })
+    {
+        const Motor<double> m = system.computeLinkMotor("b", Eigen::VectorXd::Constant(1, q));
+        EXPECT_LT((m.getRotor().toRotationMatrix() - Eigen::AngleAxisd(q, unit).toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-12) << "q = " << q;
+        EXPECT_LT((m.getTranslation() - Eigen::Vector3d(0.1, 0, 0.2)).norm(), 1e-12);
+    }
+}
 
 TEST(UrdfLoader, MalformedDescriptionsGiveClearErrors)
 {
@@ -167,6 +199,12 @@ TEST(UrdfLoader, MalformedDescriptionsGiveClearErrors)
         {
             const std::string message = e.what();
             EXPECT_EQ(message.rfind("bad.urdf:", 0), 0u) << c.what << ": " << message;
+            // Every message names a line, and the line of the element when the case states it.
+            EXPECT_TRUE(std::regex_search(message, std::regex("^bad\\.urdf:[0-9]+: "))) << c.what << ": no line in: " << message;
+            if (std::isdigit(static_cast<unsigned char>(c.expected[0])))
+            {
+                EXPECT_EQ(message.rfind("bad.urdf:" + c.expected, 0), 0u) << c.what << ": expected 'bad.urdf:" << c.expected << "' at the start of: " << message;
+            }
             EXPECT_NE(message.find(c.expected), std::string::npos) << c.what << ": expected '" << c.expected << "' in: " << message;
         }
     }
@@ -175,7 +213,7 @@ TEST(UrdfLoader, MalformedDescriptionsGiveClearErrors)
 TEST(UrdfLoader, MissingFileIsAnError)
 {
     EXPECT_THROW(
-      {
+     (void) {
           try
           {
               loadSystemFromUrdf<double>("/nonexistent/robot.urdf");

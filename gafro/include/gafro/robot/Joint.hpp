@@ -37,26 +37,28 @@ namespace gafro
 
         Joint(std::string name, JointType type);
 
-        const std::string &getName() const;
-        JointType getType() const;
-        bool isMoving() const;
+        [[nodiscard]] const std::string &getName() const;
+        [[nodiscard]] JointType getType() const;
+        [[nodiscard]] bool isMoving() const;
 
         void setFrame(const Motor<T> &frame);
-        const Motor<T> &getFrame() const;
+        [[nodiscard]] const Motor<T> &getFrame() const;
 
+        /// Stores the axis normalised, as URDF parsers and KDL do: (0, 2, 0) and (0, 0.7071, 0.7071) become
+        /// unit vectors. A zero or non-finite axis is stored as given, and System::finalize rejects it.
         void setAxis(const Vector3 &axis);
-        const Vector3 &getAxis() const;
+        [[nodiscard]] const Vector3 &getAxis() const;
 
         void setLimits(const JointLimits<T> &limits);
-        const JointLimits<T> &getLimits() const;
+        [[nodiscard]] const JointLimits<T> &getLimits() const;
 
         void setParentLink(std::string link);
         void setChildLink(std::string link);
-        const std::string &getParentLink() const;
-        const std::string &getChildLink() const;
+        [[nodiscard]] const std::string &getParentLink() const;
+        [[nodiscard]] const std::string &getChildLink() const;
 
         /// The pose of the child link frame in the parent link frame at joint position q.
-        Motor<T> getMotor(const T &q) const;
+        [[nodiscard]] Motor<T> getMotor(const T &q) const;
 
       private:
         std::string name_;

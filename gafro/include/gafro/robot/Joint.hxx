@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <gafro/robot/Joint.hpp>
 
 namespace gafro
@@ -57,7 +59,18 @@ namespace gafro
     template <class T>
     void Joint<T>::setAxis(const Vector3 &axis)
     {
-        axis_ = axis;
+        using std::abs;
+        // Divided by the largest coordinate first, so that the norm neither overflows (1e200) nor underflows
+        // (1e-200); a NaN coordinate makes `largest` NaN, an infinite one infinite: both are kept as given.
+        const auto largest = std::max({ abs(valueOf(axis.x())), abs(valueOf(axis.y())), abs(valueOf(axis.z())) });
+        const bool finite = std::isfinite(valueOf(axis.x())) && std::isfinite(valueOf(axis.y())) && std::isfinite(valueOf(axis.z()));
+        if (!finite || !(largest > 0))
+        {
+            axis_ = axis;
+            return;
+        }
+        const Vector3 scaled = axis / T(largest);
+        axis_ = scaled / scaled.norm();
     }
 
     template <class T>

@@ -15,11 +15,29 @@
 
 namespace gafro
 {
-    /// Thrown by System::finalize for an invalid system; the message names the element and the problem.
+    /// Thrown by System::finalize for an invalid system, and by System for a name it does not have; the
+    /// message names the element and the problem. element() and elementName() say which link or joint the
+    /// error is about (the loaders turn that into the line of the file that defines it).
     class SystemError : public std::invalid_argument
     {
       public:
+        enum class Element
+        {
+            system,  // the system as a whole (several roots, no links), or a call
+            link,
+            joint
+        };
+
         using std::invalid_argument::invalid_argument;
+        SystemError(const std::string &message, Element element, std::string name);
+
+        [[nodiscard]] Element element() const;
+        /// The link's or joint's name; empty for Element::system.
+        [[nodiscard]] const std::string &elementName() const;
+
+      private:
+        Element element_ = Element::system;
+        std::string element_name_;
     };
 
     /// A tree of links connected by joints. Links and joints are added by value; each joint names its
@@ -35,7 +53,7 @@ namespace gafro
 
         explicit System(std::string name = "");
 
-        const std::string &getName() const;
+        [[nodiscard]] const std::string &getName() const;
 
         void addLink(const Link<T> &link);
         void addJoint(const Joint<T> &joint);
@@ -46,32 +64,33 @@ namespace gafro
 
         /// Register the chain from the root to `tip_joint` under `name` (after finalize()).
         void addKinematicChain(const std::string &name, const std::string &tip_joint);
-        const KinematicChain<T> &getKinematicChain(const std::string &name) const;
+        [[nodiscard]] const KinematicChain<T> &getKinematicChain(const std::string &name) const;
 
         /// Validates the system: unique names; every joint has an existing parent and child link; every link
         /// has at most one parent joint; one root link; no cycle; masses >= 0; inertia tensors positive
-        /// semi-definite and meeting the triangle inequality; unit axes; lower <= upper limits. Throws
-        /// SystemError naming the element. Never loops: the checks are linear in the number of elements.
+        /// semi-definite and meeting the triangle inequality; non-zero finite axes (Joint::setAxis normalises
+        /// them); lower <= upper limits; velocity and effort limits >= 0. Throws SystemError naming the
+        /// element. Never loops: the checks are linear in the number of elements.
         void finalize();
-        bool isFinalized() const;
+        [[nodiscard]] bool isFinalized() const;
 
-        const std::vector<Link<T>> &getLinks() const;
-        const std::vector<Joint<T>> &getJoints() const;
-        const Link<T> &getLink(const std::string &name) const;
-        const Joint<T> &getJoint(const std::string &name) const;
-        bool hasLink(const std::string &name) const;
-        bool hasJoint(const std::string &name) const;
-        const std::string &getRootLink() const;
+        [[nodiscard]] const std::vector<Link<T>> &getLinks() const;
+        [[nodiscard]] const std::vector<Joint<T>> &getJoints() const;
+        [[nodiscard]] const Link<T> &getLink(const std::string &name) const;
+        [[nodiscard]] const Joint<T> &getJoint(const std::string &name) const;
+        [[nodiscard]] bool hasLink(const std::string &name) const;
+        [[nodiscard]] bool hasJoint(const std::string &name) const;
+        [[nodiscard]] const std::string &getRootLink() const;
 
         /// Number of moving joints.
-        int getDoF() const;
+        [[nodiscard]] int getDoF() const;
         /// The moving joints in the order of the joint vectors.
-        const std::vector<std::string> &getJointNames() const;
+        [[nodiscard]] const std::vector<std::string> &getJointNames() const;
 
         /// Pose of a link frame in the root link frame.
-        Motor<T> computeLinkMotor(const std::string &link, const Vector &q) const;
+        [[nodiscard]] Motor<T> computeLinkMotor(const std::string &link, const Vector &q) const;
         /// Poses of all links, in the order of getLinks().
-        std::vector<Motor<T>> computeLinkMotors(const Vector &q) const;
+        [[nodiscard]] std::vector<Motor<T>> computeLinkMotors(const Vector &q) const;
 
         /// Inverse dynamics (RNEA). `wrenches` are applied by the environment to the named links, each in
         /// its link frame about the link origin.
@@ -83,18 +102,18 @@ namespace gafro
                                          const std::map<std::string, Wrench<T>> &wrenches = {}) const;
 
         /// Joint-space inertia matrix (CRBA).
-        Matrix getMassMatrix(const Vector &q) const;
+        [[nodiscard]] Matrix getMassMatrix(const Vector &q) const;
 
         /// The prepared rigid-body model (after finalize()).
-        const detail::RigidBodyModel<T, Eigen::Dynamic> &getModel() const;
+        [[nodiscard]] const detail::RigidBodyModel<T, Eigen::Dynamic> &getModel() const;
 
         /// For a link: the body it belongs to (-1: the fixed base) and its pose in that body's frame.
-        std::pair<int, Motor<T>> getLinkPlacement(const std::string &link) const;
+        [[nodiscard]] std::pair<int, Motor<T>> getLinkPlacement(const std::string &link) const;
 
       protected:
         void requireFinalized(const char *what) const;
         void checkSize(const Vector &v, const char *what, const char *argument) const;
-        detail::BodyArray<detail::Vector6<T>, Eigen::Dynamic> externalForces(const std::map<std::string, Wrench<T>> &wrenches) const;
+        [[nodiscard]] detail::BodyArray<detail::Vector6<T>, Eigen::Dynamic> externalForces(const std::map<std::string, Wrench<T>> &wrenches) const;
 
       private:
         std::string name_;

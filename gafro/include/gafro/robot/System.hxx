@@ -6,6 +6,7 @@
 #include <gafro/physics/Twist.hxx>
 #include <gafro/robot/Joint.hxx>
 #include <gafro/robot/Link.hxx>
+#include <gafro/robot/NearestNames.hxx>
 #include <gafro/robot/System.hpp>
 #include <gafro/robot/algorithm/RigidBodyModel.hxx>
 #include <set>
@@ -13,6 +14,34 @@
 
 namespace gafro
 {
+    inline SystemError::SystemError(const std::string &message, Element element, std::string name)
+      : std::invalid_argument(message), element_(element), element_name_(std::move(name))
+    {}
+
+    inline SystemError::Element SystemError::element() const
+    {
+        return element_;
+    }
+
+    inline const std::string &SystemError::elementName() const
+    {
+        return element_name_;
+    }
+
+    namespace detail
+    {
+        template <class Named>
+        std::vector<std::string> namesOf(const std::vector<Named> &elements)
+        {
+            std::vector<std::string> names;
+            for (const Named &e : elements)
+            {
+                names.push_back(e.getName());
+            }
+            return names;
+        }
+    }  // namespace detail
+
     template <class T>
     System<T>::System(std::string name) : name_(std::move(name))
     {}
@@ -28,7 +57,7 @@ namespace gafro
     {
         if (link_index_.count(link.getName()))
         {
-            throw SystemError("System::addLink: a link named '" + link.getName() + "' exists already");
+            throw SystemError("System::addLink: a link named '" + link.getName() + "' exists already", SystemError::Element::link, link.getName());
         }
         link_index_[link.getName()] = static_cast<int>(links_.size());
         links_.push_back(link);
@@ -40,7 +69,7 @@ namespace gafro
     {
         if (joint_index_.count(joint.getName()))
         {
-            throw SystemError("System::addJoint: a joint named '" + joint.getName() + "' exists already");
+            throw SystemError("System::addJoint: a joint named '" + joint.getName() + "' exists already", SystemError::Element::joint, joint.getName());
         }
         joint_index_[joint.getName()] = static_cast<int>(joints_.size());
         joints_.push_back(joint);
@@ -52,7 +81,7 @@ namespace gafro
     {
         if (!joint_index_.count(joint))
         {
-            throw SystemError("System::setJointParent: no joint named '" + joint + "'");
+            throw SystemError("System::setJointParent: " + unknownNameMessage("joint", "joints", joint, detail::namesOf(joints_)));
         }
         joints_[joint_index_.at(joint)].setParentLink(link);
         finalized_ = false;
@@ -63,7 +92,7 @@ namespace gafro
     {
         if (!joint_index_.count(joint))
         {
-            throw SystemError("System::setJointChild: no joint named '" + joint + "'");
+            throw SystemError("System::setJointChild: " + unknownNameMessage("joint", "joints", joint, detail::namesOf(joints_)));
         }
         joints_[joint_index_.at(joint)].setChildLink(link);
         finalized_ = false;
@@ -72,54 +101,70 @@ namespace gafro
     template <class T>
     void System<T>::finalize()
     {
-        using std::abs;
         finalized_ = false;
+        // For a link name that does not exist: the nearest ones, as "; nearest: a, b", or nothing.
+        const auto nearestLinks = [this](const std::string &name) {
+            const std::vector<std::string> nearest = nearestNames(name, detail::namesOf(links_));
+            return nearest.empty() ? std::string() : "; nearest: " + joinNames(nearest);
+        };
         if (links_.empty())
         {
             throw SystemError("System '" + name_ + "': it has no links");
         }
-        // Joints: existing parent and child, moving joints with unit axes and ordered limits.
+        // Joints: existing parent and child, moving joints with non-zero finite axes (setAxis normalised
+        // them) and ordered limits.
         std::map<std::string, std::string> parent_joint;  // child link -> joint
         for (const Joint<T> &j : joints_)
         {
             const std::string where = "joint '" + j.getName() + "'";
+            const auto fail = [&j, &where](const std::string &problem) { throw SystemError(where + ": " + problem, SystemError::Element::joint, j.getName()); };
             if (j.getParentLink().empty() || j.getChildLink().empty())
             {
-                throw SystemError(where + ": parent and child links must both be set");
+                fail("parent and child links must both be set");
             }
             if (!link_index_.count(j.getParentLink()))
             {
-                throw SystemError(where + ": its parent link '" + j.getParentLink() + "' does not exist");
+                fail("its parent link '" + j.getParentLink() + "' does not exist" + nearestLinks(j.getParentLink()));
             }
             if (!link_index_.count(j.getChildLink()))
             {
-                throw SystemError(where + ": its child link '" + j.getChildLink() + "' does not exist");
+                fail("its child link '" + j.getChildLink() + "' does not exist" + nearestLinks(j.getChildLink()));
             }
             if (j.getParentLink() == j.getChildLink())
             {
-                throw SystemError(where + ": it connects link '" + j.getParentLink() + "' to itself");
+                fail("it connects link '" + j.getParentLink() + "' to itself");
             }
             if (parent_joint.count(j.getChildLink()))
             {
-                throw SystemError(where + ": link '" + j.getChildLink() + "' is already the child of joint '" + parent_joint[j.getChildLink()] +
-                                  "' (a link has one parent joint)");
+                fail("link '" + j.getChildLink() + "' is already the child of joint '" + parent_joint[j.getChildLink()] + "' (a link has one parent joint)");
             }
             parent_joint[j.getChildLink()] = j.getName();
             if (j.isMoving())
             {
-                const auto norm = valueOf(T(j.getAxis().norm()));
-                if (!(abs(norm - 1) < 1e-6))
+                const auto &a = j.getAxis();
+                using std::isfinite;
+                const auto x = valueOf(a.x()), y = valueOf(a.y()), z = valueOf(a.z());
+                if (!isfinite(x) || !isfinite(y) || !isfinite(z) || (x == 0 && y == 0 && z == 0))
                 {
                     std::ostringstream s;
-                    s << where << ": the axis must be a unit vector, got (" << valueOf(j.getAxis().x()) << ", " << valueOf(j.getAxis().y()) << ", "
-                      << valueOf(j.getAxis().z()) << ") of norm " << norm;
-                    throw SystemError(s.str());
+                    s << "the axis must be a non-zero finite vector, got (" << x << ", " << y << ", " << z << ")";
+                    fail(s.str());
                 }
-                if (valueOf(j.getLimits().lower) > valueOf(j.getLimits().upper))
+                const JointLimits<T> &l = j.getLimits();
+                if (!(valueOf(l.lower) <= valueOf(l.upper)))
                 {
                     std::ostringstream s;
-                    s << where << ": lower limit " << valueOf(j.getLimits().lower) << " is above upper limit " << valueOf(j.getLimits().upper);
-                    throw SystemError(s.str());
+                    s << "lower limit " << valueOf(l.lower) << " is above upper limit " << valueOf(l.upper);
+                    fail(s.str());
+                }
+                for (const auto &[name, value] : { std::pair<const char *, T>{ "velocity", l.velocity }, std::pair<const char *, T>{ "effort", l.effort } })
+                {
+                    if (!(valueOf(value) >= 0))
+                    {
+                        std::ostringstream s;
+                        s << name << " limit must be >= 0 (infinite when there is none), got " << valueOf(value);
+                        fail(s.str());
+                    }
                 }
             }
         }
@@ -131,7 +176,7 @@ namespace gafro
             }
             catch (const std::invalid_argument &e)
             {
-                throw SystemError(e.what());
+                throw SystemError(e.what(), SystemError::Element::link, l.getName());
             }
         }
         // One root; every link reachable from it (otherwise a cycle, since each link has one parent).
@@ -154,7 +199,7 @@ namespace gafro
             {
                 list += (list.empty() ? "'" : ", '") + r + "'";
             }
-            throw SystemError("System '" + name_ + "': several root links (" + list + "); a system is one tree");
+            throw SystemError("System '" + name_ + "': several root links (" + list + "); a system is one tree", SystemError::Element::link, roots[1]);
         }
         root_ = roots.front();
 
@@ -181,7 +226,7 @@ namespace gafro
                 const int ci = link_index_.at(j.getChildLink());
                 if (visited[ci])
                 {
-                    throw SystemError("joint '" + j.getName() + "': it closes a cycle at link '" + j.getChildLink() + "'");
+                    throw SystemError("joint '" + j.getName() + "': it closes a cycle at link '" + j.getChildLink() + "'", SystemError::Element::joint, j.getName());
                 }
                 visited[ci] = true;
                 const Motor<T> frame(link_offset_[li] * j.getFrame());
@@ -209,7 +254,8 @@ namespace gafro
         {
             if (!visited[li])
             {
-                throw SystemError("link '" + links_[li].getName() + "': not connected to the root '" + root_ + "' (the joints above it form a cycle)");
+                throw SystemError("link '" + links_[li].getName() + "': not connected to the root '" + root_ + "' (the joints above it form a cycle)",
+                                  SystemError::Element::link, links_[li].getName());
             }
             if (link_body_[li] >= 0)
             {
@@ -233,7 +279,7 @@ namespace gafro
         requireFinalized("System::addKinematicChain");
         if (!joint_index_.count(tip_joint))
         {
-            throw SystemError("System::addKinematicChain: no joint named '" + tip_joint + "'");
+            throw SystemError("System::addKinematicChain: " + unknownNameMessage("joint", "joints", tip_joint, detail::namesOf(joints_)));
         }
         std::map<std::string, int> parent_joint;
         for (int k = 0; k < static_cast<int>(joints_.size()); ++k)
@@ -265,7 +311,12 @@ namespace gafro
         const auto c = chains_.find(name);
         if (c == chains_.end())
         {
-            throw SystemError("System::getKinematicChain: no chain named '" + name + "'");
+            std::vector<std::string> chains;
+            for (const auto &[chain, _] : chains_)
+            {
+                chains.push_back(chain);
+            }
+            throw SystemError("System::getKinematicChain: " + unknownNameMessage("chain", "chains", name, chains));
         }
         return c->second;
     }
@@ -287,7 +338,7 @@ namespace gafro
     {
         if (!link_index_.count(name))
         {
-            throw SystemError("System::getLink: no link named '" + name + "'");
+            throw SystemError("System::getLink: " + unknownNameMessage("link", "links", name, detail::namesOf(links_)));
         }
         return links_[link_index_.at(name)];
     }
@@ -297,7 +348,7 @@ namespace gafro
     {
         if (!joint_index_.count(name))
         {
-            throw SystemError("System::getJoint: no joint named '" + name + "'");
+            throw SystemError("System::getJoint: " + unknownNameMessage("joint", "joints", name, detail::namesOf(joints_)));
         }
         return joints_[joint_index_.at(name)];
     }

@@ -7,15 +7,18 @@
 
 namespace gafro
 {
-    /// A robot file that cannot be used. The message names the file, the line and the key, and what was
-    /// expected.
+    /// A robot file that cannot be used. The message starts with `file:line: `, the line of the key or of
+    /// the link or joint entry it is about, and names the element, the key and what was expected (for an
+    /// unknown key, the nearest valid one; for a value out of range, the accepted range).
     class RobotFileError : public std::runtime_error
     {
       public:
         using std::runtime_error::runtime_error;
     };
 
-    /// Reads and finalizes the system described by a YAML robot file. Throws RobotFileError.
+    /// Reads and finalizes the system described by a YAML robot file (schema: gafro/robots/README.md): unknown
+    /// and repeated keys, numbers that are not whole numbers and values outside RobotFileLimits are errors.
+    /// Throws RobotFileError, for every problem.
     template <class T>
     System<T> loadSystem(const std::string &path);
 

@@ -1,15 +1,22 @@
 #pragma once
 
-#include <cmath>
-#include <gafro/robot/System.hxx>
-#include <gafro/robot/SystemLoader.hpp>
 #include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gafro/robot/NearestNames.hxx>
+#include <gafro/robot/RobotFileLimits.hpp>
+#include <gafro/robot/System.hxx>
+#include <gafro/robot/SystemLoader.hpp>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 #include <yaml-cpp/yaml.h>
 
@@ -65,98 +72,358 @@ namespace gafro
 
     namespace detail
     {
+        /// A range of accepted values, for the checks of the YAML and URDF loaders and their messages.
+        struct NumberRange
+        {
+            double lower;
+            double upper;
+            const char *unit;  // "" for none
+        };
+
+        /// The ranges of RobotFileLimits, with their units.
+        inline NumberRange coordinateRange()
+        {
+            return { -RobotFileLimits::length(), RobotFileLimits::length(), "m" };
+        }
+        inline NumberRange sizeRange()
+        {
+            return { 0, RobotFileLimits::length(), "m" };
+        }
+        inline NumberRange angleRange()
+        {
+            return { -RobotFileLimits::angle(), RobotFileLimits::angle(), "rad" };
+        }
+        inline NumberRange positionRange(const char *unit)
+        {
+            return { -RobotFileLimits::position(), RobotFileLimits::position(), unit };
+        }
+        inline NumberRange massRange()
+        {
+            return { 0, RobotFileLimits::mass(), "kg" };
+        }
+        inline NumberRange inertiaRange()
+        {
+            return { -RobotFileLimits::inertia(), RobotFileLimits::inertia(), "kg m^2" };
+        }
+        inline NumberRange scaleRange()
+        {
+            return { -RobotFileLimits::scale(), RobotFileLimits::scale(), "" };
+        }
+        /// Velocity and effort limits: any finite value >= 0 (infinite: no limit, written by leaving it out).
+        inline NumberRange rateRange()
+        {
+            return { 0, std::numeric_limits<double>::infinity(), "" };
+        }
+
+        inline bool inRange(double value, const NumberRange &range)
+        {
+            return value >= range.lower && value <= range.upper;
+        }
+
+        /// A number as people write a bound: 1e6 rather than 1e+06, 12.5664 for 4 pi.
+        inline std::string boundText(double value)
+        {
+            char buffer[32];
+            std::snprintf(buffer, sizeof(buffer), "%g", value);
+            std::string text = buffer;
+            const std::size_t e = text.find('e');
+            if (e == std::string::npos)
+            {
+                return text;
+            }
+            std::string exponent = text.substr(e + 1);
+            const bool negative = exponent.front() == '-';
+            exponent.erase(0, exponent.find_first_not_of("+-0"));
+            return text.substr(0, e + 1) + (negative ? "-" : "") + (exponent.empty() ? "0" : exponent);
+        }
+
+        /// "in [-1e6, 1e6] m", ">= 0".
+        inline std::string rangeText(const NumberRange &range)
+        {
+            const std::string unit = *range.unit ? std::string(" ") + range.unit : std::string();
+            if (std::isinf(range.upper))
+            {
+                return ">= " + boundText(range.lower) + unit;
+            }
+            return "in [" + boundText(range.lower) + ", " + boundText(range.upper) + "]" + unit;
+        }
+
+        /// "<label> must be <range>, got <value>"; `optional`: the key may be left out.
+        inline std::string rangeProblem(const std::string &label, const NumberRange &range, const std::string &value, bool optional = false)
+        {
+            return label + " must be " + rangeText(range) + (optional ? " (or absent)" : "") + ", got " + value;
+        }
+
+        enum class NumberText
+        {
+            number,
+            not_a_number,
+            out_of_range  // a number beyond the range of double (1e400)
+        };
+
+        /// Reads all of `text` as a decimal number (sign, digits, point, exponent), in any locale; YAML's
+        /// .inf, -.inf and .nan give infinities and NaN. Anything else, trailing characters included, is not a
+        /// number.
+        inline NumberText parseNumber(const std::string &text, double &value)
+        {
+            std::string_view s(text);
+            const bool signed_text = !s.empty() && (s.front() == '+' || s.front() == '-');
+            const bool negative = signed_text && s.front() == '-';
+            if (signed_text)
+            {
+                s.remove_prefix(1);
+            }
+            if (s == ".inf" || s == ".Inf" || s == ".INF")
+            {
+                value = negative ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+                return NumberText::number;
+            }
+            if (!signed_text && (s == ".nan" || s == ".NaN" || s == ".NAN"))
+            {
+                value = std::numeric_limits<double>::quiet_NaN();
+                return NumberText::number;
+            }
+            // A digit or a point first: from_chars would also read "inf" and "nan", which YAML spells otherwise.
+            if (s.empty() || !(std::isdigit(static_cast<unsigned char>(s.front())) || s.front() == '.'))
+            {
+                return NumberText::not_a_number;
+            }
+            double v = 0;
+            const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
+            if (end != s.data() + s.size())
+            {
+                return NumberText::not_a_number;
+            }
+            if (error == std::errc::result_out_of_range)
+            {
+                return NumberText::out_of_range;
+            }
+            if (error != std::errc())
+            {
+                return NumberText::not_a_number;
+            }
+            value = negative ? -v : v;
+            return NumberText::number;
+        }
+
+        /// An entry of a map of a robot file: its key, the line of the key and its value.
+        struct Field
+        {
+            std::string key;
+            int line;
+            YAML::Node value;
+        };
+
+        /// The entries of a map of a robot file, in the order of the file (repeated keys included, which
+        /// yaml-cpp keeps but hides behind the first).
+        struct Fields
+        {
+            int line = 0;  // of the key or list entry that holds the map
+            std::vector<Field> entries;
+
+            const Field *find(const std::string &key) const
+            {
+                for (const Field &f : entries)
+                {
+                    if (f.key == key)
+                    {
+                        return &f;
+                    }
+                }
+                return nullptr;
+            }
+        };
+
         class RobotFileReader
         {
           public:
             explicit RobotFileReader(std::string source) : source_(std::move(source))
             {}
 
-            [[noreturn]] void fail(const YAML::Node &node, const std::string &message) const
+            [[noreturn]] void fail(int line, const std::string &message) const
             {
-                const YAML::Mark mark = node.Mark();
-                const std::string line = mark.line >= 0 ? ":" + std::to_string(mark.line + 1) : "";
-                throw RobotFileError(source_ + line + ": " + message);
+                throw RobotFileError(source_ + ":" + std::to_string(std::max(line, 1)) + ": " + message);
             }
 
-            [[noreturn]] void failAt(int line, const std::string &message) const
+            /// The line of `node`; `fallback` for a node without a position (an empty value, whose position
+            /// yaml-cpp gives as that of the next token, so the line of its key is used instead).
+            static int lineOf(const YAML::Node &node, int fallback)
             {
-                throw RobotFileError(source_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
-            }
-
-            YAML::Node require(const YAML::Node &map, const std::string &key, const std::string &where) const
-            {
-                if (!map.IsMap())
+                if (!node.IsDefined() || node.IsNull() || node.Mark().line < 0)
                 {
-                    fail(map, where + ": expected a map with the key '" + key + "'");
+                    return fallback;
                 }
-                const YAML::Node value = map[key];
-                if (!value)
-                {
-                    fail(map, where + ": missing key '" + key + "'");
-                }
-                return value;
+                return node.Mark().line + 1;
             }
 
-            double number(const YAML::Node &node, const std::string &key) const
+            static int lineOf(const Field &field)
+            {
+                return lineOf(field.value, field.line);
+            }
+
+            /// What a value is, for messages: "nothing", "a list of 2", "a map", "'text'".
+            static std::string describe(const YAML::Node &node)
+            {
+                if (!node.IsDefined() || node.IsNull())
+                {
+                    return "nothing";
+                }
+                if (node.IsSequence())
+                {
+                    return "a list of " + std::to_string(node.size());
+                }
+                if (node.IsMap())
+                {
+                    return "a map";
+                }
+                return "'" + node.Scalar() + "'";
+            }
+
+            /// The entries of `node`, which must be a map: `what` names it and `expected` says what it holds.
+            Fields map(const YAML::Node &node, int line, const std::string &what, const std::string &expected) const
+            {
+                if (!node.IsMap())
+                {
+                    fail(lineOf(node, line), what + ": expected " + expected + ", got " + describe(node));
+                }
+                Fields fields;
+                fields.line = line;
+                for (const auto &entry : node)
+                {
+                    const int key_line = lineOf(entry.first, line);
+                    if (!entry.first.IsScalar())
+                    {
+                        fail(key_line, what + ": a key must be a name, got " + describe(entry.first));
+                    }
+                    fields.entries.push_back({ entry.first.Scalar(), key_line, entry.second });
+                }
+                return fields;
+            }
+
+            /// Every key of `fields` is one of `valid` and is given once. `nested` are the keys of the map
+            /// under `nested_key` (origin: xyz, rpy), suggested for a key written one level too high.
+            void checkKeys(const Fields &fields, const std::vector<std::string> &valid, const std::string &where, const std::string &nested_key = "",
+                           const std::vector<std::string> &nested = {}) const
+            {
+                for (std::size_t k = 0; k < fields.entries.size(); ++k)
+                {
+                    const Field &f = fields.entries[k];
+                    for (std::size_t i = 0; i < k; ++i)
+                    {
+                        if (fields.entries[i].key == f.key)
+                        {
+                            fail(f.line, "duplicate key '" + f.key + "' in " + where + " (first at line " + std::to_string(fields.entries[i].line) +
+                                           "; a key is given once)");
+                        }
+                    }
+                    if (std::find(valid.begin(), valid.end(), f.key) != valid.end())
+                    {
+                        continue;
+                    }
+                    std::string hint;
+                    const std::vector<std::string> near = nearestNames(f.key, valid, 1);
+                    const std::vector<std::string> near_nested = nearestNames(f.key, nested, 1);
+                    if (!near.empty())
+                    {
+                        hint = "; did you mean '" + near.front() + "'?";
+                    }
+                    else if (std::find(nested.begin(), nested.end(), f.key) != nested.end() || !near_nested.empty())
+                    {
+                        const std::string key = near_nested.empty() ? f.key : near_nested.front();
+                        hint = "; did you mean '" + nested_key + ": {" + key + ": ...}'?";
+                    }
+                    fail(f.line, "unknown key '" + f.key + "' in " + where + hint + " (valid keys: " + joinNames(valid) + ")");
+                }
+            }
+
+            const Field &require(const Fields &fields, const std::string &key, const std::string &where) const
+            {
+                const Field *f = fields.find(key);
+                if (f == nullptr)
+                {
+                    fail(fields.line, where + ": missing key '" + key + "'");
+                }
+                return *f;
+            }
+
+            /// The number `node` holds (at `line`); `label` names it in range messages ("mass", "velocity
+            /// limit"), `range` is the accepted range (none: any finite number), `optional` whether the key may
+            /// be left out.
+            double number(const YAML::Node &node, int line, const std::string &where, const std::string &key, const std::string &label,
+                          const NumberRange *range, bool optional = false) const
             {
                 if (!node.IsScalar())
                 {
-                    fail(node, "key '" + key + "': expected a number");
+                    fail(lineOf(node, line), where + ": key '" + key + "': expected a number, got " + describe(node));
                 }
+                const std::string &text = node.Scalar();
                 double value = 0;
-                try
+                const NumberText kind = parseNumber(text, value);
+                if (kind == NumberText::not_a_number)
                 {
-                    value = node.as<double>();
+                    fail(lineOf(node, line), where + ": key '" + key + "': expected a number, got '" + text + "'");
                 }
-                catch (const YAML::Exception &)
+                if (kind == NumberText::number && !std::isfinite(value))
                 {
-                    fail(node, "key '" + key + "': expected a number, got '" + node.Scalar() + "'");
+                    fail(lineOf(node, line), where + ": key '" + key + "': expected a finite number, got '" + text + "'");
                 }
-                if (!std::isfinite(value))
+                if (range != nullptr && (kind == NumberText::out_of_range || !inRange(value, *range)))
                 {
-                    fail(node, "key '" + key + "': expected a finite number, got '" + node.Scalar() + "'");
+                    fail(lineOf(node, line), where + ": " + rangeProblem(label, *range, text, optional));
+                }
+                if (kind == NumberText::out_of_range)
+                {
+                    fail(lineOf(node, line), where + ": key '" + key + "': expected a finite number, got '" + text + "'");
                 }
                 return value;
             }
 
-            template <int n>
-            Eigen::Matrix<double, n, 1> numbers(const YAML::Node &node, const std::string &key) const
+            double number(const Field &field, const std::string &where, const std::string &label, const NumberRange *range, bool optional = false) const
             {
-                if (!node.IsSequence() || node.size() != n)
+                return number(field.value, field.line, where, field.key, label, range, optional);
+            }
+
+            template <int n>
+            Eigen::Matrix<double, n, 1> numbers(const Field &field, const std::string &where, const std::string &label, const NumberRange *range) const
+            {
+                if (!field.value.IsSequence() || field.value.size() != n)
                 {
-                    fail(node, "key '" + key + "': expected a list of " + std::to_string(n) + " numbers");
+                    fail(lineOf(field), where + ": key '" + field.key + "': expected a list of " + std::to_string(n) + " numbers, got " + describe(field.value));
                 }
                 Eigen::Matrix<double, n, 1> v;
                 for (int k = 0; k < n; ++k)
                 {
-                    v(k) = number(node[k], key);
+                    v(k) = number(field.value[k], lineOf(field), where, field.key, label, range);
                 }
                 return v;
             }
 
-            std::string text(const YAML::Node &node, const std::string &key) const
+            std::string text(const Field &field, const std::string &where) const
             {
-                if (!node.IsScalar() || node.Scalar().empty())
+                if (!field.value.IsScalar() || field.value.Scalar().empty())
                 {
-                    fail(node, "key '" + key + "': expected a name");
+                    fail(lineOf(field), where + ": key '" + field.key + "': expected a name, got " + describe(field.value));
                 }
-                return node.Scalar();
+                return field.value.Scalar();
             }
 
+            /// The pose under the key `origin` of `owner` (identity without it).
             template <class T>
-            Motor<T> origin(const YAML::Node &parent, const std::string &where) const
+            Motor<T> origin(const Fields &owner, const std::string &owner_where) const
             {
-                const YAML::Node o = parent["origin"];
-                if (!o)
+                const Field *o = owner.find("origin");
+                if (o == nullptr)
                 {
                     return Motor<T>();
                 }
-                if (!o.IsMap())
-                {
-                    fail(o, where + ": key 'origin': expected a map with 'xyz' and 'rpy'");
-                }
-                const Eigen::Vector3d xyz = o["xyz"] ? numbers<3>(o["xyz"], "xyz") : Eigen::Vector3d::Zero();
-                const Eigen::Vector3d rpy = o["rpy"] ? numbers<3>(o["rpy"], "rpy") : Eigen::Vector3d::Zero();
+                const std::string where = "the origin of " + owner_where;
+                const Fields f = map(o->value, o->line, owner_where + ": key 'origin'", "a map with 'xyz' and 'rpy'");
+                checkKeys(f, { "xyz", "rpy" }, where);
+                const NumberRange coordinate = coordinateRange(), angle = angleRange();
+                const Field *x = f.find("xyz");
+                const Field *r = f.find("rpy");
+                const Eigen::Vector3d xyz = x ? numbers<3>(*x, where, "xyz", &coordinate) : Eigen::Vector3d::Zero();
+                const Eigen::Vector3d rpy = r ? numbers<3>(*r, where, "rpy", &angle) : Eigen::Vector3d::Zero();
                 // URDF: R = Rz(yaw) Ry(pitch) Rx(roll).
                 const Eigen::Quaterniond q = Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
                                              Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
@@ -174,19 +441,22 @@ namespace gafro
             std::string source_;
         };
 
+        /// The keys of an origin, suggested for a key written beside it instead of in it (`rp:` in an inertial).
+        inline const std::vector<std::string> &originKeys()
+        {
+            static const std::vector<std::string> keys = { "xyz", "rpy" };
+            return keys;
+        }
+
         /// One visual shape: `type` and its parameters (box: size [x, y, z]; cylinder: radius, length;
         /// sphere: radius; mesh: filename, optional scale [x, y, z]), each a number or a list of numbers.
         template <class T>
-        LinkVisual<T> readVisual(const YAML::Node &visual, const RobotFileReader &r, const std::string &where)
+        LinkVisual<T> readVisual(const YAML::Node &visual, int line, const RobotFileReader &r, const std::string &where)
         {
-            if (!visual.IsMap())
-            {
-                r.fail(visual, where + " visual: expected a map with 'type' (or a list of such maps)");
-            }
+            const Fields f = r.map(visual, line, where, "a map with 'type' and the parameters of the shape");
             LinkVisual<T> v;
-            const YAML::Node type = r.require(visual, "type", where + " visual");
-            v.type = r.text(type, "type");
-            v.origin = r.origin<T>(visual, where + " visual");
+            const Field &type = r.require(f, "type", where);
+            v.type = r.text(type, where);
             // Expected parameters per type: name and count of numbers (0: a file name).
             static const std::map<std::string, std::vector<std::pair<std::string, int>>> expected = {
                 { "box", { { "size", 3 } } },
@@ -197,185 +467,247 @@ namespace gafro
             const auto kind = expected.find(v.type);
             if (kind == expected.end())
             {
-                r.fail(type, where + " visual: key 'type': unknown type '" + v.type + "' (expected box, cylinder, sphere or mesh)");
+                r.fail(RobotFileReader::lineOf(type), where + ": key 'type': unknown type '" + v.type + "' (expected box, cylinder, sphere or mesh)");
             }
-            for (const auto &entry : visual)
+            std::vector<std::string> valid = { "type", "origin" };
+            for (const auto &[key, count] : kind->second)
             {
-                const std::string key = entry.first.Scalar();
-                if (key == "type" || key == "origin")
+                valid.push_back(key);
+            }
+            r.checkKeys(f, valid, where + " (a " + v.type + ")", "origin", originKeys());
+            v.origin = r.origin<T>(f, where);
+            const NumberRange size = sizeRange(), scale = scaleRange();
+            for (const auto &[key, count] : kind->second)
+            {
+                const Field *field = f.find(key);
+                if (field == nullptr)
                 {
-                    continue;
-                }
-                const auto parameter = std::find_if(kind->second.begin(), kind->second.end(), [&](const auto &p) { return p.first == key; });
-                if (parameter == kind->second.end())
-                {
-                    std::string names;
-                    for (const auto &p : kind->second)
+                    if (key != "scale")
                     {
-                        names += (names.empty() ? "'" : ", '") + p.first + "'";
+                        r.fail(f.line, where + ": missing key '" + key + "' (a " + v.type + " needs it)");
                     }
-                    r.fail(entry.first, where + " visual: unknown key '" + key + "' for a " + v.type + " (expected type, origin, " + names + ")");
-                }
-                if (parameter->second == 0)
-                {
-                    v.filename = r.text(entry.second, key);
                     continue;
                 }
-                std::vector<T> values;
-                if (parameter->second == 1)
+                const NumberRange *range = key == "scale" ? &scale : &size;
+                if (count == 0)
                 {
-                    values.push_back(T(r.number(entry.second, key)));
+                    v.filename = r.text(*field, where);
+                }
+                else if (count == 1)
+                {
+                    v.parameters[key] = { T(r.number(*field, where, key, range)) };
                 }
                 else
                 {
-                    const Eigen::Vector3d x = r.numbers<3>(entry.second, key);
-                    values = { T(x.x()), T(x.y()), T(x.z()) };
-                }
-                v.parameters[key] = values;
-            }
-            for (const auto &[key, count] : kind->second)
-            {
-                if (key != "scale" && (count == 0 ? v.filename.empty() : v.parameters.count(key) == 0))
-                {
-                    r.fail(visual, where + " visual: missing key '" + key + "' (a " + v.type + " needs it)");
+                    const Eigen::Vector3d x = r.numbers<3>(*field, where, key, range);
+                    v.parameters[key] = { T(x.x()), T(x.y()), T(x.z()) };
                 }
             }
             return v;
         }
 
+        /// A link's inertial block: mass, tensor about the centre of mass and the frame of both, validated.
+        template <class T>
+        Inertia<T> readInertial(const Field &field, const RobotFileReader &r, const std::string &link)
+        {
+            const std::string where = "the inertial of " + link;
+            const Fields f = r.map(field.value, field.line, link + ": key 'inertial'", "a map with 'mass', 'inertia' and 'origin'");
+            r.checkKeys(f, { "origin", "mass", "inertia" }, where, "origin", originKeys());
+            const NumberRange mass_range = massRange(), inertia_range = inertiaRange();
+            const double mass = r.number(r.require(f, "mass", where), where, "mass", &mass_range);
+            const Eigen::Matrix<double, 6, 1> i = r.numbers<6>(r.require(f, "inertia", where), where, "inertia", &inertia_range);
+            Eigen::Matrix<T, 3, 3> tensor;
+            tensor << T(i(0)), T(i(1)), T(i(2)), T(i(1)), T(i(3)), T(i(4)), T(i(2)), T(i(4)), T(i(5));
+            const Inertia<T> local(T(mass), Eigen::Matrix<T, 3, 1>::Zero(), tensor);
+            const Inertia<T> inertia = local.transformed(r.origin<T>(f, where));
+            try
+            {
+                inertia.validate(link);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                r.fail(field.line, e.what());
+            }
+            return inertia;
+        }
+
         template <class T>
         System<T> readSystem(const YAML::Node &root, const RobotFileReader &r)
         {
-            if (!root.IsMap())
+            const std::string file = "the robot file";
+            const Fields top = r.map(root, 1, file, "a map with the keys 'links' and 'joints'");
+            r.checkKeys(top, { "name", "links", "joints" }, file);
+            const Field *system_name = top.find("name");
+            System<T> system(system_name ? r.text(*system_name, file) : std::string("robot"));
+
+            // Links, and the line of each for the errors that finalize() finds.
+            const Field &links = r.require(top, "links", file);
+            if (!links.value.IsSequence() || links.value.size() == 0)
             {
-                r.fail(root, "expected a map with the keys 'links' and 'joints'");
+                r.fail(RobotFileReader::lineOf(links), "key 'links': expected a list of links (at least one), got " + RobotFileReader::describe(links.value));
             }
-            System<T> system(root["name"] ? r.text(root["name"], "name") : std::string("robot"));
-            const YAML::Node links = r.require(root, "links", "robot file");
-            if (!links.IsSequence())
+            std::map<std::string, int> link_lines, joint_lines;
+            int index = 0;
+            for (const YAML::Node &l : links.value)
             {
-                r.fail(links, "key 'links': expected a list of links");
-            }
-            std::map<std::string, int> lines;
-            for (const YAML::Node &l : links)
-            {
-                const std::string name = r.text(r.require(l, "name", "link"), "name");
+                const std::string entry = "link " + std::to_string(++index);
+                const int line = RobotFileReader::lineOf(l, links.line);
+                const Fields f = r.map(l, line, entry, "a map with the key 'name'");
+                const std::string name = r.text(r.require(f, "name", entry), entry);
                 const std::string where = "link '" + name + "'";
-                Link<T> link(name);
-                if (const YAML::Node inertial = l["inertial"])
+                r.checkKeys(f, { "name", "inertial", "visual" }, where);
+                if (link_lines.count(name))
                 {
-                    const double mass = r.number(r.require(inertial, "mass", where + " inertial"), "mass");
-                    const Eigen::Matrix<double, 6, 1> i = r.numbers<6>(r.require(inertial, "inertia", where + " inertial"), "inertia");
-                    Eigen::Matrix<T, 3, 3> tensor;
-                    tensor << T(i(0)), T(i(1)), T(i(2)), T(i(1)), T(i(3)), T(i(4)), T(i(2)), T(i(4)), T(i(5));
-                    const Motor<T> frame = r.origin<T>(inertial, where + " inertial");
-                    const Inertia<T> local(T(mass), Eigen::Matrix<T, 3, 1>::Zero(), tensor);
-                    link.setInertia(local.transformed(frame));
+                    r.fail(line, where + " is defined twice (first at line " + std::to_string(link_lines[name]) + ")");
                 }
-                if (const YAML::Node visual = l["visual"])
+                Link<T> link(name);
+                if (const Field *inertial = f.find("inertial"))
                 {
-                    if (visual.IsSequence())
+                    link.setInertia(readInertial<T>(*inertial, r, where));
+                }
+                if (const Field *visual = f.find("visual"))
+                {
+                    if (visual->value.IsSequence())
                     {
-                        for (const YAML::Node &v : visual)
+                        int k = 0;
+                        for (const YAML::Node &v : visual->value)
                         {
-                            link.addVisual(readVisual<T>(v, r, where));
+                            link.addVisual(readVisual<T>(v, RobotFileReader::lineOf(v, visual->line), r, "visual " + std::to_string(++k) + " of " + where));
                         }
                     }
                     else
                     {
-                        link.addVisual(readVisual<T>(visual, r, where));
+                        link.addVisual(readVisual<T>(visual->value, visual->line, r, "the visual of " + where));
                     }
                 }
-                if (system.hasLink(name))
-                {
-                    r.fail(l, "link '" + name + "' is defined twice");
-                }
+                link_lines[name] = line;
                 system.addLink(link);
             }
-            const YAML::Node joints = r.require(root, "joints", "robot file");
-            if (!joints.IsSequence())
+
+            const Field &joints = r.require(top, "joints", file);
+            if (!joints.value.IsSequence())
             {
-                r.fail(joints, "key 'joints': expected a list of joints");
+                r.fail(RobotFileReader::lineOf(joints), "key 'joints': expected a list of joints, got " + RobotFileReader::describe(joints.value));
             }
-            for (const YAML::Node &j : joints)
+            index = 0;
+            for (const YAML::Node &j : joints.value)
             {
-                const std::string name = r.text(r.require(j, "name", "joint"), "name");
+                const std::string entry = "joint " + std::to_string(++index);
+                const int line = RobotFileReader::lineOf(j, joints.line);
+                const Fields f = r.map(j, line, entry, "a map with the keys 'name', 'type', 'parent' and 'child'");
+                const std::string name = r.text(r.require(f, "name", entry), entry);
                 const std::string where = "joint '" + name + "'";
-                const YAML::Node type_node = r.require(j, "type", where);
-                const std::string type = r.text(type_node, "type");
-                JointType t;
-                if (type == "fixed")
+                r.checkKeys(f, { "name", "type", "parent", "child", "origin", "axis", "limits" }, where, "origin", originKeys());
+                if (joint_lines.count(name))
                 {
-                    t = JointType::fixed;
+                    r.fail(line, where + " is defined twice (first at line " + std::to_string(joint_lines[name]) + ")");
                 }
-                else if (type == "revolute")
+                const Field &type_field = r.require(f, "type", where);
+                const std::string type = r.text(type_field, where);
+                static const std::map<std::string, JointType> types = {
+                    { "fixed", JointType::fixed },
+                    { "revolute", JointType::revolute },
+                    { "continuous", JointType::continuous },
+                    { "prismatic", JointType::prismatic },
+                };
+                const auto t = types.find(type);
+                if (t == types.end())
                 {
-                    t = JointType::revolute;
+                    r.fail(RobotFileReader::lineOf(type_field),
+                           where + ": key 'type': unknown joint type '" + type + "' (expected fixed, revolute, continuous or prismatic)");
                 }
-                else if (type == "continuous")
+                Joint<T> joint(name, t->second);
+                joint.setParentLink(r.text(r.require(f, "parent", where), where));
+                joint.setChildLink(r.text(r.require(f, "child", where), where));
+                joint.setFrame(r.origin<T>(f, where));
+
+                // The axis, normalised by setAxis; a fixed joint may keep an axis and limits, read and unused.
+                const Field *axis = f.find("axis");
+                if (axis == nullptr && joint.isMoving())
                 {
-                    t = JointType::continuous;
+                    r.fail(line, where + ": missing key 'axis' (a " + type + " joint turns about or slides along it)");
                 }
-                else if (type == "prismatic")
+                if (axis != nullptr)
                 {
-                    t = JointType::prismatic;
+                    const Eigen::Vector3d a = r.numbers<3>(*axis, where, "axis", nullptr);
+                    if (a.isZero(0))
+                    {
+                        r.fail(RobotFileReader::lineOf(*axis), where + ": the axis must be a non-zero finite vector, got (0, 0, 0)");
+                    }
+                    joint.setAxis(Eigen::Matrix<T, 3, 1>(T(a.x()), T(a.y()), T(a.z())));
+                }
+
+                // Limits: revolute and prismatic joints need lower and upper; a missing, empty or partial
+                // 'limits' is one error.
+                const bool bounded = t->second == JointType::revolute || t->second == JointType::prismatic;
+                const std::string needed = " (a " + type + " joint needs limits: {lower: ..., upper: ...}; velocity and effort are optional)";
+                const Field *limits_field = f.find("limits");
+                JointLimits<T> limits;
+                if (limits_field == nullptr)
+                {
+                    if (bounded)
+                    {
+                        r.fail(line, where + ": missing key 'limits'" + needed);
+                    }
                 }
                 else
                 {
-                    r.fail(type_node, where + ": key 'type': unknown joint type '" + type + "' (expected fixed, revolute, continuous or prismatic)");
-                }
-                Joint<T> joint(name, t);
-                joint.setParentLink(r.text(r.require(j, "parent", where), "parent"));
-                joint.setChildLink(r.text(r.require(j, "child", where), "child"));
-                joint.setFrame(r.origin<T>(j, where));
-                if (joint.isMoving())
-                {
-                    const Eigen::Vector3d axis = r.numbers<3>(r.require(j, "axis", where), "axis");
-                    joint.setAxis(Eigen::Matrix<T, 3, 1>(T(axis.x()), T(axis.y()), T(axis.z())));
-                    JointLimits<T> limits;
-                    if (const YAML::Node l = j["limits"])
+                    const YAML::Node &value = limits_field->value;
+                    if (bounded && !value.IsMap())
                     {
-                        for (const char *key : { "lower", "upper", "velocity", "effort" })
-                        {
-                            if (l[key])
-                            {
-                                const T value = T(r.number(l[key], key));
-                                std::string k(key);
-                                (k == "lower" ? limits.lower : k == "upper" ? limits.upper : k == "velocity" ? limits.velocity : limits.effort) = value;
-                            }
-                        }
+                        const std::string got = !value.IsDefined() || value.IsNull() ? "is empty" : value.IsSequence() ? "is a list" : "is '" + value.Scalar() + "'";
+                        r.fail(limits_field->line, where + ": key 'limits' " + got + needed);
                     }
-                    else if (t == JointType::revolute || t == JointType::prismatic)
+                    const std::string limits_where = "the limits of " + where;
+                    const Fields l = r.map(value, limits_field->line, where + ": key 'limits'", "a map with lower, upper, velocity and effort");
+                    r.checkKeys(l, { "lower", "upper", "velocity", "effort" }, limits_where);
+                    const Field *lower = l.find("lower");
+                    const Field *upper = l.find("upper");
+                    if (bounded && (lower == nullptr || upper == nullptr))
                     {
-                        r.fail(j, where + ": missing key 'limits' (a " + type + " joint needs lower and upper limits)");
+                        const std::string missing = lower == nullptr && upper == nullptr ? "has no 'lower' and no 'upper'"
+                                                    : lower == nullptr                   ? "has no 'lower'"
+                                                                                         : "has no 'upper'";
+                        r.fail(limits_field->line, where + ": key 'limits' " + missing + needed);
                     }
-                    joint.setLimits(limits);
+                    const NumberRange position = positionRange(t->second == JointType::prismatic ? "m" : "rad"), rate = rateRange();
+                    if (lower != nullptr)
+                    {
+                        limits.lower = T(r.number(*lower, limits_where, "lower limit", &position, !bounded));
+                    }
+                    if (upper != nullptr)
+                    {
+                        limits.upper = T(r.number(*upper, limits_where, "upper limit", &position, !bounded));
+                    }
+                    if (const Field *velocity = l.find("velocity"))
+                    {
+                        limits.velocity = T(r.number(*velocity, limits_where, "velocity limit", &rate, true));
+                    }
+                    if (const Field *effort = l.find("effort"))
+                    {
+                        limits.effort = T(r.number(*effort, limits_where, "effort limit", &rate, true));
+                    }
                 }
-                if (system.hasJoint(name))
-                {
-                    r.fail(j, "joint '" + name + "' is defined twice");
-                }
-                lines[name] = j.Mark().line + 1;
+                joint.setLimits(limits);
+                joint_lines[name] = line;
                 system.addJoint(joint);
             }
+
+            // What finalize() finds (a missing link, a cycle, lower above upper) is about a link or a joint:
+            // the line is the one that defines it; about the system as a whole, the line of 'joints'.
             try
             {
                 system.finalize();
             }
-            catch (const std::invalid_argument &e)
+            catch (const SystemError &e)
             {
-                // Name the line of the joint the message is about, when it is one.
-                const std::string message = e.what();
-                int line = 0;
-                for (const auto &[name, l] : lines)
+                int line = joints.line;
+                const std::map<std::string, int> &lines = e.element() == SystemError::Element::joint ? joint_lines : link_lines;
+                if (e.element() != SystemError::Element::system && lines.count(e.elementName()))
                 {
-                    if (message.find("joint '" + name + "'") != std::string::npos)
-                    {
-                        line = l;
-                        break;
-                    }
+                    line = lines.at(e.elementName());
                 }
-                r.failAt(line, message);
+                r.fail(line, e.what());
             }
             return system;
         }
@@ -385,16 +717,28 @@ namespace gafro
     System<T> loadSystemFromString(const std::string &yaml, const std::string &source)
     {
         const detail::RobotFileReader reader(source);
-        YAML::Node root;
+        std::vector<YAML::Node> documents;
         try
         {
-            root = YAML::Load(yaml);
+            documents = YAML::LoadAll(yaml);
         }
-        catch (const YAML::ParserException &e)
+        catch (const YAML::Exception &e)
         {
-            throw RobotFileError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+            reader.fail(e.mark.line + 1, "not valid YAML: " + e.msg);
         }
-        return detail::readSystem<T>(root, reader);
+        if (documents.size() > 1)
+        {
+            reader.fail(detail::RobotFileReader::lineOf(documents[1], 1), "a robot file is one YAML document; this is a second one");
+        }
+        try
+        {
+            return detail::readSystem<T>(documents.empty() ? YAML::Node() : documents.front(), reader);
+        }
+        catch (const YAML::Exception &e)
+        {
+            // Whatever yaml-cpp itself rejects while the file is read, with its position.
+            reader.fail(e.mark.line + 1, "not a valid robot file: " + e.msg);
+        }
     }
 
     template <class T>

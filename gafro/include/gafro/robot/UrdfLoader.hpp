@@ -12,9 +12,11 @@ namespace gafro
     /// shapes (box, cylinder, sphere, mesh file name and scale) are kept in order. Floating, planar and
     /// mimic joints are not modelled: they are an error naming the joint.
     ///
-    /// Every problem throws RobotFileError whose message starts with `file:line:` (where a line is known)
-    /// and names the element: XML that is not well formed, a root element that is not `robot`, unexpanded
-    /// xacro, what urdfdom rejects (its own messages, which name the link or joint), invalid inertias.
+    /// Every problem throws RobotFileError whose message starts with `file:line:`, the line of the element
+    /// (or of its part: <limit>, <mass>) it is about, and names the element: XML that is not well formed, a
+    /// root element that is not `robot`, unexpanded xacro, what urdfdom rejects (its own messages, which name
+    /// the link or joint), values outside RobotFileLimits (a coordinate beyond 1e6 m, a negative velocity
+    /// limit), invalid inertias, and what System::finalize finds (lower above upper), at its element's line.
     template <class T>
     System<T> loadSystemFromUrdf(const std::string &path);
 

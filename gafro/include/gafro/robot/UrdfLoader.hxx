@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <console_bridge/console.h>
 #include <fstream>
@@ -58,25 +59,26 @@ namespace gafro
         /// urdfdom sees the text: urdfdom neither reports lines nor keeps the order of links and joints.
         struct UrdfOutline
         {
+            int robot_line = 1;
             std::vector<std::pair<std::string, int>> links, joints;
-            std::map<std::string, int> line;  // "link 'x'" or "joint 'x'" -> line
+            std::map<std::string, int> line;  // "link 'x'", "joint 'x'", and their parts "joint 'x'/limit", "link 'x'/inertial/mass" -> line
 
-            int lineOf(const std::string &message) const
+            /// The line of `element` ("joint 'x'") or of its part `path` ("limit", "inertial/mass") when the
+            /// document has it, else of the element, else of <robot>.
+            int lineOf(const std::string &element, const std::string &path = "") const
             {
-                for (const auto &[element, l] : line)
+                if (const auto part = line.find(element + "/" + path); !path.empty() && part != line.end())
                 {
-                    if (message.find(element) != std::string::npos)
-                    {
-                        return l;
-                    }
+                    return part->second;
                 }
-                return 0;
+                const auto whole = line.find(element);
+                return whole != line.end() ? whole->second : robot_line;
             }
         };
 
         [[noreturn]] inline void failUrdf(const std::string &source, int line, const std::string &message)
         {
-            throw RobotFileError(source + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
+            throw RobotFileError(source + ":" + std::to_string(std::max(line, 1)) + ": " + message);
         }
 
         inline UrdfOutline outlineUrdf(const std::string &xml, const std::string &source)
@@ -93,6 +95,7 @@ namespace gafro
                          std::string("expected the root element <robot>, got <") + (robot ? robot->Name() : "") + ">");
             }
             UrdfOutline outline;
+            outline.robot_line = robot->GetLineNum();
             // Unexpanded xacro: elements or attributes in the xacro namespace, or ${...} expressions.
             std::vector<const tinyxml2::XMLElement *> stack = { robot };
             while (!stack.empty())
@@ -136,6 +139,18 @@ namespace gafro
                 }
                 outline.line[key] = e->GetLineNum();
                 (kind == "link" ? outline.links : outline.joints).emplace_back(name, e->GetLineNum());
+                // The lines of the parts that values are read from (the first of each, as urdfdom reads it;
+                // visuals numbered from 1 in order).
+                int visual = 0;
+                for (const tinyxml2::XMLElement *c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
+                {
+                    const std::string part = std::string(c->Name()) == "visual" ? "visual" + std::to_string(++visual) : c->Name();
+                    outline.line.emplace(key + "/" + part, c->GetLineNum());
+                    for (const tinyxml2::XMLElement *g = c->FirstChildElement(); g != nullptr; g = g->NextSiblingElement())
+                    {
+                        outline.line.emplace(key + "/" + part + "/" + g->Name(), g->GetLineNum());
+                    }
+                }
                 if (kind == "joint")
                 {
                     const char *type = e->Attribute("type");
@@ -243,36 +258,72 @@ namespace gafro
                     line = l;
                 }
             }
-            detail::failUrdf(source, line, "not a valid URDF robot: " + (errors.empty() ? std::string("urdfdom rejected it") : errors));
+            // urdfdom's messages do not name the element for every problem (two roots): then the <robot> line.
+            detail::failUrdf(source, line > 0 ? line : outline.robot_line,
+                             "not a valid URDF robot: " + (errors.empty() ? std::string("urdfdom rejected it") : errors));
         }
+
+        // The values urdfdom accepts but a robot cannot have (RobotFileLimits), at the line of their element.
+        const auto check = [&](double value, const detail::NumberRange &range, const std::string &element, const std::string &path,
+                               const std::string &label) {
+            if (!std::isfinite(value) || !detail::inRange(value, range))
+            {
+                detail::failUrdf(source, outline.lineOf(element, path), element + ": " + detail::rangeProblem(label, range, detail::boundText(value)));
+            }
+        };
+        const auto checkPosition = [&](const urdf::Vector3 &p, const std::string &element, const std::string &path, const std::string &label) {
+            for (const double x : { p.x, p.y, p.z })
+            {
+                check(x, detail::coordinateRange(), element, path, label);
+            }
+        };
 
         System<T> system(model->getName());
         for (const auto &[name, line] : outline.links)
         {
             const urdf::LinkConstSharedPtr l = model->getLink(name);
+            const std::string element = "link '" + name + "'";
             Link<T> link(name);
             if (l->inertial)
             {
                 const urdf::Inertial &i = *l->inertial;
+                check(i.mass, detail::massRange(), element, "inertial/mass", "mass");
+                for (const double x : { i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz })
+                {
+                    check(x, detail::inertiaRange(), element, "inertial/inertia", "inertia");
+                }
+                checkPosition(i.origin.position, element, "inertial/origin", "inertial origin xyz");
                 Eigen::Matrix<T, 3, 3> tensor;
                 tensor << T(i.ixx), T(i.ixy), T(i.ixz), T(i.ixy), T(i.iyy), T(i.iyz), T(i.ixz), T(i.iyz), T(i.izz);
                 const Inertia<T> local(T(i.mass), Eigen::Matrix<T, 3, 1>::Zero(), tensor);
                 const Inertia<T> inertia = local.transformed(detail::motorFromUrdf<T>(i.origin));
                 try
                 {
-                    inertia.validate("link '" + name + "'");
+                    inertia.validate(element);
                 }
                 catch (const std::invalid_argument &e)
                 {
-                    detail::failUrdf(source, line, e.what());
+                    detail::failUrdf(source, outline.lineOf(element, "inertial"), e.what());
                 }
                 link.setInertia(inertia);
             }
+            int index = 0;
             for (const urdf::VisualSharedPtr &visual : l->visual_array)
             {
+                const std::string part = "visual" + std::to_string(++index);
                 if (visual && visual->geometry)
                 {
-                    link.addVisual(detail::visualFromUrdf<T>(*visual));
+                    checkPosition(visual->origin.position, element, part + "/origin", "visual origin xyz");
+                    const LinkVisual<T> v = detail::visualFromUrdf<T>(*visual);
+                    for (const auto &[key, values] : v.parameters)
+                    {
+                        for (const T &x : values)
+                        {
+                            check(double(valueOf(x)), key == "scale" ? detail::scaleRange() : detail::sizeRange(), element, part + "/geometry",
+                                  "visual " + key);
+                        }
+                    }
+                    link.addVisual(v);
                 }
             }
             system.addLink(link);
@@ -302,26 +353,32 @@ namespace gafro
             Joint<T> joint(name, type);
             joint.setParentLink(j->parent_link_name);
             joint.setChildLink(j->child_link_name);
+            checkPosition(j->parent_to_joint_origin_transform.position, where, "origin", "origin xyz");
             joint.setFrame(detail::motorFromUrdf<T>(j->parent_to_joint_origin_transform));
             if (joint.isMoving())
             {
+                // Normalised by setAxis (as URDF parsers and KDL do); only a zero or non-finite axis is an error.
                 const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
-                const double length = axis.norm();
-                if (!std::isfinite(length) || !(length > 0))
+                if (!axis.allFinite() || axis.isZero(0))
                 {
-                    detail::failUrdf(source, line, where + ": the axis must be a non-zero finite vector, got (" + std::to_string(axis.x()) + ", " +
-                                                       std::to_string(axis.y()) + ", " + std::to_string(axis.z()) + ")");
+                    detail::failUrdf(source, outline.lineOf(where, "axis"),
+                                     where + ": the axis must be a non-zero finite vector, got (" + detail::boundText(axis.x()) + ", " +
+                                       detail::boundText(axis.y()) + ", " + detail::boundText(axis.z()) + ")");
                 }
-                const Eigen::Vector3d unit = axis / length;
-                joint.setAxis(Eigen::Matrix<T, 3, 1>(T(unit.x()), T(unit.y()), T(unit.z())));
+                joint.setAxis(Eigen::Matrix<T, 3, 1>(T(axis.x()), T(axis.y()), T(axis.z())));
                 JointLimits<T> limits;
                 if (j->limits)
                 {
                     if (type != JointType::continuous)
                     {
+                        const detail::NumberRange position = detail::positionRange(type == JointType::prismatic ? "m" : "rad");
+                        check(j->limits->lower, position, where, "limit", "lower limit");
+                        check(j->limits->upper, position, where, "limit", "upper limit");
                         limits.lower = T(j->limits->lower);
                         limits.upper = T(j->limits->upper);
                     }
+                    check(j->limits->velocity, detail::rateRange(), where, "limit", "velocity limit");
+                    check(j->limits->effort, detail::rateRange(), where, "limit", "effort limit");
                     limits.velocity = T(j->limits->velocity);
                     limits.effort = T(j->limits->effort);
                 }
@@ -329,13 +386,15 @@ namespace gafro
             }
             system.addJoint(joint);
         }
+        // What finalize() finds is about a link, a joint or the whole system: the line of its element.
         try
         {
             system.finalize();
         }
-        catch (const std::invalid_argument &e)
+        catch (const SystemError &e)
         {
-            detail::failUrdf(source, outline.lineOf(e.what()), e.what());
+            const char *kind = e.element() == SystemError::Element::joint ? "joint '" : "link '";
+            detail::failUrdf(source, e.element() == SystemError::Element::system ? outline.robot_line : outline.lineOf(kind + e.elementName() + "'"), e.what());
         }
         return system;
     }
