@@ -8,7 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <gafro/robot.hpp>
+#include <gafro/optimization.hpp>
 #include <iomanip>
 #include <iostream>
 #include <vector>

@@ -99,3 +99,5 @@ endfunction()
 gafro_add_compile_fail_test(gafro_compile_fail_missing_blade missing_blade.cpp "has\\(blade\\)")
 gafro_add_compile_fail_test(gafro_compile_fail_bivector_to_point bivector_to_point.cpp "conversion from .+gafro::Product<.+ProductKind::outer>.+ to non-scalar type .+gafro::Point<double>.+ requested")
 gafro_add_compile_fail_test(gafro_compile_fail_unordered_blades unordered_blades.cpp "blades must be listed in strictly ascending order")
+gafro_add_compile_fail_test(gafro_compile_fail_motor_product_to_rotor motor_product_to_rotor.cpp
+                            "conversion from .+gafro::Motor<double>.+ to non-scalar type .+gafro::Rotor<double>.+ requested")

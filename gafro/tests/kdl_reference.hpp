@@ -92,7 +92,7 @@ namespace gafro_test
 
             KDL::Jacobian kj(N);
             ASSERT_GE(jacobian.JntToJac(kq, kj), 0);
-            ASSERT_LT((robot.getEEWorldAlignedJacobian(q) - kj.data).cwiseAbs().maxCoeff(), 1e-9) << "Jacobian, sample " << sample;
+            ASSERT_LT((ScrewLayout<double>::toLinearAngular(robot.getJacobian(q, ReferenceFrame::local_world_aligned)) - kj.data).cwiseAbs().maxCoeff(), 1e-9) << "Jacobian, sample " << sample;
 
             KDL::Wrenches none(chain.getNrOfSegments(), KDL::Wrench::Zero());
             ASSERT_GE(id.CartToJnt(kq, kdq, kddq, none, ktau), 0);

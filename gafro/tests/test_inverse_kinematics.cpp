@@ -1,6 +1,6 @@
 // Inverse-kinematics costs against finite differences and automatic differentiation, their zeros at
 // incidence, and the bounded solver on reachable, singular, limit and unreachable targets.
-#include <gafro/robot.hpp>
+#include <gafro/optimization.hpp>
 #include <gtest/gtest.h>
 #include <map>
 #include <unsupported/Eigen/AutoDiff>
@@ -223,14 +223,23 @@ TEST(InverseKinematicsSolver, SingularConfigurationsAndTargetsAtTheLimits)
 
 TEST(InverseKinematicsSolver, UnreachableTargetsAndInvalidInputEndWithAStatus)
 {
+    // The Panda reaches about 0.86 m from its shoulder: 3 m away is out of reach from every start, and each
+    // start ends when the cost stops decreasing, well before the iteration limit.
     const Motor<double> far(Translator<double>(Eigen::Vector3d(3.0, 0.0, 0.5)));
-    InverseKinematicsOptions<double> options;
-    options.restarts = 2;
-    const auto result = solveInverseKinematics(robot(), far, Vector7(robot().getRandomConfiguration(std::uint64_t(1))), options);
-    EXPECT_FALSE(result.converged());
-    EXPECT_TRUE(result.status == InverseKinematicsStatus::stalled || result.status == InverseKinematicsStatus::iteration_limit);
+    const auto result = solveInverseKinematics(robot(), far, Vector7(robot().getRandomConfiguration(std::uint64_t(1))));
+    EXPECT_EQ(result.status, InverseKinematicsStatus::stalled);
     EXPECT_GT(result.residual, 1.0);
+    EXPECT_LT(result.iterations, (InverseKinematicsOptions<double>().restarts + 1) * InverseKinematicsOptions<double>().max_iterations / 2);
     EXPECT_TRUE(result.q.allFinite());
+
+    // A reachable target with too few iterations ends at the limit, with a residual that says so.
+    InverseKinematicsOptions<double> one;
+    one.max_iterations = 1;
+    one.restarts = 0;
+    const Motor<double> reachable = robot().getEEMotor(robot().getRandomConfiguration(std::uint64_t(2)));
+    const auto limited = solveInverseKinematics(robot(), reachable, Vector7(robot().getRandomConfiguration(std::uint64_t(3))), one);
+    EXPECT_EQ(limited.status, InverseKinematicsStatus::iteration_limit);
+    EXPECT_GT(limited.residual, one.tolerance);
 
     Vector7 nan = Vector7::Zero();
     nan(2) = std::nan("");
@@ -238,7 +247,29 @@ TEST(InverseKinematicsSolver, UnreachableTargetsAndInvalidInputEndWithAStatus)
     EXPECT_TRUE(solveInverseKinematics(robot(), far, nan).q.allFinite());
     Vector7 outside = Vector7::Zero();
     outside(3) = 1.0;  // joint 4 must stay below -0.4
-    EXPECT_EQ(solveInverseKinematics(robot(), far, outside).status, InverseKinematicsStatus::invalid_input);
+    const auto rejected = solveInverseKinematics(robot(), far, outside);
+    EXPECT_EQ(rejected.status, InverseKinematicsStatus::invalid_input);
+    EXPECT_EQ(rejected.residual, std::numeric_limits<double>::infinity()) << "invalid input must not read as a zero residual";
+}
+
+TEST(InverseKinematicsSolver, TargetsThatAreNotMotionsAreInvalidInput)
+{
+    const Vector7 q0 = robot().getRandomConfiguration(std::uint64_t(4));
+    const Motor<double> target = robot().getEEMotor(robot().getRandomConfiguration(std::uint64_t(5)));
+    Eigen::Matrix<double, 8, 1> broken = target.vector();
+    broken(7) += 0.5;  // the e123i part of M ~M is now 1: no rigid motion has it
+    const auto result = solveInverseKinematics(robot(), Motor<double>(broken), q0);
+    EXPECT_EQ(result.status, InverseKinematicsStatus::invalid_input);
+    EXPECT_EQ(result.residual, std::numeric_limits<double>::infinity());
+    EXPECT_EQ(result.iterations, 0);
+    EXPECT_EQ(solveInverseKinematics(robot(), Motor<double>(Motor<double>::Base()), q0).status, InverseKinematicsStatus::invalid_input);
+    Eigen::Matrix<double, 8, 1> nan = target.vector();
+    nan(4) = std::nan("");
+    EXPECT_EQ(solveInverseKinematics(robot(), Motor<double>(nan), q0).status, InverseKinematicsStatus::invalid_input);
+    // A positive multiple of a motor is the same motion: solved like the unit motor.
+    const auto scaled = solveInverseKinematics(robot(), Motor<double>(Eigen::Matrix<double, 8, 1>(3.0 * target.vector())), q0);
+    ASSERT_TRUE(scaled.converged()) << toString(scaled.status);
+    EXPECT_LT((robot().getEEMotor(scaled.q).toTransformationMatrix() - target.toTransformationMatrix()).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(InverseKinematicsSolver, PrimitiveTargetsAndWeightedCosts)

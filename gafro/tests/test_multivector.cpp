@@ -54,11 +54,11 @@ TEST(Multivector, InverseOfVersorsBladesAndGeneralMultivectors)
     const Sphere<double> s(Point<double>(1, 2, 3), 0.7);
     EXPECT_NEAR((s * s.inverse()).evaluate().get<blades::scalar>(), 1.0, 1e-12);
     // Null and zero multivectors have none.
-    EXPECT_THROW(Point<double>(1, 2, 3).inverse(), std::domain_error);
-    EXPECT_THROW(Motor<double>::Base().inverse(), std::domain_error);
+    EXPECT_THROW((void)Point<double>(1, 2, 3).inverse(), std::domain_error);
+    EXPECT_THROW((void)Motor<double>::Base().inverse(), std::domain_error);
     // 1 + e1 has no inverse ((1 + e1)(1 - e1) = 0).
     const Multivector<double, blades::scalar, blades::e1> idempotent(Eigen::Vector2d(1.0, 1.0));
-    EXPECT_THROW(idempotent.inverse(), std::domain_error);
+    EXPECT_THROW((void)idempotent.inverse(), std::domain_error);
 }
 
 TEST(Multivector, DualConventionAndNorms)
@@ -75,7 +75,7 @@ TEST(Multivector, DualConventionAndNorms)
     EXPECT_NEAR(r.squaredNorm(), 1.0, 1e-15);
     EXPECT_NEAR(Vector<double>(3.0, 4.0, 0.0).norm(), 5.0, 1e-15);
     EXPECT_NEAR(Vector<double>(3.0, 4.0, 0.0).normalized().get<blades::e1>(), 0.6, 1e-15);
-    EXPECT_THROW(Point<double>(1, 1, 1).Base::normalized(), std::domain_error);  // null: no reverse norm
+    EXPECT_THROW((void)Point<double>(1, 1, 1).Base::normalized(), std::domain_error);  // null: no reverse norm
 }
 
 TEST(Multivector, GradeSelectionAndSingleBladeEvaluation)

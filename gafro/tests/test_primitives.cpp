@@ -56,21 +56,6 @@ TYPED_TEST(Primitives, PointsAreNullAndTheInnerProductIsTheDistance)
     }
 }
 
-TYPED_TEST(Primitives, ConstructorsEqualTheOuterProductDefinitions)
-{
-    using T = TypeParam;
-    const Multivector<T, blades::ei> ei(Eigen::Matrix<T, 1, 1>(T(1)));
-    const Point<T> a(T(1), T(2), T(0.5)), b(T(-1), T(0), T(2)), c(T(0.3), T(-1), T(1)), d(T(2), T(1), T(-1));
-    EXPECT_EQ(maxAbs<T>(PointPair<T>(PointPair<T>(a, b) - PointPair<T>(a ^ b))), 0.0);
-    EXPECT_EQ(maxAbs<T>(Line<T>(Line<T>(a, b) - Line<T>(a ^ b ^ ei))), 0.0);
-    EXPECT_EQ(maxAbs<T>(Circle<T>(Circle<T>(a, b, c) - Circle<T>(a ^ b ^ c))), 0.0);
-    EXPECT_EQ(maxAbs<T>(Plane<T>(Plane<T>(a, b, c) - Plane<T>(a ^ b ^ c ^ ei))), 0.0);
-    EXPECT_EQ(maxAbs<T>(Sphere<T>(Sphere<T>(a, b, c, d) - Sphere<T>(a ^ b ^ c ^ d))), 0.0);
-    // Point = e0 + x + 0.5 |x|^2 ei.
-    EXPECT_EQ(value(a.template get<blades::e0>()), 1.0);
-    EXPECT_NEAR(value(a.template get<blades::ei>()), 0.5 * (1 + 4 + 0.25), 1e-7);
-}
-
 TYPED_TEST(Primitives, AccessorsMatchClosedForms)
 {
     using T = TypeParam;
@@ -159,15 +144,15 @@ TYPED_TEST(Primitives, DegenerateInputThrowsInsteadOfReturningNaN)
 {
     using T = TypeParam;
     const Point<T> a(T(1), T(2), T(3)), b(T(2), T(3), T(4)), c(T(3), T(4), T(5)), d(T(1), T(0), T(0));
-    EXPECT_THROW(PointPair<T>(a, a).getPoints(), std::domain_error);
-    EXPECT_THROW(Line<T>(a, a).getDirection(), std::domain_error);
-    EXPECT_THROW(Plane<T>(a, b, c).getNormal(), std::domain_error);   // collinear
-    EXPECT_THROW(Circle<T>(a, b, c).getCenter(), std::domain_error);  // collinear: a line
+    EXPECT_THROW((void)PointPair<T>(a, a).getPoints(), std::domain_error);
+    EXPECT_THROW((void)Line<T>(a, a).getDirection(), std::domain_error);
+    EXPECT_THROW((void)Plane<T>(a, b, c).getNormal(), std::domain_error);   // collinear
+    EXPECT_THROW((void)Circle<T>(a, b, c).getCenter(), std::domain_error);  // collinear: a line
     const Point<T> e(T(0), T(0), T(0)), f(T(1), T(0), T(0)), g(T(0), T(1), T(0)), h(T(1), T(1), T(0));
-    EXPECT_THROW(Sphere<T>(e, f, g, h).getCenter(), std::domain_error);  // coplanar: a plane
-    EXPECT_THROW(Sphere<T>(e, f, g, h).getRadius(), std::domain_error);
-    EXPECT_THROW(Point<T>(Point<T>() * T(0)).getEuclideanPoint(), std::domain_error);
-    EXPECT_THROW(a.inverse(), std::domain_error);  // a point is null
+    EXPECT_THROW((void)Sphere<T>(e, f, g, h).getCenter(), std::domain_error);  // coplanar: a plane
+    EXPECT_THROW((void)Sphere<T>(e, f, g, h).getRadius(), std::domain_error);
+    EXPECT_THROW((void)Point<T>(Point<T>() * T(0)).getEuclideanPoint(), std::domain_error);
+    EXPECT_THROW((void)a.inverse(), std::domain_error);  // a point is null
     (void)d;
 }
 
@@ -176,14 +161,16 @@ TYPED_TEST(Primitives, IntersectionsProjectionsReflectionsAndDistances)
     using T = TypeParam;
     Random random(24);
     const double tol = std::is_same_v<T, float> ? 2e-2 : 1e-8;
+    int plane_pairs = 0, line_plane_pairs = 0;
     for (int k = 0; k < 2000; ++k)
     {
         const Eigen::Vector3d n = random.unit(), m = random.unit();
         const double dn = random.uniform(-1, 1), dm = random.uniform(-1, 1);
         if (std::abs(n.dot(m)) > 0.9)
         {
-            continue;
+            continue;  // nearly parallel planes; counted below
         }
+        ++plane_pairs;
         const Plane<T> pn = Plane<T>::fromNormalAndDistance(cast<T>(n), T(dn));
         const Plane<T> pm = Plane<T>::fromNormalAndDistance(cast<T>(m), T(dm));
         ASSERT_LT((values<T, 3, 1>(pn.getNormal()) - n).norm(), tol);
@@ -193,8 +180,9 @@ TYPED_TEST(Primitives, IntersectionsProjectionsReflectionsAndDistances)
         const Eigen::Vector3d a = random.vector(), dir = random.unit();
         if (std::abs(dir.dot(n)) < 0.2)
         {
-            continue;
+            continue;  // a line nearly parallel to the plane; counted below
         }
+        ++line_plane_pairs;
         const Line<T> line(Point<T>(cast<T>(a)), Point<T>(cast<T>(Eigen::Vector3d(a + dir))));
         const auto hit = intersect(line, pn);
         ASSERT_TRUE(hit.has_value());
@@ -254,6 +242,9 @@ TYPED_TEST(Primitives, IntersectionsProjectionsReflectionsAndDistances)
     EXPECT_FALSE(intersect(p0, p1).has_value());
     const Line<T> parallel(Point<T>(T(0), T(0), T(2)), Point<T>(T(1), T(0), T(2)));
     EXPECT_FALSE(intersect(parallel, p0).has_value());
+    // The skipped samples are the few near-parallel ones: most samples are checked.
+    EXPECT_GT(plane_pairs, 1500);
+    EXPECT_GT(line_plane_pairs, 1000);
 }
 
 TEST(PrimitivesFarFromTheOrigin, AccessorsAndIntersectionsWorkTenThousandUnitsAway)

@@ -186,7 +186,6 @@ TEST(ReferenceAlgebra, MetricOfTheNullBasis)
 
 TEST(ReferenceAlgebra, EveryBasisBladePairAgreesForEveryProduct)
 {
-    int compared = 0;
     for (int a = 0; a < 32; ++a)
     {
         for (int b = 0; b < 32; ++b)
@@ -201,10 +200,8 @@ TEST(ReferenceAlgebra, EveryBasisBladePairAgreesForEveryProduct)
             EXPECT_EQ(denseOf(fx | fy), referenceNullProduct(x, y, 2)) << "inner product of " << where;
             EXPECT_EQ(denseOf(gafro::leftContraction(fx, fy)), referenceNullProduct(x, y, 3)) << "left contraction of " << where;
             EXPECT_EQ(denseOf(gafro::rightContraction(fx, fy)), referenceNullProduct(x, y, 4)) << "right contraction of " << where;
-            ++compared;
         }
     }
-    EXPECT_EQ(compared, 1024);
 }
 
 TEST(ReferenceAlgebra, DenseProductsOfRandomIntegerMultivectors)
@@ -223,6 +220,35 @@ TEST(ReferenceAlgebra, DenseProductsOfRandomIntegerMultivectors)
         EXPECT_EQ(denseOf(fx * fy * fz), referenceNullProduct(referenceNullProduct(x, y, 0), z, 0));
         EXPECT_EQ(denseOf(fx + fy * fz - fz), Dense(x + referenceNullProduct(y, z, 0) - z));
     }
+}
+
+TEST(ReferenceAlgebra, PrimitiveConstructorsAreTheOuterProductsOfTheReference)
+{
+    // Points from their definition e0 + x + 0.5 |x|^2 ei, written in the coefficients of gafro's blades (the
+    // index of a blade is its bitmask: e0 = 1, e1 = 2, e2 = 4, e3 = 8, ei = 16), and each primitive constructor
+    // against the reference's outer products of them (exact: integer and half-integer coefficients).
+    using namespace gafro;
+    const auto point = [](double x, double y, double z) {
+        Dense v = Dense::Zero();
+        v(1) = 1.0;
+        v(2) = x;
+        v(4) = y;
+        v(8) = z;
+        v(16) = 0.5 * (x * x + y * y + z * z);
+        return v;
+    };
+    const auto outer = [](const Dense &x, const Dense &y) { return referenceNullProduct(x, y, 1); };
+    const Eigen::Vector3d a(1, 2, 0), b(-1, 0, 2), c(3, -1, 1), d(2, 1, -1);
+    const Point<double> pa(a), pb(b), pc(c), pd(d);
+    const Dense ra = point(a.x(), a.y(), a.z()), rb = point(b.x(), b.y(), b.z()), rc = point(c.x(), c.y(), c.z()), rd = point(d.x(), d.y(), d.z());
+    Dense ei = Dense::Zero();
+    ei(16) = 1.0;
+    EXPECT_EQ(denseOf(pa), ra);
+    EXPECT_EQ(denseOf(PointPair<double>(pa, pb)), outer(ra, rb));
+    EXPECT_EQ(denseOf(Line<double>(pa, pb)), outer(outer(ra, rb), ei));
+    EXPECT_EQ(denseOf(Circle<double>(pa, pb, pc)), outer(outer(ra, rb), rc));
+    EXPECT_EQ(denseOf(Plane<double>(pa, pb, pc)), outer(outer(outer(ra, rb), rc), ei));
+    EXPECT_EQ(denseOf(Sphere<double>(pa, pb, pc, pd)), outer(outer(outer(ra, rb), rc), rd));
 }
 
 TEST(ReferenceAlgebra, SparseTypesAgreeWithTheDenseReference)

@@ -148,6 +148,7 @@ TEST(SystemFromCode, JacobiansMatchFiniteDifferencesOfTheForwardKinematics)
         const auto geometric = robot.getEEGeometricJacobian(q);
         const auto frame = robot.getEEFrameJacobian(q);
         const auto analytic = robot.getEEAnalyticJacobian(q);
+        const auto aligned = robot.getJacobian(q, ReferenceFrame::local_world_aligned);
         for (int i = 0; i < 6; ++i)
         {
             Eigen::Matrix<double, 6, 1> dq = Eigen::Matrix<double, 6, 1>::Zero();
@@ -159,7 +160,46 @@ TEST(SystemFromCode, JacobiansMatchFiniteDifferencesOfTheForwardKinematics)
             ASSERT_LT((geometric.col(i) - spatial).cwiseAbs().maxCoeff(), 1e-8) << "joint " << i;
             ASSERT_LT((frame.col(i) - body).cwiseAbs().maxCoeff(), 1e-8) << "joint " << i;
             ASSERT_LT((analytic.col(i) - (plus.vector() - minus.vector()) / (2 * h)).cwiseAbs().maxCoeff(), 1e-8) << "joint " << i;
+            // Local, world-aligned: the velocity of the end-effector origin and the angular velocity in root axes,
+            // here from differences of the 4x4 matrices alone (R(q + h) R(q - h)^T is a rotation by 2 h w).
+            const Eigen::Matrix4d tp = plus.toTransformationMatrix(), tm = minus.toTransformationMatrix();
+            const Eigen::Vector3d velocity = (tp.topRightCorner<3, 1>() - tm.topRightCorner<3, 1>()) / (2 * h);
+            const Eigen::Matrix3d turn = tp.topLeftCorner<3, 3>() * tm.topLeftCorner<3, 3>().transpose();
+            const Eigen::Vector3d omega = Eigen::Vector3d(turn(2, 1) - turn(1, 2), turn(0, 2) - turn(2, 0), turn(1, 0) - turn(0, 1)) / (4 * h);
+            const Eigen::Matrix<double, 6, 1> column = aligned.col(i);
+            ASSERT_LT((Eigen::Vector3d(column(3), column(4), column(5)) - velocity).cwiseAbs().maxCoeff(), 1e-8) << "joint " << i;
+            ASSERT_LT((Eigen::Vector3d(column(2), -column(1), column(0)) - omega).cwiseAbs().maxCoeff(), 1e-8) << "joint " << i;
         }
+        // The one entry point and the paper's names are the same Jacobians, and the motor it hands back is the
+        // end-effector motor.
+        Motor<double> ee;
+        EXPECT_EQ(robot.getJacobian(q, ReferenceFrame::world, &ee), geometric);
+        EXPECT_LT((ee.vector() - m.vector()).cwiseAbs().maxCoeff(), 1e-15);
+        EXPECT_EQ(robot.getJacobian(q, ReferenceFrame::local, &ee), frame);
+        EXPECT_LT((ee.vector() - m.vector()).cwiseAbs().maxCoeff(), 1e-15);
+    }
+}
+
+TEST(SystemFromCode, AManipulatorAndItsSystemHaveTheSameDynamics)
+{
+    // Manipulator's fixed-size dynamics beside System's (reached through a System&, or on the manipulator with
+    // dynamic-size vectors): the same numbers either way.
+    const UR5<double> robot;
+    const System<double> &system = robot;
+    std::mt19937 rng(8);
+    std::normal_distribution<double> n;
+    for (int k = 0; k < 20; ++k)
+    {
+        const Eigen::Matrix<double, 6, 1> q = robot.getRandomConfiguration(rng);
+        const Eigen::Matrix<double, 6, 1> dq = Eigen::Matrix<double, 6, 1>::NullaryExpr([&] { return n(rng); });
+        const Eigen::Matrix<double, 6, 1> ddq = Eigen::Matrix<double, 6, 1>::NullaryExpr([&] { return n(rng); });
+        const Eigen::VectorXd qx = q, dqx = dq, ddqx = ddq;
+        const Eigen::Matrix<double, 6, 1> tau = robot.computeJointTorques(q, dq, ddq);
+        EXPECT_LT((system.computeJointTorques(qx, dqx, ddqx) - tau).cwiseAbs().maxCoeff(), 1e-10);
+        EXPECT_LT((robot.computeJointTorques(qx, dqx, ddqx) - tau).cwiseAbs().maxCoeff(), 1e-10);
+        EXPECT_LT((system.computeJointAccelerations(qx, dqx, Eigen::VectorXd(tau)) - ddqx).cwiseAbs().maxCoeff(), 1e-8);
+        EXPECT_LT((robot.computeJointAccelerations(q, dq, tau) - ddq).cwiseAbs().maxCoeff(), 1e-8);
+        EXPECT_LT((system.getMassMatrix(qx) - robot.getMassMatrix(q)).cwiseAbs().maxCoeff(), 1e-12);
     }
 }
 

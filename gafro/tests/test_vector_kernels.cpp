@@ -1,9 +1,9 @@
-// The hand-vectorised kernels (ProductKernels.hpp) against the per-blade term lists they replace. This
+// The hand-vectorised kernels (cga/MotorKernels.hpp) against the per-blade term lists they replace. This
 // file is compiled twice: without architecture flags (the two-lane kernels every x86-64 build takes) and with
 // the host's vector instructions (the four-lane AVX kernels where the host has AVX).
 #include "test_support.hpp"
 
-#include <gafro/algebra/ProductKernels.hpp>
+#include <gafro/algebra/cga/MotorKernels.hpp>
 
 using namespace gafro;
 using gafro::test::Random;

@@ -297,13 +297,13 @@ TEST(Versors, MotorFromMatrixRejectsNonRigidInput)
 {
     Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
     m(0, 0) = 2.0;
-    EXPECT_THROW(Motor<double>{ m }, std::invalid_argument);
+    EXPECT_THROW((void)Motor<double>{ m }, std::invalid_argument);
     Eigen::Matrix4d reflection = Eigen::Matrix4d::Identity();
     reflection(2, 2) = -1.0;
-    EXPECT_THROW(Motor<double>{ reflection }, std::invalid_argument);
+    EXPECT_THROW((void)Motor<double>{ reflection }, std::invalid_argument);
     Eigen::Matrix4d ok = Eigen::Matrix4d::Identity();
     ok.topRightCorner<3, 1>() = Eigen::Vector3d(1, 2, 3);
-    EXPECT_NO_THROW(Motor<double>{ ok });
+    EXPECT_NO_THROW((void)Motor<double>{ ok });
 }
 
 TEST(Versors, DilatorScalesAboutTheOrigin)
@@ -317,5 +317,145 @@ TEST(Versors, DilatorScalesAboutTheOrigin)
         EXPECT_LT((d.apply(Point<double>(x)).getEuclideanPoint() - s * x).norm(), 1e-12);
         EXPECT_NEAR(d.getScale(), s, 1e-12);
     }
-    EXPECT_THROW(Dilator<double>(-1.0), std::invalid_argument);
+    EXPECT_THROW((void)Dilator<double>(-1.0), std::invalid_argument);
+}
+
+// Products, reverses and inverses of versors have the versor's type; general multivectors stay lazy.
+namespace closure
+{
+    using M = Motor<double>;
+    using R = Rotor<double>;
+    using Tr = Translator<double>;
+    using D = Dilator<double>;
+    template <class A, class B>
+    using Product = decltype(std::declval<A>() * std::declval<B>());
+    static_assert(std::is_same_v<Product<M, M>, M>, "a motor times a motor is a motor");
+    static_assert(std::is_same_v<Product<const M &, M &>, M>, "whatever the operands' value categories");
+    static_assert(std::is_same_v<Product<M, R>, M> && std::is_same_v<Product<R, M>, M>, "motors and rotors compose to motors");
+    static_assert(std::is_same_v<Product<M, Tr>, M> && std::is_same_v<Product<Tr, M>, M>, "motors and translators compose to motors");
+    static_assert(std::is_same_v<Product<Tr, R>, M> && std::is_same_v<Product<R, Tr>, M>, "rotors and translators compose to motors");
+    static_assert(std::is_same_v<Product<R, R>, R>, "a rotor times a rotor is a rotor");
+    static_assert(std::is_same_v<Product<Tr, Tr>, Tr>, "a translator times a translator is a translator");
+    static_assert(std::is_same_v<Product<D, D>, D>, "a dilator times a dilator is a dilator");
+    static_assert(std::is_same_v<decltype(std::declval<M>().reverse()), M> && std::is_same_v<decltype(std::declval<M>().inverse()), M>,
+                  "the reverse and the inverse of a motor are motors");
+    static_assert(std::is_same_v<decltype(std::declval<R>().inverse()), R> && std::is_same_v<decltype(std::declval<Tr>().reverse()), Tr>,
+                  "the reverse and the inverse of a rotor or translator have its type");
+    static_assert(!std::is_base_of_v<detail::MultivectorTag, Product<M, Point<double>>>, "a motor times a point stays a lazy expression");
+    static_assert(!std::is_base_of_v<detail::MultivectorTag, Product<M::Base, M::Base>>,
+                  "products of general multivectors stay lazy, even with a motor's blades");
+}  // namespace closure
+
+TYPED_TEST(Versors, ClosedProductsActAsTheComposedMotions)
+{
+    using T = TypeParam;
+    Random random(11);
+    for (int k = 0; k < 200; ++k)
+    {
+        const Eigen::Isometry3d a = random.isometry(), b = random.isometry();
+        const Motor<T> ma = motorOf<T>(a), mb = motorOf<T>(b);
+        const Rotor<T> ra = ma.getRotor();
+        const Translator<T> tb = mb.getTranslator();
+        const Point<T> p(cast<T>(random.vector()));
+        const auto check = [&](const auto &composed, const auto &first, const auto &second) {
+            // (X Y).apply(P) = X.apply(Y.apply(P)), each side evaluated by another route.
+            const Eigen::Matrix<T, 3, 1> lhs = composed.apply(p).getEuclideanPoint();
+            const Eigen::Matrix<T, 3, 1> rhs = first.apply(second.apply(p)).getEuclideanPoint();
+            return values<T, 3, 1>(Eigen::Matrix<T, 3, 1>(lhs - rhs)).cwiseAbs().maxCoeff();
+        };
+        ASSERT_LT(check(ma * mb, ma, mb), 50 * tolerance<T>());
+        ASSERT_LT(check(ma * ra, ma, ra), 50 * tolerance<T>());
+        ASSERT_LT(check(ra * mb, ra, mb), 50 * tolerance<T>());
+        ASSERT_LT(check(tb * ra, tb, ra), 50 * tolerance<T>());
+        ASSERT_LT(check(ra * tb, ra, tb), 50 * tolerance<T>());
+        ASSERT_LT(check(ra * ra, ra, ra), 50 * tolerance<T>());
+        ASSERT_LT(check(tb * tb, tb, tb), 50 * tolerance<T>());
+        ASSERT_LT(check(ma * ma.inverse(), Motor<T>(), Motor<T>()), 50 * tolerance<T>());
+    }
+}
+
+TEST(Versors, InverseIsExactForMotorsThatAreNotUnit)
+{
+    Random random(12);
+    for (int k = 0; k < 100; ++k)
+    {
+        const Motor<double> m = Motor<double>(Motor<double>::Base(motorOf<double>(random.isometry()) * 2.5));
+        const Motor<double> product = m * m.inverse();
+        ASSERT_LT((product.vector() - Motor<double>().vector()).cwiseAbs().maxCoeff(), 1e-14);
+        // ~M is the inverse only for unit motors: here it is off by the factor |M|^2 = 6.25.
+        ASSERT_NEAR((m * m.reverse()).get<blades::scalar>(), 6.25, 1e-12);
+    }
+    EXPECT_THROW((void)Motor<double>(Motor<double>::Base()).inverse(), std::domain_error);
+}
+
+TEST(Versors, LogOfSomethingThatIsNoMotionThrows)
+{
+    const Motor<double> zero{ Motor<double>::Base() };
+    EXPECT_THROW((void)zero.log(), std::domain_error);
+    Eigen::Matrix<double, 8, 1> translation_only = Eigen::Matrix<double, 8, 1>::Zero();
+    translation_only(4) = 1.0;  // e1i alone: the rotor part is zero
+    EXPECT_THROW((void)Motor<double>(translation_only).log(), std::domain_error);
+    Eigen::Matrix<double, 8, 1> nan = Motor<double>().vector();
+    nan(0) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW((void)Motor<double>(nan).log(), std::domain_error);
+    EXPECT_THROW((void)zero.projected(), std::domain_error);
+    // A scaled motion is still a motion: its logarithm is that of the unit motor.
+    const Motor<double> m = motorOf<double>(Random(13).isometry());
+    const Motor<double> scaled(Eigen::Matrix<double, 8, 1>(1e-3 * m.vector()));
+    EXPECT_LT((scaled.log().vector() - m.log().vector()).cwiseAbs().maxCoeff(), 1e-13);
+}
+
+TEST(Versors, ProjectionOntoTheMotorManifold)
+{
+    Random random(14);
+    const auto motorError = [](const Motor<double> &m) -> Eigen::Matrix<double, 8, 1> { return (m * m.reverse()).vector() - Motor<double>().vector(); };
+    for (int k = 0; k < 200; ++k)
+    {
+        const Motor<double> m = motorOf<double>(random.isometry());
+        // A unit motor is (to rounding) its own projection.
+        ASSERT_LT((m.projected().vector() - m.vector()).cwiseAbs().maxCoeff(), 1e-15);
+        // Off the manifold in both conditions: scaled, and with e123i moved by 0.5.
+        Eigen::Matrix<double, 8, 1> off = 1.7 * m.vector();
+        off(7) += 0.5;
+        const Motor<double> p = Motor<double>(off).projected();
+        ASSERT_LT(motorError(p).cwiseAbs().maxCoeff(), 1e-15);
+        // The rotor part keeps its direction, and the dual part moves orthogonally to the constraint only
+        // (so the projection of the projection is itself).
+        ASSERT_LT((p.vector().head<4>() - m.vector().head<4>()).cwiseAbs().maxCoeff(), 1e-15);
+        ASSERT_LT((p.projected().vector() - p.vector()).cwiseAbs().maxCoeff(), 1e-15);
+    }
+}
+
+TEST(Versors, ProjectedCompositionsDoNotDrift)
+{
+    // 10^6 small random motions composed one after another (a random walk that stays within a few metres):
+    // each product rounds, and the rounding accumulates in both conditions of a motor; the projection after
+    // each step keeps M ~M = 1 to within 1e-14.
+    Random random(15);
+    std::vector<Motor<double>> steps;
+    for (int k = 0; k < 4096; ++k)
+    {
+        Eigen::Matrix<double, 6, 1> g;
+        g << 1e-2 * random.vector(), 1e-3 * random.vector();
+        steps.push_back(Motor<double>::exp(generatorOf<double>(g)));
+    }
+    std::uniform_int_distribution<std::size_t> pick(0, steps.size() - 1);
+    Motor<double> raw, projected;
+    double worst = 0.0;
+    for (int k = 0; k < 1000000; ++k)
+    {
+        const Motor<double> &step = steps[pick(random.engine())];
+        raw = raw * step;
+        projected = (projected * step).projected();
+        if (k % 1000 == 999)
+        {
+            worst = std::max(worst, ((projected * projected.reverse()).vector() - Motor<double>().vector()).cwiseAbs().maxCoeff());
+        }
+    }
+    EXPECT_LT(worst, 1e-14);
+    const double drift = ((raw * raw.reverse()).vector() - Motor<double>().vector()).cwiseAbs().maxCoeff();
+    EXPECT_GT(drift, worst) << "the unprojected chain should drift more than the projected one";
+    // The projected chain is still the same motion as the raw one, to the accumulated rounding.
+    EXPECT_LT((values<double, 4, 4>(raw.toTransformationMatrix()) - values<double, 4, 4>(projected.toTransformationMatrix())).cwiseAbs().maxCoeff(),
+              1e-9);
 }

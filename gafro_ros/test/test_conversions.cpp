@@ -399,7 +399,7 @@ TEST(Conversions, ImaginaryPointPairsHaveNoTypedMessage)
     const Sphere<double> s(Point<double>(), 1.0);
     const Line<double> l(Point<double>(0, 0, 2), Point<double>(1, 0, 2));
     const PointPair<double> pp(meet(s, l));
-    EXPECT_THROW(toMsg(pp), std::domain_error);
+    EXPECT_THROW((void)toMsg(pp), std::domain_error);
 }
 
 namespace
@@ -591,7 +591,7 @@ TEST(JointState, BadStatesNameTheProblem)
     expectMessage(m, { "a" }, "the position of joint 'a' is nan");
     Eigen::Matrix<double, 2, 1> q;
     m.position = { 1, 2 };
-    EXPECT_THROW(gafro_ros::fromJointState<2>(m, { "a" }, q), std::invalid_argument);
+    EXPECT_THROW((void)gafro_ros::fromJointState<2>(m, { "a" }, q), std::invalid_argument);
 }
 
 int main(int argc, char **argv)

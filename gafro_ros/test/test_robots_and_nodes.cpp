@@ -180,9 +180,9 @@ TEST(ManipulatorSolver, SolvesThePandaFromItsUrdfCheckedByKdl)
         EXPECT_NE(std::string(e.what()).find("a plane tool onto a sphere target is not supported"), std::string::npos) << e.what();
     }
     const gafro::System<double> panda = gafro::loadSystemFromUrdf<double>(urdf);
-    EXPECT_THROW(gafro_ros::ManipulatorSolver(panda, "panda_joint4"), std::invalid_argument);  // 4 joints
-    EXPECT_THROW(gafro_ros::ManipulatorSolver(panda, "no_such_joint"), std::invalid_argument);
-    EXPECT_THROW(gafro_ros::ManipulatorSolver::onlyLeafJoint(panda), std::invalid_argument);  // hand_tcp and two fingers
+    EXPECT_THROW((void)gafro_ros::ManipulatorSolver(panda, "panda_joint4"), std::invalid_argument);  // 4 joints
+    EXPECT_THROW((void)gafro_ros::ManipulatorSolver(panda, "no_such_joint"), std::invalid_argument);
+    EXPECT_THROW((void)gafro_ros::ManipulatorSolver::onlyLeafJoint(panda), std::invalid_argument);  // hand_tcp and two fingers
     EXPECT_EQ(gafro_ros::ManipulatorSolver::onlyLeafJoint(gafro::loadSystemFromUrdf<double>(robots + "/ur5.urdf")), "wrist_3_joint");
 }
 

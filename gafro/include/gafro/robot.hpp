@@ -1,4 +1,5 @@
-// gafro robot modeling: systems, manipulators, robot files and the shipped robots.
+// gafro robot modeling: systems, manipulators, robot files and the shipped robots. Inverse kinematics and
+// the optimisation costs are in gafro/optimization.hpp.
 #pragma once
 
 #include <gafro/gafro.hpp>
@@ -9,5 +10,3 @@
 #include <gafro/robot/System.hxx>
 #include <gafro/robot/SystemLoader.hxx>
 #include <gafro/robot/UR5.hpp>
-#include <gafro/optimization/InverseKinematics.hxx>
-#include <gafro/optimization/SingleManipulatorTarget.hxx>

@@ -120,8 +120,9 @@ namespace gafro
           detail::ProductKernel<kind, std::remove_cvref_t<L>::blade_mask, std::remove_cvref_t<R>::blade_mask, Vtype>::available &&
           std::is_base_of_v<detail::MultivectorTag, std::remove_cvref_t<L>> && std::is_base_of_v<detail::MultivectorTag, std::remove_cvref_t<R>>;
 
-        /// Writes all blades of the product, in ascending order, through the kernel.
-        void evaluateKernel(Vtype *out) const
+        /// Writes all blades of the product, in ascending order, through the kernel (inlined, so that its
+        /// operands and result stay in registers across a chain of products).
+        GAFRO_ALWAYS_INLINE void evaluateKernel(Vtype *out) const
             requires has_kernel
         {
             detail::ProductKernel<kind, std::remove_cvref_t<L>::blade_mask, std::remove_cvref_t<R>::blade_mask, Vtype>::evaluate(
@@ -392,11 +393,35 @@ namespace gafro
     // ------------------------------------------------------------------------------------------------
     // Operators: one template per product, taking any two expressions of the same scalar type.
 
-    /// Geometric product.
-    template <MultivectorExpression A, MultivectorExpression B>
-    auto operator*(A &&a, B &&b)
+    namespace detail
     {
-        return GeometricProduct<detail::Operand<A>, detail::Operand<B>>(std::forward<A>(a), std::forward<B>(b));
+        /// ClosedProduct<A, B>::type names the type of A * B when A and B are elements of a group that the
+        /// geometric product closes (the versors: a motor times a motor is a motor). Specialised next to
+        /// those types (see cga/Versor.hpp); for every other pair the product stays a lazy expression.
+        template <class A, class B>
+        struct ClosedProduct
+        {};
+
+        template <class A, class B>
+        concept HasClosedProduct = requires { typename ClosedProduct<std::remove_cvref_t<A>, std::remove_cvref_t<B>>::type; };
+    }  // namespace detail
+
+    /// Geometric product. Lazy, except for the pairs of a closed group (detail::ClosedProduct), whose
+    /// product is evaluated into the group's type, so that `auto m = m1 * m2;` is a Motor. Always inlined: a
+    /// versor returned from an outlined call makes a round trip through memory.
+    template <MultivectorExpression A, MultivectorExpression B>
+    GAFRO_ALWAYS_INLINE auto operator*(A &&a, B &&b)
+    {
+        using Product = GeometricProduct<detail::Operand<A>, detail::Operand<B>>;
+        if constexpr (detail::HasClosedProduct<A, B>)
+        {
+            using Closed = typename detail::ClosedProduct<std::remove_cvref_t<A>, std::remove_cvref_t<B>>::type;
+            return Closed(Product(std::forward<A>(a), std::forward<B>(b)));
+        }
+        else
+        {
+            return Product(std::forward<A>(a), std::forward<B>(b));
+        }
     }
 
     /// Outer (wedge) product.

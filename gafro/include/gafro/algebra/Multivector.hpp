@@ -75,10 +75,12 @@ namespace gafro
         explicit Multivector(const Eigen::MatrixBase<D> &parameters) : data_(parameters)
         {}
 
-        /// From any expression whose blades are a subset of this type's blades.
+        /// From any expression whose blades are a subset of this type's blades. Always inlined, and so is a
+        /// product kernel it calls (a chain of motor products keeps its operands in registers); the blade-wise
+        /// evaluation of other expressions is left to the compiler's judgement.
         template <class E>
             requires BladesFitInto<E, blade_mask> && std::same_as<ScalarOf<E>, T>
-        Multivector(const E &expression)
+        GAFRO_ALWAYS_INLINE Multivector(const E &expression)
         {
             decltype(auto) prepared = detail::prepare(expression);
             using Prepared = std::remove_cvref_t<decltype(prepared)>;
@@ -90,7 +92,7 @@ namespace gafro
                     return;
                 }
             }
-            ((data_.coeffRef(index<blades>()) = prepared.template value<blades>()), ...);
+            evaluateBlades(prepared);
         }
 
         /// A pure scalar multivector from its value.
@@ -114,36 +116,36 @@ namespace gafro
             data_.coeffRef(index<blade>()) = value;
         }
 
-        const Parameters &vector() const;
+        [[nodiscard]] const Parameters &vector() const;
         Parameters &vector();
 
         /// ~X: each blade of grade g multiplied by (-1)^(g(g-1)/2).
-        Multivector reverse() const;
+        [[nodiscard]] Multivector reverse() const;
 
         /// X^-1 with X * X^-1 = X^-1 * X = 1. Versors and blades (X ~X a scalar) take the fast path
         /// ~X / (X ~X); any other multivector is inverted by solving the linear system of its left
         /// multiplication. Throws std::domain_error when X is not invertible, or when its inverse has blades
         /// this type does not store.
-        Multivector inverse() const;
+        [[nodiscard]] Multivector inverse() const;
 
         /// X* = X I^-1 with the pseudoscalar I = e0123i (I^2 = -1, so I^-1 = -I).
-        auto dual() const;
+        [[nodiscard]] auto dual() const;
 
         /// The part of grade g, as the Multivector type of the blades of that grade this type has.
         template <int g>
-        auto grade() const;
+        [[nodiscard]] auto grade() const;
 
         /// <X ~X>_0, the scalar part of X times its reverse (it can be negative or zero in CGA).
-        T squaredNorm() const;
+        [[nodiscard]] T squaredNorm() const;
 
         /// sqrt(|<X ~X>_0|).
-        T norm() const;
+        [[nodiscard]] T norm() const;
 
         /// X / norm(); throws std::domain_error when the norm is (relatively) zero, as for points.
-        Multivector normalized() const;
+        [[nodiscard]] Multivector normalized() const;
 
         /// Largest absolute coefficient, as a real number.
-        typename ScalarTraits<T>::Real maxAbsCoefficient() const;
+        [[nodiscard]] typename ScalarTraits<T>::Real maxAbsCoefficient() const;
 
         template <class E>
             requires BladesFitInto<E, blade_mask>
@@ -165,6 +167,12 @@ namespace gafro
         auto prepared() const = delete;  // stored multivectors are read directly (see detail::prepare)
 
       private:
+        template <class Prepared>
+        void evaluateBlades(const Prepared &prepared)
+        {
+            ((data_.coeffRef(index<blades>()) = prepared.template value<blades>()), ...);
+        }
+
         Parameters data_;
     };
 

@@ -84,6 +84,23 @@ namespace gafro
             using std::sqrt;
             return sqrt(sqrt(sqrt(epsilon())));
         }
+
+        /// Relative tolerance of physical model data (inertia tensors' symmetry, positive semi-definiteness and
+        /// triangle inequality, relative to the largest entry): robot files carry about nine significant digits.
+        static constexpr double modelData()
+        {
+            return 1e-9;
+        }
+
+        /// epsilon^(3/4) (about 2e-12 in double precision): the absolute regularisation of small damped systems
+        /// (a floor on Levenberg-Marquardt damping and diagonals) and the distance within which a joint counts
+        /// as resting on its limit.
+        static Real regularisation()
+        {
+            using std::sqrt;
+            static const Real value = sqrt(epsilon()) * sqrt(sqrt(epsilon()));
+            return value;
+        }
     };
 
 }  // namespace gafro

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <gafro/optimization/SingleManipulatorMotorCost.hpp>
 #include <gafro/optimization/SingleManipulatorTarget.hpp>
 
@@ -10,9 +11,9 @@ namespace gafro
     enum class InverseKinematicsStatus
     {
         converged,        ///< |r| <= tolerance
-        iteration_limit,  ///< max_iterations reached
-        stalled,          ///< no step decreases the cost any more (a local minimum or an unreachable target)
-        invalid_input     ///< q0 not finite or outside the joint limits, or a non-finite residual
+        iteration_limit,  ///< max_iterations reached while the cost was still decreasing
+        stalled,          ///< the cost stopped decreasing above the tolerance: a local minimum or an unreachable target
+        invalid_input     ///< q0 not finite or outside the joint limits, a target that is not a motion, or a non-finite residual
     };
 
     const char *toString(InverseKinematicsStatus status);
@@ -40,6 +41,13 @@ namespace gafro
         /// far_residual = infinity switches both early ends off.
         int progress_window = 2;
         T far_residual = T(1e-3);
+        /// A start has stalled when its damping passes max_damping (max_damping_far when it is far and another
+        /// start follows: no step short enough to trust decreases the cost), or when an accepted step decreased
+        /// 0.5 |r|^2 by less than the fraction min_relative_decrease (the cost is flat: a minimum above the
+        /// tolerance).
+        T max_damping = T(1e12);
+        T max_damping_far = T(1e6);
+        T min_relative_decrease = T(1e-9);
         std::uint64_t seed = 1;
     };
 
@@ -50,8 +58,9 @@ namespace gafro
         Eigen::Matrix<T, N, 1> q = Eigen::Matrix<T, N, 1>::Zero();
         /// Iterations of all starts together.
         int iterations = 0;
-        /// |r| at q.
-        T residual = T(0);
+        /// |r| at q: above the tolerance unless converged, and +infinity for invalid input (so that a check of the
+        /// residual alone never mistakes a failure for success).
+        T residual = std::numeric_limits<T>::infinity();
         int restarts = 0;
 
         bool converged() const
@@ -68,7 +77,9 @@ namespace gafro
     InverseKinematicsResult<T, N> solveInverseKinematics(const Manipulator<T, N> &manipulator, const Cost &cost, const Eigen::Matrix<T, N, 1> &q0,
                                                          const InverseKinematicsOptions<T> &options = {});
 
-    /// The same towards a target pose, with SingleManipulatorMotorCost.
+    /// The same towards a target pose, with SingleManipulatorMotorCost. A target that is not a motion (not
+    /// finite, a zero rotor part, or M ~M with an e123i part: see Motor::projected) is invalid input; a positive
+    /// multiple of a unit motor is the same motion and is accepted.
     template <class T, int N>
     InverseKinematicsResult<T, N> solveInverseKinematics(const Manipulator<T, N> &manipulator, const Motor<T> &target,
                                                          const Eigen::Matrix<T, N, 1> &q0, const InverseKinematicsOptions<T> &options = {});

@@ -102,13 +102,13 @@ namespace gafro
             if (!r.allFinite() || !j.allFinite())
             {
                 result.status = InverseKinematicsStatus::invalid_input;
-                result.residual = T(0);
+                result.residual = std::numeric_limits<T>::infinity();
                 return result;
             }
             T value = r.squaredNorm();
             T damping = options.initial_damping;
             T growth = T(2);  // Nielsen: the damping grows by 2, 4, 8, ... over consecutive rejections
-            const T boundary = T(1e-12);
+            const T regularisation = T(Tolerance<T>::regularisation());
             result.status = InverseKinematicsStatus::iteration_limit;
             T window_value = value;
             for (result.iterations = 0; result.iterations < options.max_iterations; ++result.iterations)
@@ -135,8 +135,8 @@ namespace gafro
                 Eigen::Matrix<bool, N, 1> free;
                 for (int i = 0; i < N; ++i)
                 {
-                    const bool at_lower = valueOf(T(result.q(i) - lower(i))) <= valueOf(boundary) && valueOf(gradient(i)) > 0;
-                    const bool at_upper = valueOf(T(upper(i) - result.q(i))) <= valueOf(boundary) && valueOf(gradient(i)) < 0;
+                    const bool at_lower = valueOf(T(result.q(i) - lower(i))) <= valueOf(regularisation) && valueOf(gradient(i)) > 0;
+                    const bool at_upper = valueOf(T(upper(i) - result.q(i))) <= valueOf(regularisation) && valueOf(gradient(i)) < 0;
                     free(i) = !(at_lower || at_upper);
                 }
                 bool accepted = false;
@@ -151,7 +151,7 @@ namespace gafro
                     const T largest = hessian.diagonal().maxCoeff();
                     for (int i = 0; i < N; ++i)
                     {
-                        damped(i, i) += damping * largest + T(1e-12);
+                        damped(i, i) += damping * largest + regularisation;
                     }
                     Eigen::Matrix<bool, N, 1> active = free.unaryExpr([](bool f) { return !f; });
                     Vector step = Vector::Zero();
@@ -204,7 +204,7 @@ namespace gafro
                     if (!factored)
                     {
                         result.status = InverseKinematicsStatus::invalid_input;
-                        result.residual = sqrt(value);
+                        result.residual = std::numeric_limits<T>::infinity();
                         return result;
                     }
                     Vector candidate = (result.q + step).cwiseMax(lower).cwiseMin(upper);
@@ -218,7 +218,7 @@ namespace gafro
                         if (!jc.allFinite())
                         {
                             result.status = InverseKinematicsStatus::invalid_input;
-                            result.residual = sqrt(value);
+                            result.residual = std::numeric_limits<T>::infinity();
                             return result;
                         }
                         // Gain ratio of the actual to the predicted decrease (Nielsen's damping update).
@@ -226,19 +226,27 @@ namespace gafro
                         const T rho = valueOf(predicted) > 0 ? T((value - candidate_value) / predicted) : T(1);
                         const T x = T(2) * rho - T(1);
                         damping *= std::max(1.0 / 3.0, double(valueOf(T(T(1) - x * x * x))));
-                        damping = std::max(valueOf(damping), 1e-12);
+                        damping = std::max(valueOf(damping), valueOf(regularisation));
                         growth = T(2);
                         result.q = candidate;
                         r = rc;
                         j = jc;
+                        const bool flat = valueOf(T(value - candidate_value)) < valueOf(T(options.min_relative_decrease * value));
                         value = candidate_value;
                         accepted = true;
+                        if (flat && valueOf(T(sqrt(value))) > valueOf(options.tolerance))
+                        {
+                            result.status = InverseKinematicsStatus::stalled;
+                            ++result.iterations;
+                            result.residual = sqrt(value);
+                            return result;
+                        }
                     }
                     else
                     {
                         damping *= growth;
                         growth *= T(2);
-                        if (valueOf(damping) > (far ? 1e6 : 1e12))
+                        if (valueOf(damping) > valueOf(far ? options.max_damping_far : options.max_damping))
                         {
                             result.status = InverseKinematicsStatus::stalled;
                             result.residual = sqrt(value);
@@ -254,6 +262,26 @@ namespace gafro
             result.residual = sqrt(value);
             return result;
         }
+
+        /// The result for input the solver rejects: status invalid_input, residual infinity, and a q within the
+        /// limits (q0 clamped to them; the middle of the ranges, or 0, for entries that are not finite).
+        template <class T, int N>
+        InverseKinematicsResult<T, N> invalidResult(const Manipulator<T, N> &manipulator, const Eigen::Matrix<T, N, 1> &q0)
+        {
+            const Eigen::Matrix<T, N, 1> &lower = manipulator.getJointLimitsMin();
+            const Eigen::Matrix<T, N, 1> &upper = manipulator.getJointLimitsMax();
+            InverseKinematicsResult<T, N> invalid;
+            invalid.status = InverseKinematicsStatus::invalid_input;
+            invalid.q = q0.allFinite() ? Eigen::Matrix<T, N, 1>(q0.cwiseMax(lower).cwiseMin(upper)) : Eigen::Matrix<T, N, 1>(T(0.5) * (lower + upper));
+            for (int i = 0; i < N; ++i)
+            {
+                if (!std::isfinite(valueOf(invalid.q(i))))
+                {
+                    invalid.q(i) = T(0);
+                }
+            }
+            return invalid;
+        }
     }  // namespace detail
 
     template <class T, int N, class Cost>
@@ -262,14 +290,9 @@ namespace gafro
     {
         const Eigen::Matrix<T, N, 1> &lower = manipulator.getJointLimitsMin();
         const Eigen::Matrix<T, N, 1> &upper = manipulator.getJointLimitsMax();
-        InverseKinematicsResult<T, N> invalid;
-        invalid.q = q0.allFinite() ? Eigen::Matrix<T, N, 1>(q0.cwiseMax(lower).cwiseMin(upper)) : Eigen::Matrix<T, N, 1>(T(0.5) * (lower + upper));
+        InverseKinematicsResult<T, N> invalid = detail::invalidResult(manipulator, q0);
         for (int i = 0; i < N; ++i)
         {
-            if (!std::isfinite(valueOf(invalid.q(i))))
-            {
-                invalid.q(i) = T(0);
-            }
             if (!std::isfinite(valueOf(q0(i))) || valueOf(q0(i)) < valueOf(lower(i)) || valueOf(q0(i)) > valueOf(upper(i)))
             {
                 invalid.status = InverseKinematicsStatus::invalid_input;
@@ -312,7 +335,18 @@ namespace gafro
     InverseKinematicsResult<T, N> solveInverseKinematics(const Manipulator<T, N> &manipulator, const Motor<T> &target, const Eigen::Matrix<T, N, 1> &q0,
                                                          const InverseKinematicsOptions<T> &options)
     {
-        return solveInverseKinematics(manipulator, SingleManipulatorMotorCost<T, N>(manipulator, target), q0, options);
+        using std::abs;
+        const auto &m = target.vector();
+        const T n2 = m.template head<4>().squaredNorm();
+        // The e123i part of M ~M, 2 (-e23 e1i + e13 e2i - e12 e3i + s e123i), vanishes for motions; it grows with
+        // the translation under rounding, hence the scale.
+        const T e123i = T(2) * (-m(3) * m(4) + m(2) * m(5) - m(1) * m(6) + m(0) * m(7));
+        const double scale = valueOf(n2) * std::max(1.0, double(valueOf(T(m.template tail<4>().norm()))));
+        if (!m.allFinite() || !(valueOf(n2) > 0) || abs(double(valueOf(e123i))) > double(Tolerance<T>::degenerate()) * scale)
+        {
+            return detail::invalidResult(manipulator, q0);
+        }
+        return solveInverseKinematics(manipulator, SingleManipulatorMotorCost<T, N>(manipulator, target.projected()), q0, options);
     }
 
 }  // namespace gafro

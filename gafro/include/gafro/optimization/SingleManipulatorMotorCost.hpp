@@ -24,9 +24,9 @@ namespace gafro
 
         SingleManipulatorMotorCost(const Manipulator<T, N> &manipulator, const Motor<T> &target);
 
-        const Manipulator<T, N> &getManipulator() const;
+        [[nodiscard]] const Manipulator<T, N> &getManipulator() const;
 
-        Residual getError(const Vector &q) const;
+        [[nodiscard]] Residual getError(const Vector &q) const;
         /// Residual and Jacobian at once (one forward kinematics). getJacobian, getValue (0.5 |r|^2),
         /// getGradient (J^T r) and getHessian (J^T J) come from LeastSquaresCost.
         void getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const;
@@ -57,7 +57,7 @@ namespace gafro
     void SingleManipulatorMotorCost<T, N>::getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const
     {
         Motor<T> ee;
-        const auto frame_jacobian = manipulator_->getEEFrameJacobian(q, ee);
+        const auto frame_jacobian = manipulator_->getJacobian(q, ReferenceFrame::local, &ee);
         const Motor<T> relative(target_inverse_ * ee);
         const typename Motor<T>::Generator log = relative.log();
         error = log.vector();

@@ -89,9 +89,9 @@ namespace gafro
 
         SingleManipulatorTarget(const Manipulator<T, N> &manipulator, const Tool &tool, const Target &target);
 
-        const Manipulator<T, N> &getManipulator() const;
+        [[nodiscard]] const Manipulator<T, N> &getManipulator() const;
 
-        Residual getError(const Vector &q) const;
+        [[nodiscard]] Residual getError(const Vector &q) const;
         /// getJacobian, getValue, getGradient and getHessian come from LeastSquaresCost.
         void getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const;
 
@@ -129,7 +129,7 @@ namespace gafro
             return first_.getManipulator();
         }
 
-        Residual getError(const Vector &q) const;
+        [[nodiscard]] Residual getError(const Vector &q) const;
         void getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const;
 
       private:
@@ -150,8 +150,8 @@ namespace gafro
 
         JointPostureCost(const Manipulator<T, N> &manipulator, const Vector &reference);
 
-        const Manipulator<T, N> &getManipulator() const;
-        Residual getError(const Vector &q) const;
+        [[nodiscard]] const Manipulator<T, N> &getManipulator() const;
+        [[nodiscard]] Residual getError(const Vector &q) const;
         void getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const;
 
       private:

@@ -74,7 +74,7 @@ namespace gafro
         Eigen::Matrix<T, 6, N> g;
         if constexpr (with_jacobian)
         {
-            g = manipulator_->getEEGeometricJacobian(q, m);
+            g = manipulator_->getJacobian(q, ReferenceFrame::world, &m);
         }
         else
         {
@@ -85,8 +85,8 @@ namespace gafro
         const Vector3 d = rotation * tool_direction_;
         // Per joint: the velocity of the tool point and the rate of the tool direction.
         const auto rates = [&](int i, Vector3 &dp, Vector3 &dd) {
-            const Vector3 w(g(2, i), -g(1, i), g(0, i));
-            const Vector3 v = g.col(i).template tail<3>();
+            const Vector3 w = ScrewLayout<T>::angular(g.col(i));
+            const Vector3 v = ScrewLayout<T>::linear(g.col(i));
             dp = v + w.cross(p);
             dd = w.cross(d);
         };

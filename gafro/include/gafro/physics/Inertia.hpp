@@ -19,21 +19,21 @@ namespace gafro
         Inertia();
         Inertia(const T &mass, const Vector3 &center_of_mass, const Matrix3 &tensor_about_center_of_mass);
 
-        const T &mass() const;
-        const Vector3 &centerOfMass() const;
-        const Matrix3 &tensorAboutCenterOfMass() const;
+        [[nodiscard]] const T &mass() const;
+        [[nodiscard]] const Vector3 &centerOfMass() const;
+        [[nodiscard]] const Matrix3 &tensorAboutCenterOfMass() const;
 
         /// The tensor about the frame origin, I_c + m (|c|^2 1 - c c^T).
-        Matrix3 tensorAboutOrigin() const;
+        [[nodiscard]] Matrix3 tensorAboutOrigin() const;
 
         /// The same body described in the frame in which `pose` is this body frame's pose.
-        Inertia transformed(const Motor<T> &pose) const;
+        [[nodiscard]] Inertia transformed(const Motor<T> &pose) const;
 
         /// Two rigidly joined bodies described in one frame.
         Inertia operator+(const Inertia &other) const;
 
         /// The 6x6 spatial inertia about the frame origin, acting on (angular, linear) velocities.
-        Eigen::Matrix<T, 6, 6> spatialMatrix() const;
+        [[nodiscard]] Eigen::Matrix<T, 6, 6> spatialMatrix() const;
 
         /// Throws std::invalid_argument naming `owner` when the mass is negative or not finite, the tensor
         /// is not symmetric, not positive semi-definite, or its principal moments break the triangle

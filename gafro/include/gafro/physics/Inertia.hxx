@@ -91,7 +91,8 @@ namespace gafro
                 t(i, j) = static_cast<double>(valueOf(tensor_(i, j)));
             }
         }
-        const double scale = std::max(1e-12, t.cwiseAbs().maxCoeff());
+        const double scale = t.cwiseAbs().maxCoeff();
+        const double tolerance = Tolerance<double>::modelData() * scale;
         if (!isfinite(m) || m < 0)
         {
             problem << "mass must be a finite number >= 0, got " << m;
@@ -100,14 +101,13 @@ namespace gafro
         {
             problem << "the inertia tensor has a non-finite entry";
         }
-        else if ((t - t.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale)
+        else if ((t - t.transpose()).cwiseAbs().maxCoeff() > tolerance)
         {
             problem << "the inertia tensor is not symmetric";
         }
         else
         {
             const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(t).eigenvalues();
-            const double tolerance = 1e-9 * scale;
             if (e.minCoeff() < -tolerance)
             {
                 problem << "the inertia tensor is not positive semi-definite (principal moments " << e.transpose() << ")";

@@ -4,25 +4,10 @@
 
 namespace gafro
 {
-    namespace detail
-    {
-        template <class T>
-        void setBivector(Eigen::Matrix<T, 6, 1> &g, const Eigen::Matrix<T, 3, 1> &angular, const Eigen::Matrix<T, 3, 1> &linear)
-        {
-            g << angular.z(), -angular.y(), angular.x(), linear;
-        }
-
-        template <class T>
-        Eigen::Matrix<T, 3, 1> angularOf(const Eigen::Matrix<T, 6, 1> &g)
-        {
-            return Eigen::Matrix<T, 3, 1>(g(2), -g(1), g(0));
-        }
-    }  // namespace detail
-
     template <class T>
     Twist<T>::Twist(const Eigen::Matrix<T, 3, 1> &angular, const Eigen::Matrix<T, 3, 1> &linear)
     {
-        detail::setBivector(this->vector(), angular, linear);
+        this->vector() = ScrewLayout<T>::coefficients(angular, linear);
     }
 
     template <class T>
@@ -34,7 +19,7 @@ namespace gafro
     template <class T>
     Eigen::Matrix<T, 3, 1> Twist<T>::angular() const
     {
-        return detail::angularOf(this->vector());
+        return ScrewLayout<T>::angular(this->vector());
     }
 
     template <class T>
@@ -62,7 +47,7 @@ namespace gafro
     template <class T>
     Wrench<T>::Wrench(const Eigen::Matrix<T, 3, 1> &torque, const Eigen::Matrix<T, 3, 1> &force)
     {
-        detail::setBivector(this->vector(), torque, force);
+        this->vector() = ScrewLayout<T>::coefficients(torque, force);
     }
 
     template <class T>
@@ -74,7 +59,7 @@ namespace gafro
     template <class T>
     Eigen::Matrix<T, 3, 1> Wrench<T>::torque() const
     {
-        return detail::angularOf(this->vector());
+        return ScrewLayout<T>::angular(this->vector());
     }
 
     template <class T>

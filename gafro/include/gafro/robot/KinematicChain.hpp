@@ -14,11 +14,11 @@ namespace gafro
         KinematicChain(std::string tip, std::vector<std::string> joints, std::vector<std::string> moving_joints);
 
         /// The tip joint.
-        const std::string &getTip() const;
+        [[nodiscard]] const std::string &getTip() const;
         /// All joints from the root to the tip, fixed ones included.
-        const std::vector<std::string> &getJoints() const;
+        [[nodiscard]] const std::vector<std::string> &getJoints() const;
         /// The moving joints of the chain, root first.
-        const std::vector<std::string> &getMovingJoints() const;
+        [[nodiscard]] const std::vector<std::string> &getMovingJoints() const;
 
       private:
         std::string tip_;

@@ -26,14 +26,14 @@ namespace gafro
       public:
         explicit Link(std::string name);
 
-        const std::string &getName() const;
+        [[nodiscard]] const std::string &getName() const;
 
         void setInertia(const Inertia<T> &inertia);
-        const Inertia<T> &getInertia() const;
+        [[nodiscard]] const Inertia<T> &getInertia() const;
 
         /// A link may have several visual shapes (URDF allows any number); they are kept in order.
         void addVisual(const LinkVisual<T> &visual);
-        const std::vector<LinkVisual<T>> &getVisuals() const;
+        [[nodiscard]] const std::vector<LinkVisual<T>> &getVisuals() const;
 
       private:
         std::string name_;

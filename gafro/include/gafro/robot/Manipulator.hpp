@@ -8,17 +8,34 @@
 
 namespace gafro
 {
+    /// The frame a Jacobian's twists are expressed in (the names of Pinocchio's ReferenceFrame).
+    enum class ReferenceFrame
+    {
+        /// The root frame: the angular velocity in root axes, and the velocity of the point of the end effector
+        /// that is passing through the root's origin (the spatial Jacobian).
+        world,
+        /// The end-effector frame: angular velocity and velocity of the end-effector origin, in end-effector axes
+        /// (the body Jacobian).
+        local,
+        /// The end-effector origin with the root's axes: the velocity of the end-effector origin and the angular
+        /// velocity in root axes (KDL's ChainJntToJacSolver, with its rows (v, w) reordered to the Twist layout).
+        local_world_aligned,
+    };
+
     /// A System whose moving joints form one chain from the root to an end-effector joint. Joint vectors,
     /// Jacobians and matrices are fixed-size; no call allocates, and the workspace of every algorithm lives
     /// on the caller's stack (calls on one manipulator from several threads are safe).
     template <class T, int N>
     class Manipulator : public System<T>
     {
+        static_assert(N >= 1, "Manipulator<T, N>: N is the number of moving joints, a positive compile-time constant "
+                              "(for a number known only at run time use System<T>)");
+
       public:
         using Vector = Eigen::Matrix<T, N, 1>;
         using Matrix = Eigen::Matrix<T, N, N>;
         using Vector3 = Eigen::Matrix<T, 3, 1>;
-        /// Rows [e12, e13, e23, e1i, e2i, e3i] (Motor::Generator / Twist layout), one column per joint.
+        /// Rows [e12, e13, e23, e1i, e2i, e3i] (ScrewLayout, as Motor::Generator and Twist), one column per joint.
         using GeometricJacobian = Eigen::Matrix<T, 6, N>;
         /// Rows: the eight motor coefficients.
         using AnalyticJacobian = Eigen::Matrix<T, 8, N>;
@@ -27,61 +44,62 @@ namespace gafro
         /// not N moving joints or the system has moving joints off that chain.
         Manipulator(System<T> system, const std::string &end_effector_joint);
 
-        const std::string &getEEJoint() const;
+        [[nodiscard]] const std::string &getEEJoint() const;
 
         /// Pose of the end-effector frame (the child link of the end-effector joint) in the root frame.
-        Motor<T> getEEMotor(const Vector &q) const;
+        [[nodiscard]] Motor<T> getEEMotor(const Vector &q) const;
 
         /// Pose of the frame of moving joint i (its child link frame) at q.
-        Motor<T> getJointMotor(int i, const Vector &q) const;
+        [[nodiscard]] Motor<T> getJointMotor(int i, const Vector &q) const;
 
-        /// d(EE motor coefficients)/dq: column i is (-1/2 L_i) M_ee for the joint's screw L_i.
-        AnalyticJacobian getEEAnalyticJacobian(const Vector &q) const;
+        /// The geometric Jacobian of the end effector: J dq is its twist, in the Twist layout (ScrewLayout:
+        /// rows e12, e13, e23 hold the angular velocity, rows e1i, e2i, e3i a linear velocity), expressed in
+        /// `frame` (see ReferenceFrame). `end_effector`, when given, receives the end-effector motor of the
+        /// same pass of kinematics. ScrewLayout<T>::toLinearAngular gives the rows in KDL's (v, w) order.
+        [[nodiscard]] GeometricJacobian getJacobian(const Vector &q, ReferenceFrame frame, Motor<T> *end_effector = nullptr) const;
 
-        /// Spatial Jacobian at the base origin: column i is the unit screw L_i = M_i B_i ~M_i of joint i, so
-        /// that the EE twist (angular velocity; velocity of the point at the base origin) is J dq.
-        GeometricJacobian getEEGeometricJacobian(const Vector &q) const;
+        /// d(EE motor coefficients)/dq: column i is (-1/2 L_i) M_ee for the joint's screw L_i in the world frame.
+        [[nodiscard]] AnalyticJacobian getEEAnalyticJacobian(const Vector &q) const;
 
-        /// The geometric Jacobian in the end-effector frame (body Jacobian): columns ~M_ee L_i M_ee.
-        GeometricJacobian getEEFrameJacobian(const Vector &q) const;
+        /// The paper's name for getJacobian(q, ReferenceFrame::world): column i is the unit screw
+        /// L_i = M_i B_i ~M_i of joint i.
+        [[nodiscard]] GeometricJacobian getEEGeometricJacobian(const Vector &q) const;
 
-        /// The EE motor and the frame Jacobian from one pass of forward kinematics.
-        GeometricJacobian getEEFrameJacobian(const Vector &q, Motor<T> &end_effector) const;
+        /// The paper's name for getJacobian(q, ReferenceFrame::local): columns ~M_ee L_i M_ee.
+        [[nodiscard]] GeometricJacobian getEEFrameJacobian(const Vector &q) const;
 
-        /// The geometric Jacobian, and the EE motor from the same pass.
-        GeometricJacobian getEEGeometricJacobian(const Vector &q, Motor<T> &end_effector) const;
-
-        /// The 6xN Jacobian [v of the EE origin; w] in base axes (KDL's ChainJntToJacSolver and Pinocchio's
-        /// LOCAL_WORLD_ALIGNED convention).
-        Eigen::Matrix<T, 6, N> getEEWorldAlignedJacobian(const Vector &q) const;
-
-        const Vector &getJointLimitsMin() const;
-        const Vector &getJointLimitsMax() const;
+        [[nodiscard]] const Vector &getJointLimitsMin() const;
+        [[nodiscard]] const Vector &getJointLimitsMax() const;
 
         /// A configuration drawn uniformly within the limits (joints without finite limits in [-pi, pi]).
         template <class Generator>
             requires std::uniform_random_bit_generator<std::remove_cvref_t<Generator>>
-        Vector getRandomConfiguration(Generator &generator) const;
-        Vector getRandomConfiguration(std::uint64_t seed) const;
+        [[nodiscard]] Vector getRandomConfiguration(Generator &generator) const;
+        [[nodiscard]] Vector getRandomConfiguration(std::uint64_t seed) const;
 
         /// RNEA with gravity (base frame) and an optional wrench the environment applies to the end
-        /// effector, in the end-effector frame about its origin.
-        Vector computeJointTorques(const Vector &q, const Vector &dq, const Vector &ddq, const Vector3 &gravity = Vector3(0, 0, -9.81),
-                                   const Wrench<T> *end_effector_wrench = nullptr) const;
+        /// effector, in the end-effector frame about its origin. The same torques as System::computeJointTorques
+        /// (which stays callable here with dynamic-size vectors and named link wrenches), on fixed-size vectors
+        /// without allocation.
+        [[nodiscard]] Vector computeJointTorques(const Vector &q, const Vector &dq, const Vector &ddq,
+                                                 const Vector3 &gravity = Vector3(0, 0, -9.81),
+                                                 const Wrench<T> *end_effector_wrench = nullptr) const;
+        using System<T>::computeJointTorques;
 
-        /// ABA, same options.
-        Vector computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity = Vector3(0, 0, -9.81),
-                                         const Wrench<T> *end_effector_wrench = nullptr) const;
+        /// ABA, same options; the accelerations of System::computeJointAccelerations.
+        [[nodiscard]] Vector computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau,
+                                                       const Vector3 &gravity = Vector3(0, 0, -9.81),
+                                                       const Wrench<T> *end_effector_wrench = nullptr) const;
+        using System<T>::computeJointAccelerations;
 
-        /// CRBA.
-        Matrix getMassMatrix(const Vector &q) const;
-
-        const detail::RigidBodyModel<T, N> &getChainModel() const;
+        /// CRBA; the matrix of System::getMassMatrix.
+        [[nodiscard]] Matrix getMassMatrix(const Vector &q) const;
+        using System<T>::getMassMatrix;
 
       private:
-        detail::BodyArray<detail::Vector6<T>, N> endEffectorForces(const Wrench<T> &wrench) const;
-        /// The motor of each joint at its angle, in its parent's frame.
-        std::array<Motor<T>, N> jointMotors(const Vector &q) const;
+        [[nodiscard]] detail::BodyArray<detail::Vector6<T>, N> endEffectorForces(const Wrench<T> &wrench) const;
+        /// getJacobian(q, ReferenceFrame::local), in one pass from the end effector to the base.
+        [[nodiscard]] GeometricJacobian bodyJacobian(const Vector &q, Motor<T> *end_effector) const;
 
         std::string ee_joint_;
         detail::RigidBodyModel<T, N> chain_;

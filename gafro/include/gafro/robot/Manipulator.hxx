@@ -77,78 +77,77 @@ namespace gafro
     template <class T, int N>
     Motor<T> Manipulator<T, N>::getJointMotor(int i, const Vector &q) const
     {
-        Motor<T> m = chain_.jointMotor(0, q(0));
-        for (int k = 1; k <= i; ++k)
+        if (i < 0 || i >= N)
         {
-            m = m * chain_.jointMotor(k, q(k));
+            throw std::out_of_range("Manipulator::getJointMotor: joint index " + std::to_string(i) + " is not in [0, " + std::to_string(N) +
+                                    ")");
         }
-        return m;
-    }
-
-    template <class T, int N>
-    auto Manipulator<T, N>::jointMotors(const Vector &q) const -> std::array<Motor<T>, N>
-    {
-        // All joint motors before any product: they are independent of each other, and apart from the chain of
-        // products their trigonometric calls overlap instead of stalling it (a fifth of forward kinematics).
-        std::array<Motor<T>, N> joints;
-        for (int k = 0; k < N; ++k)
-        {
-            joints[k] = chain_.jointMotor(k, q(k));
-        }
-        return joints;
+        return chain_.bodyMotors(q)[i];
     }
 
     template <class T, int N>
     Motor<T> Manipulator<T, N>::getEEMotor(const Vector &q) const
     {
-        const std::array<Motor<T>, N> joints = jointMotors(q);
-        Motor<T> m = joints[0];
-        for (int k = 1; k < N; ++k)
-        {
-            m = m * joints[k];
-        }
-        return m * ee_offset_;
+        return chain_.bodyMotors(q)[N - 1] * ee_offset_;
     }
 
+    template <class T, int N>
+    auto Manipulator<T, N>::getJacobian(const Vector &q, ReferenceFrame frame, Motor<T> *end_effector) const -> GeometricJacobian
+    {
+        if (frame == ReferenceFrame::local)
+        {
+            return bodyJacobian(q, end_effector);
+        }
+        // Column i is M_i B_i ~M_i. Written out: a revolute joint's axis a turned by the joint frame's rotation is
+        // w = R a, and its screw is (w; p x w) for the frame origin p; a prismatic joint's is (0; R a).
+        GeometricJacobian j;
+        const auto frames = chain_.bodyMotors(q);
+        for (int i = 0; i < N; ++i)
+        {
+            const Vector3 axis = detail::rotateAxis(frames[i], chain_.bodies[i]);
+            if (chain_.bodies[i].type == JointType::prismatic)
+            {
+                j.col(i) = ScrewLayout<T>::coefficients(Vector3::Zero(), axis);
+            }
+            else
+            {
+                j.col(i) = ScrewLayout<T>::coefficients(axis, frames[i].getTranslation().cross(axis));
+            }
+        }
+        const Motor<T> ee = frames[N - 1] * ee_offset_;
+        if (frame == ReferenceFrame::local_world_aligned)
+        {
+            // The velocity of the end-effector origin p is that of the point at the root origin plus w x p.
+            const Vector3 p = ee.getTranslation();
+            for (int i = 0; i < N; ++i)
+            {
+                j.col(i).template tail<3>() += ScrewLayout<T>::angular(j.col(i)).cross(p);
+            }
+        }
+        if (end_effector)
+        {
+            *end_effector = ee;
+        }
+        return j;
+    }
 
     template <class T, int N>
     auto Manipulator<T, N>::getEEGeometricJacobian(const Vector &q) const -> GeometricJacobian
     {
-        Motor<T> ee;
-        return getEEGeometricJacobian(q, ee);
+        return getJacobian(q, ReferenceFrame::world);
     }
 
     template <class T, int N>
-    auto Manipulator<T, N>::getEEGeometricJacobian(const Vector &q, Motor<T> &end_effector) const -> GeometricJacobian
+    auto Manipulator<T, N>::getEEFrameJacobian(const Vector &q) const -> GeometricJacobian
     {
-        // Column i is M_i B_i ~M_i. Written out: a revolute joint's axis a turned by the joint frame's rotation is
-        // w = R a, and its screw is (w; p x w) for the frame origin p; a prismatic joint's is (0; R a).
-        GeometricJacobian j;
-        const std::array<Motor<T>, N> joints = jointMotors(q);
-        Motor<T> m;
-        for (int i = 0; i < N; ++i)
-        {
-            m = i == 0 ? joints[0] : Motor<T>(m * joints[i]);
-            const Vector3 axis = detail::rotateAxis(m, chain_.bodies[i]);
-            if (chain_.bodies[i].type == JointType::prismatic)
-            {
-                j.col(i) << T(0), T(0), T(0), axis;
-            }
-            else
-            {
-                const Vector3 moment = m.getTranslation().cross(axis);
-                j.col(i) << axis.z(), -axis.y(), axis.x(), moment;
-            }
-        }
-        end_effector = Motor<T>(m * ee_offset_);
-        return j;
+        return getJacobian(q, ReferenceFrame::local);
     }
 
     template <class T, int N>
     auto Manipulator<T, N>::getEEAnalyticJacobian(const Vector &q) const -> AnalyticJacobian
     {
-        const GeometricJacobian g = getEEGeometricJacobian(q);
-        const Motor<T> ee = getEEMotor(q);
+        Motor<T> ee;
+        const GeometricJacobian g = getJacobian(q, ReferenceFrame::world, &ee);
         AnalyticJacobian j;
         for (int i = 0; i < N; ++i)
         {
@@ -159,16 +158,7 @@ namespace gafro
     }
 
     template <class T, int N>
-    auto Manipulator<T, N>::getEEFrameJacobian(const Vector &q) const -> GeometricJacobian
-    {
-        // ~M L M written out: the body twist of a spatial twist (w; v at the base origin) is
-        // (R^T w; R^T (v + w x p)) for the end-effector rotation R and position p.
-        Motor<T> ee;
-        return getEEFrameJacobian(q, ee);
-    }
-
-    template <class T, int N>
-    auto Manipulator<T, N>::getEEFrameJacobian(const Vector &q, Motor<T> &ee) const -> GeometricJacobian
+    auto Manipulator<T, N>::bodyJacobian(const Vector &q, Motor<T> *end_effector) const -> GeometricJacobian
     {
         // One pass from the end effector to the base. E_i = J_{i+1} ... J_{N-1} O, the motor of the end effector
         // in the frame of joint i (O the end-effector offset), maps end-effector coordinates x to R x + p in that
@@ -177,7 +167,7 @@ namespace gafro
         // are written out with the conjugate of the rotor's quaternion (vector part (e23, -e13, e12)), and the
         // last product J_0 E_0 is the end-effector motor: no forward pass is needed.
         GeometricJacobian j;
-        const std::array<Motor<T>, N> joints = jointMotors(q);
+        const auto joints = chain_.jointMotors(q);
         Motor<T> e = ee_offset_;
         for (int i = N - 1; i >= 0; --i)
         {
@@ -186,43 +176,25 @@ namespace gafro
             detail::motorTranslation(m.data(), px, py, pz);
             const T s = m(0), qx = m(3), qy = -m(2), qz = m(1);  // R^T: the conjugate quaternion's vector part
             // x -> x + 2 s (q x x) + 2 q x (q x x)
-            const auto rotate = [&](const T &x, const T &y, const T &z, T &ox, T &oy, T &oz) {
+            const auto rotate = [&](const T &x, const T &y, const T &z) {
                 const T cx = T(2) * (qy * z - qz * y), cy = T(2) * (qz * x - qx * z), cz = T(2) * (qx * y - qy * x);
-                ox = x + s * cx + (qy * cz - qz * cy);
-                oy = y + s * cy + (qz * cx - qx * cz);
-                oz = z + s * cz + (qx * cy - qy * cx);
+                return Vector3(x + s * cx + (qy * cz - qz * cy), y + s * cy + (qz * cx - qx * cz), z + s * cz + (qx * cy - qy * cx));
             };
             const Vector3 &a = chain_.bodies[i].axis;
-            T wx, wy, wz;
-            rotate(a.x(), a.y(), a.z(), wx, wy, wz);
+            const Vector3 w = rotate(a.x(), a.y(), a.z());
             if (chain_.bodies[i].type == JointType::prismatic)
             {
-                j.col(i) << T(0), T(0), T(0), wx, wy, wz;
+                j.col(i) = ScrewLayout<T>::coefficients(Vector3::Zero(), w);
             }
             else
             {
-                T vx, vy, vz;
-                rotate(a.y() * pz - a.z() * py, a.z() * px - a.x() * pz, a.x() * py - a.y() * px, vx, vy, vz);
-                j.col(i) << wz, -wy, wx, vx, vy, vz;
+                j.col(i) = ScrewLayout<T>::coefficients(w, rotate(a.y() * pz - a.z() * py, a.z() * px - a.x() * pz, a.x() * py - a.y() * px));
             }
-            e = Motor<T>(joints[i] * e);
+            e = joints[i] * e;
         }
-        ee = e;
-        return j;
-    }
-
-    template <class T, int N>
-    Eigen::Matrix<T, 6, N> Manipulator<T, N>::getEEWorldAlignedJacobian(const Vector &q) const
-    {
-        const GeometricJacobian g = getEEGeometricJacobian(q);
-        const Vector3 p = getEEMotor(q).getTranslation();
-        Eigen::Matrix<T, 6, N> j;
-        for (int i = 0; i < N; ++i)
+        if (end_effector)
         {
-            const Vector3 w(g(2, i), -g(1, i), g(0, i));
-            const Vector3 v0 = g.col(i).template tail<3>();  // velocity of the point at the base origin
-            j.col(i).template head<3>() = v0 + w.cross(p);
-            j.col(i).template tail<3>() = w;
+            *end_effector = e;
         }
         return j;
     }
@@ -268,7 +240,7 @@ namespace gafro
     detail::BodyArray<detail::Vector6<T>, N> Manipulator<T, N>::endEffectorForces(const Wrench<T> &wrench) const
     {
         auto forces = chain_.makeForces();
-        forces[N - 1] = wrench.expressedIn(ee_offset_.inverse()).toEigen();
+        forces[N - 1] = wrench.expressedIn(ee_offset_.reverse()).toEigen();
         return forces;
     }
 
@@ -300,12 +272,6 @@ namespace gafro
     auto Manipulator<T, N>::getMassMatrix(const Vector &q) const -> Matrix
     {
         return chain_.massMatrix(q);
-    }
-
-    template <class T, int N>
-    const detail::RigidBodyModel<T, N> &Manipulator<T, N>::getChainModel() const
-    {
-        return chain_;
     }
 
 }  // namespace gafro

@@ -94,28 +94,29 @@ namespace gafro
 
         /// Inverse dynamics (RNEA). `wrenches` are applied by the environment to the named links, each in
         /// its link frame about the link origin.
-        Vector computeJointTorques(const Vector &q, const Vector &dq, const Vector &ddq, const Vector3 &gravity = Vector3(0, 0, -9.81),
+        [[nodiscard]] Vector computeJointTorques(const Vector &q, const Vector &dq, const Vector &ddq, const Vector3 &gravity = Vector3(0, 0, -9.81),
                                    const std::map<std::string, Wrench<T>> &wrenches = {}) const;
 
         /// Forward dynamics (articulated-body algorithm, O(n)).
-        Vector computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity = Vector3(0, 0, -9.81),
+        [[nodiscard]] Vector computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity = Vector3(0, 0, -9.81),
                                          const std::map<std::string, Wrench<T>> &wrenches = {}) const;
 
         /// Joint-space inertia matrix (CRBA).
         [[nodiscard]] Matrix getMassMatrix(const Vector &q) const;
 
-        /// The prepared rigid-body model (after finalize()).
-        [[nodiscard]] const detail::RigidBodyModel<T, Eigen::Dynamic> &getModel() const;
-
         /// For a link: the body it belongs to (-1: the fixed base) and its pose in that body's frame.
         [[nodiscard]] std::pair<int, Motor<T>> getLinkPlacement(const std::string &link) const;
 
       protected:
+        /// The prepared rigid-body model (after finalize()), an implementation type: the public interface is
+        /// this class's (and Manipulator's) functions.
+        [[nodiscard]] const detail::RigidBodyModel<T, Eigen::Dynamic> &getModel() const;
+
+      private:
         void requireFinalized(const char *what) const;
         void checkSize(const Vector &v, const char *what, const char *argument) const;
         [[nodiscard]] detail::BodyArray<detail::Vector6<T>, Eigen::Dynamic> externalForces(const std::map<std::string, Wrench<T>> &wrenches) const;
 
-      private:
         std::string name_;
         std::vector<Link<T>> links_;
         std::vector<Joint<T>> joints_;

@@ -30,20 +30,20 @@ namespace gafro
                                                        const T &squared_radius);
 
         /// Throws std::domain_error for a flat circle (collinear points: a line).
-        Eigen::Matrix<T, 3, 1> getCenter() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getCenter() const;
 
         /// Signed squared radius (negative for an imaginary circle).
-        T getSquaredRadius() const;
+        [[nodiscard]] T getSquaredRadius() const;
 
         /// Throws std::domain_error for a flat or imaginary circle.
-        T getRadius() const;
+        [[nodiscard]] T getRadius() const;
 
         /// The carrier plane C ^ ei.
-        Plane<T> getPlane() const;
+        [[nodiscard]] Plane<T> getPlane() const;
 
         /// The unit normal of the circle's plane, its orientation: Circle(p1, p2, p3) has the normal of
         /// (p2 - p1) x (p3 - p1).
-        Eigen::Matrix<T, 3, 1> getNormal() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getNormal() const;
     };
 
 }  // namespace gafro

@@ -24,12 +24,12 @@ namespace gafro
         explicit Dilator(const T &factor);
 
         /// exp(0.5 l e0i) for the log-scale l.
-        static Dilator exp(const T &log_scale);
+        [[nodiscard]] static Dilator exp(const T &log_scale);
 
         /// The log-scale l.
-        T log() const;
+        [[nodiscard]] T log() const;
 
-        T getScale() const;
+        [[nodiscard]] T getScale() const;
     };
 
 }  // namespace gafro

@@ -23,17 +23,17 @@ namespace gafro
 
         /// The line through `point` with the orientation of `direction` (normalised; it must not be
         /// zero), with unit weight: getDirection() is the unit direction, getMoment() is point x direction.
-        static Line fromPointAndDirection(const Eigen::Matrix<T, 3, 1> &point, const Eigen::Matrix<T, 3, 1> &direction);
+        [[nodiscard]] static Line fromPointAndDirection(const Eigen::Matrix<T, 3, 1> &point, const Eigen::Matrix<T, 3, 1> &direction);
 
         /// Unit direction, from the first point towards the second. Throws std::domain_error for a
         /// degenerate line (coincident points).
-        Eigen::Matrix<T, 3, 1> getDirection() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getDirection() const;
 
         /// Moment of the unit-direction line, a x d for any point a on it (Pluecker coordinates).
-        Eigen::Matrix<T, 3, 1> getMoment() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getMoment() const;
 
         /// The point of the line closest to the origin, d x m.
-        Eigen::Matrix<T, 3, 1> getClosestPointToOrigin() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getClosestPointToOrigin() const;
     };
 
 }  // namespace gafro

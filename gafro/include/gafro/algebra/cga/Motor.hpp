@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <gafro/algebra/cga/Point.hpp>
 #include <gafro/algebra/cga/Rotor.hpp>
+#include <gafro/algebra/cga/ScrewLayout.hpp>
 #include <gafro/algebra/cga/Translator.hpp>
 
 namespace gafro
@@ -55,38 +56,44 @@ namespace gafro
         /// orthonormal with determinant 1 or its last row is not (0, 0, 0, 1).
         explicit Motor(const Eigen::Matrix<T, 4, 4> &matrix);
 
-        Rotor<T> getRotor() const;
-        Translator<T> getTranslator() const;
-        Eigen::Matrix<T, 3, 1> getTranslation() const;
+        [[nodiscard]] Rotor<T> getRotor() const;
+        [[nodiscard]] Translator<T> getTranslator() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getTranslation() const;
 
-        Eigen::Matrix<T, 4, 4> toTransformationMatrix() const;
-        Eigen::Transform<T, 3, Eigen::Isometry> toIsometry() const;
+        [[nodiscard]] Eigen::Matrix<T, 4, 4> toTransformationMatrix() const;
+        [[nodiscard]] Eigen::Transform<T, 3, Eigen::Isometry> toIsometry() const;
 
         /// The screw-motion exponential of a generator (see the class comment).
-        static Motor exp(const Generator &generator);
+        [[nodiscard]] static Motor exp(const Generator &generator);
 
         /// The generator g with exp(g) = M when M's scalar part is >= 0, and = -M (the same motion)
-        /// otherwise; its rotation angle |(g12, g13, g23)| lies in [0, pi].
-        Generator log() const;
+        /// otherwise; its rotation angle |(g12, g13, g23)| lies in [0, pi]. A motor that is not unit is
+        /// normalised first. Throws std::domain_error when the rotor part (scalar, e12, e13, e23) is zero or
+        /// not finite (no motion has it).
+        [[nodiscard]] Generator log() const;
 
         /// The right Jacobian of exp: exp(g + d) = exp(g) * exp(J(g) d) to first order in d.
-        static Jacobian expJacobian(const Generator &generator);
+        [[nodiscard]] static Jacobian expJacobian(const Generator &generator);
 
         /// The Jacobian of log under right perturbation: log(M * exp(d)) = log(M) + J d to first order.
         /// It is the inverse of expJacobian(log()).
-        Jacobian logJacobian() const;
+        [[nodiscard]] Jacobian logJacobian() const;
 
         /// logJacobian() from this motor's log(), when the caller has it already.
-        static Jacobian logJacobian(const Generator &generator);
+        [[nodiscard]] static Jacobian logJacobian(const Generator &generator);
 
-        /// The inverse motion ~M.
-        Motor inverse() const;
+        /// The unit motor nearest to this one: the rotor part (scalar, e12, e13, e23) scaled to unit norm,
+        /// then the dual part (e1i, e2i, e3i, e123i) projected orthogonally onto the plane on which the e123i
+        /// part of M ~M vanishes. Both conditions together make M ~M = 1 exactly in exact arithmetic;
+        /// Multivector::normalized only divides by the scalar norm and leaves the e123i drift of long chains of
+        /// products in place. Throws std::domain_error when the rotor part is zero or not finite.
+        [[nodiscard]] Motor projected() const;
 
         /// M X ~M as X's type. Grade-1 objects (points, dual spheres and planes) take a closed form: rotate
         /// by the rotor, then translate (about 60 flops instead of a general double product).
         template <class X>
             requires std::is_base_of_v<detail::MultivectorTag, X>
-        GAFRO_ALWAYS_INLINE X apply(const X &object) const;
+        [[nodiscard]] GAFRO_ALWAYS_INLINE X apply(const X &object) const;
     };
 
 }  // namespace gafro

@@ -1,7 +1,7 @@
 #pragma once
 
 #include <cmath>
-#include <gafro/algebra/ProductKernels.hpp>
+#include <gafro/algebra/cga/MotorKernels.hpp>
 #include <gafro/algebra/cga/Motor.hpp>
 #include <gafro/algebra/cga/Rotor.hxx>
 #include <gafro/algebra/cga/Translator.hxx>
@@ -213,8 +213,8 @@ namespace gafro
     Motor<T> Motor<T>::exp(const Generator &generator)
     {
         const auto &g = generator.vector();
-        const Eigen::Matrix<T, 3, 1> w(g(2), -g(1), g(0));
-        const Eigen::Matrix<T, 3, 1> v = g.template tail<3>();
+        const Eigen::Matrix<T, 3, 1> w = ScrewLayout<T>::angular(g);
+        const Eigen::Matrix<T, 3, 1> v = ScrewLayout<T>::linear(g);
         const detail::ScrewCoefficients<T> k(w.squaredNorm());
         const Eigen::Matrix<T, 3, 1> wv = w.cross(v);
         const Eigen::Matrix<T, 3, 1> t = v + k.a * wv + k.b * w.cross(wv);
@@ -237,6 +237,12 @@ namespace gafro
         using std::abs;
         // For an (almost) unit motor, 1 / sqrt(n2) = 1.5 - 0.5 n2 up to (n2 - 1)^2: saves a square root
         // and a division on the common path.
+        using std::isfinite;
+        if (!(valueOf(n2) > 0) || !isfinite(valueOf(n2)))
+        {
+            throw std::domain_error("Motor::log: the rotor part (scalar, e12, e13, e23) is zero or not finite, so this is not a "
+                                    "motion and has no logarithm");
+        }
         T inverse = abs(valueOf(n2) - 1) < Tolerance<T>::degenerate() * 1e-1 ? T(T(1.5) - T(0.5) * n2) : T(T(1) / sqrt(n2));
         if (valueOf(m[0]) < 0)
         {
@@ -349,9 +355,28 @@ namespace gafro
     }
 
     template <class T>
-    Motor<T> Motor<T>::inverse() const
+    Motor<T> Motor<T>::projected() const
     {
-        return Motor(this->reverse());
+        using std::isfinite;
+        using std::sqrt;
+        Eigen::Matrix<T, 8, 1> m = this->vector();
+        const T n2 = m.template head<4>().squaredNorm();
+        if (!(valueOf(n2) > 0) || !isfinite(valueOf(n2)))
+        {
+            throw std::domain_error("Motor::projected: the rotor part (scalar, e12, e13, e23) is zero or not finite, so no motor is "
+                                    "near this multivector");
+        }
+        m *= T(1) / sqrt(n2);
+        // With r = (s, e12, e13, e23) and u = (e1i, e2i, e3i, e123i), the e123i part of M ~M is 2 (g . u) for
+        // g = (-e23, e13, -e12, s). |g| = |r| = 1 after the scaling, so subtracting (g . u) g from u is the
+        // orthogonal projection onto g . u = 0, and it leaves the rotor part unchanged.
+        const T g[4] = { -m(3), m(2), -m(1), m(0) };
+        const T c = g[0] * m(4) + g[1] * m(5) + g[2] * m(6) + g[3] * m(7);
+        for (int k = 0; k < 4; ++k)
+        {
+            m(4 + k) -= c * g[k];
+        }
+        return Motor(m);
     }
 
     template <class T>

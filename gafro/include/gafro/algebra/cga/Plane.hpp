@@ -22,17 +22,17 @@ namespace gafro
         Plane(const Point<T> &p1, const Point<T> &p2, const Point<T> &p3);
 
         /// The plane {x : n.x = distance} for a unit normal n.
-        static Plane fromNormalAndDistance(const Eigen::Matrix<T, 3, 1> &normal, const T &distance);
+        [[nodiscard]] static Plane fromNormalAndDistance(const Eigen::Matrix<T, 3, 1> &normal, const T &distance);
 
         /// The dual E* = -w (n + delta ei) (a grade-1 element with the blades of a point).
-        Point<T> getDual() const;
+        [[nodiscard]] Point<T> getDual() const;
 
         /// Unit normal, along (x2 - x1) x (x3 - x1) for the plane through x1, x2, x3. Throws
         /// std::domain_error for a degenerate plane (collinear points).
-        Eigen::Matrix<T, 3, 1> getNormal() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getNormal() const;
 
         /// Signed distance from the origin along the normal.
-        T getDistance() const;
+        [[nodiscard]] T getDistance() const;
     };
 
 }  // namespace gafro

@@ -28,17 +28,18 @@ namespace gafro
         explicit Point(const Eigen::Matrix<T, 3, 1> &position);
 
         /// The e0 coefficient.
-        const T &weight() const;
+        [[nodiscard]] const T &weight() const;
 
         /// The Euclidean position x = (e1, e2, e3 coefficients) / weight.
-        Eigen::Matrix<T, 3, 1> getEuclideanPoint() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getEuclideanPoint() const;
 
-        /// The same point with weight one (differs from Multivector::normalized: a point's reverse norm is 0).
-        Point normalized() const;
+        /// The same point with weight one (the point divided by its weight). Multivector::normalized, which
+        /// divides by the reverse norm, throws for points: their reverse norm is zero.
+        [[nodiscard]] Point withUnitWeight() const;
 
         /// Largest of |e0|, |e1|, |e2|, |e3|: the weight is degenerate when small against these (a flat or
         /// infinite point), not against the ei coefficient, which grows with the squared distance.
-        typename ScalarTraits<T>::Real euclideanScale() const;
+        [[nodiscard]] typename ScalarTraits<T>::Real euclideanScale() const;
     };
 
     namespace detail

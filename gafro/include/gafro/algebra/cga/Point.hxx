@@ -68,9 +68,9 @@ namespace gafro
     }
 
     template <class T>
-    Point<T> Point<T>::normalized() const
+    Point<T> Point<T>::withUnitWeight() const
     {
-        detail::requireWeight(weight(), euclideanScale(), "Point::normalized");
+        detail::requireWeight(weight(), euclideanScale(), "Point::withUnitWeight");
         return Point(typename Base::Parameters(this->vector() / weight()));
     }
 

@@ -26,16 +26,16 @@ namespace gafro
         /// The two points, each of weight one. For PP = P1 ^ P2 the first is P1. Throws std::domain_error
         /// for a degenerate pair (coincident points, a flat pair with a point at infinity) or an imaginary
         /// one (PP^2 < 0).
-        std::pair<Point<T>, Point<T>> getPoints() const;
+        [[nodiscard]] std::pair<Point<T>, Point<T>> getPoints() const;
 
         /// Midpoint of the two points.
-        Eigen::Matrix<T, 3, 1> getCenter() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getCenter() const;
 
         /// Signed squared radius PP^2 / (ei _| PP)^2: half the distance squared, negative when imaginary.
-        T getSquaredRadius() const;
+        [[nodiscard]] T getSquaredRadius() const;
 
         /// Half the distance of the two points; throws std::domain_error for an imaginary pair.
-        T getRadius() const;
+        [[nodiscard]] T getRadius() const;
     };
 
 }  // namespace gafro

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <gafro/algebra/cga/ScrewLayout.hpp>
 #include <gafro/algebra/cga/Versor.hpp>
 
 namespace gafro
@@ -42,20 +43,20 @@ namespace gafro
         explicit Rotor(const Eigen::Quaternion<T> &quaternion);
 
         /// Rotation by `angle` about `axis` (right hand), the axis normalised first.
-        static Rotor fromAxisAngle(const Eigen::Matrix<T, 3, 1> &axis, const T &angle);
+        [[nodiscard]] static Rotor fromAxisAngle(const Eigen::Matrix<T, 3, 1> &axis, const T &angle);
 
         /// exp(-B / 2) = cos(|B| / 2) - sin(|B| / 2) B / |B|.
-        static Rotor exp(const Generator &generator);
+        [[nodiscard]] static Rotor exp(const Generator &generator);
 
         /// The generator B with exp(B) = +-R and angle |B| in [0, pi] (the shorter rotation; R and -R are
         /// the same rotation).
-        Generator log() const;
+        [[nodiscard]] Generator log() const;
 
         /// Rotation angle in [0, pi].
-        T angle() const;
+        [[nodiscard]] T angle() const;
 
-        Eigen::Quaternion<T> quaternion() const;
-        Eigen::Matrix<T, 3, 3> toRotationMatrix() const;
+        [[nodiscard]] Eigen::Quaternion<T> quaternion() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 3> toRotationMatrix() const;
     };
 
 }  // namespace gafro

@@ -35,7 +35,7 @@ namespace gafro
     template <class T>
     Rotor<T> Rotor<T>::fromAxisAngle(const Eigen::Matrix<T, 3, 1> &axis, const T &angle)
     {
-        return Rotor(Generator(axis.z(), -axis.y(), axis.x()), angle);
+        return Rotor(Generator(ScrewLayout<T>::dual(axis)), angle);
     }
 
     template <class T>

@@ -25,19 +25,19 @@ namespace gafro
 
         /// The sphere of centre `center` and squared radius `squared_radius`: negative for an imaginary
         /// sphere, which Sphere(center, radius) cannot express.
-        static Sphere fromCenterAndSquaredRadius(const Eigen::Matrix<T, 3, 1> &center, const T &squared_radius);
+        [[nodiscard]] static Sphere fromCenterAndSquaredRadius(const Eigen::Matrix<T, 3, 1> &center, const T &squared_radius);
 
         /// The dual sphere S* (a grade-1 element).
-        Point<T> getDual() const;
+        [[nodiscard]] Point<T> getDual() const;
 
         /// Throws std::domain_error when the sphere is flat (four coplanar points: a plane).
-        Eigen::Matrix<T, 3, 1> getCenter() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getCenter() const;
 
         /// Signed squared radius (negative for an imaginary sphere).
-        T getSquaredRadius() const;
+        [[nodiscard]] T getSquaredRadius() const;
 
         /// Throws std::domain_error for a flat or imaginary sphere.
-        T getRadius() const;
+        [[nodiscard]] T getRadius() const;
     };
 
 }  // namespace gafro

@@ -13,7 +13,7 @@ namespace gafro
     template <class T>
     Sphere<T>::Sphere(const Point<T> &center, const T &radius)
     {
-        const Point<T> c = center.normalized();
+        const Point<T> c = center.withUnitWeight();
         const Multivector<T, blades::ei> ei(Eigen::Matrix<T, 1, 1>(T(1)));
         const Point<T> dual = c - T(0.5) * radius * radius * ei;
         const Multivector<T, blades::e0123i> pseudoscalar(Eigen::Matrix<T, 1, 1>(T(1)));

@@ -40,12 +40,12 @@ namespace gafro
         {}
 
         /// exp(-0.5 t ei) = 1 - 0.5 t ei.
-        static Translator exp(const Generator &generator);
+        [[nodiscard]] static Translator exp(const Generator &generator);
 
         /// The translation t.
-        Generator log() const;
+        [[nodiscard]] Generator log() const;
 
-        Eigen::Matrix<T, 3, 1> getTranslation() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> getTranslation() const;
     };
 
 }  // namespace gafro

@@ -21,7 +21,7 @@ namespace gafro
         Vector(const T &x, const T &y, const T &z);
         explicit Vector(const Eigen::Matrix<T, 3, 1> &v);
 
-        Eigen::Matrix<T, 3, 1> toEigen() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> toEigen() const;
     };
 
     /// A direction (free vector) x ^ ei = x e1i + y e2i + z e3i: a vector with no position, invariant
@@ -40,7 +40,7 @@ namespace gafro
         DirectionVector(const T &x, const T &y, const T &z);
         explicit DirectionVector(const Eigen::Matrix<T, 3, 1> &v);
 
-        Eigen::Matrix<T, 3, 1> toEigen() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> toEigen() const;
     };
 
     /// A tangent vector at the origin e0 ^ x = x e01 + y e02 + z e03.
@@ -58,7 +58,7 @@ namespace gafro
         TangentVector(const T &x, const T &y, const T &z);
         explicit TangentVector(const Eigen::Matrix<T, 3, 1> &v);
 
-        Eigen::Matrix<T, 3, 1> toEigen() const;
+        [[nodiscard]] Eigen::Matrix<T, 3, 1> toEigen() const;
     };
 
 }  // namespace gafro

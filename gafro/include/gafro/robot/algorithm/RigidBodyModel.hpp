@@ -104,8 +104,11 @@ namespace gafro::detail
         /// Composite-rigid-body algorithm: the joint-space inertia matrix.
         Matrix massMatrix(const Vector &q) const;
 
+        /// The motor of each body's joint at its coordinate, in its parent's frame.
+        [[gnu::noinline]] BodyArray<Motor<T>, N> jointMotors(const Vector &q) const;
+
         /// Poses of the body frames in the base frame.
-        BodyArray<Motor<T>, N> bodyMotors(const Vector &q) const;
+        [[gnu::flatten]] BodyArray<Motor<T>, N> bodyMotors(const Vector &q) const;
 
         BodyArray<Vector6<T>, N> makeForces() const;
     };

@@ -70,7 +70,7 @@ namespace gafro::detail
                 }
             }
             // origin * Rotor(axis, q) = cos(q/2) origin + sin(q/2) origin * (-B) for the axis bivector B.
-            const typename Rotor<T>::Generator generator(b.axis.z(), -b.axis.y(), b.axis.x());
+            const typename Rotor<T>::Generator generator(ScrewLayout<T>::dual(b.axis));
             const Motor<T> minus_b(Multivector<T, blades::scalar, blades::e12, blades::e13, blades::e23>(
               typename Multivector<T, blades::scalar, blades::e12, blades::e13, blades::e23>::Parameters(T(0), -generator.vector()(0),
                                                                                                            -generator.vector()(1),
@@ -502,8 +502,11 @@ namespace gafro::detail
     }
 
     template <class T, int N>
-    BodyArray<Motor<T>, N> RigidBodyModel<T, N>::bodyMotors(const Vector &q) const
+    BodyArray<Motor<T>, N> RigidBodyModel<T, N>::jointMotors(const Vector &q) const
     {
+        // All joint motors before any product: they are independent of each other, and apart from the chain of
+        // products their trigonometric calls overlap instead of stalling it. A function of its own: inlined
+        // into the products' loop, its code would crowd the products' kernels out of inlining.
         const int n = size();
         BodyArray<Motor<T>, N> m;
         if constexpr (N == Eigen::Dynamic)
@@ -512,14 +515,32 @@ namespace gafro::detail
         }
         for (int i = 0; i < n; ++i)
         {
-            m[i] = jointMotor(i, q(i));  // all first: see inverseDynamics
+            m[i] = jointMotor(i, q(i));
         }
+        return m;
+    }
+
+    template <class T, int N>
+    BodyArray<Motor<T>, N> RigidBodyModel<T, N>::bodyMotors(const Vector &q) const
+    {
+        const int n = size();
+        BodyArray<Motor<T>, N> m = jointMotors(q);
+        // The one loop of forward kinematics (Manipulator and System use it). The pose of the previous body is
+        // kept in a local: in a chain (parent i - 1) each product then takes it from registers, not from the
+        // array it was just stored to.
+        Motor<T> previous;
         for (int i = 0; i < n; ++i)
         {
-            if (bodies[i].parent >= 0)
+            const int parent = bodies[i].parent;
+            if (parent >= 0)
             {
-                m[i] = Motor<T>(m[bodies[i].parent] * m[i]);
+                previous = (parent == i - 1 ? previous : m[parent]) * m[i];
             }
+            else
+            {
+                previous = m[i];
+            }
+            m[i] = previous;
         }
         return m;
     }
