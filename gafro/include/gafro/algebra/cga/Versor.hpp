@@ -57,58 +57,30 @@ namespace gafro
 
     namespace detail
     {
-        // The products that close. Rotations and translations compose to motions: R R' is a rotor,
-        // T T' a translator, and any product of rotors, translators and motors a motor; dilators
-        // (scalar and e0i) compose to dilators.
+        /// Rotors, translators and motors: the rigid motions and their subgroups.
+        template <class X>
+        inline constexpr bool is_rigid_versor = false;
         template <class T>
-        struct ClosedProduct<Rotor<T>, Rotor<T>>
-        {
-            using type = Rotor<T>;
-        };
+        inline constexpr bool is_rigid_versor<Rotor<T>> = true;
         template <class T>
-        struct ClosedProduct<Translator<T>, Translator<T>>
+        inline constexpr bool is_rigid_versor<Translator<T>> = true;
+        template <class T>
+        inline constexpr bool is_rigid_versor<Motor<T>> = true;
+
+        // The products that close. Rotations and translations compose to motions: R R' is a rotor, T T' a
+        // translator, and any other product of rotors, translators and motors a motor; dilators (scalar and
+        // e0i) compose to dilators.
+        template <template <class> class A, template <class> class B, class T>
+            requires(is_rigid_versor<A<T>> && is_rigid_versor<B<T>>)
+        struct ClosedProduct<A<T>, B<T>>
         {
-            using type = Translator<T>;
+            using type = std::conditional_t<std::is_same_v<A<T>, B<T>>, A<T>, Motor<T>>;
         };
+
         template <class T>
         struct ClosedProduct<Dilator<T>, Dilator<T>>
         {
             using type = Dilator<T>;
-        };
-        template <class T>
-        struct ClosedProduct<Motor<T>, Motor<T>>
-        {
-            using type = Motor<T>;
-        };
-        template <class T>
-        struct ClosedProduct<Motor<T>, Rotor<T>>
-        {
-            using type = Motor<T>;
-        };
-        template <class T>
-        struct ClosedProduct<Rotor<T>, Motor<T>>
-        {
-            using type = Motor<T>;
-        };
-        template <class T>
-        struct ClosedProduct<Motor<T>, Translator<T>>
-        {
-            using type = Motor<T>;
-        };
-        template <class T>
-        struct ClosedProduct<Translator<T>, Motor<T>>
-        {
-            using type = Motor<T>;
-        };
-        template <class T>
-        struct ClosedProduct<Translator<T>, Rotor<T>>
-        {
-            using type = Motor<T>;
-        };
-        template <class T>
-        struct ClosedProduct<Rotor<T>, Translator<T>>
-        {
-            using type = Motor<T>;
         };
     }  // namespace detail
 
