@@ -109,13 +109,44 @@ if(GAFRO_EXAMPLES_ROS)
   install(DIRECTORY launch config DESTINATION share/gafro_examples)
 endif()
 
-# Each example is run by a test that requires exit code 0 and its closing check line.
+# Each example is run by a test that requires exit code 0 and the lines of its lesson's result below (each a
+# text that must end a line of its output). The facts behind them are proved by gafro's own tests.
+set(GAFRO_EXAMPLE_OUTPUT_demo "7 of 7 targets reached (status converged: residual <= 1e-10)")
+set(GAFRO_EXAMPLE_OUTPUT_multivector "a ^ b = 1 e12 + 3 e13 + 6 e23" "a * b = 2 + 1 e12 + 3 e13 + 6 e23" "X * X^-1 = 1" "I * I = -1")
+set(GAFRO_EXAMPLE_OUTPUT_geometric_primitives "P1 | P1 = 0,  P1 | P2 = -1" "radius 0.8165, plane normal (0.5774, 0.5774, 0.5774)"
+    "centre (0.5, -1, 2), radius 1.5")
+set(GAFRO_EXAMPLE_OUTPUT_geometric_primitives_incidence "Point(0, 0, 2) ^ S = 0" "intersect(L, E): (0.5, 0.5, 1)"
+    "a circle, centre (1, 0, 0), radius 1.7321" "to E: 2,  to L: 0.7071,  to S: 1.7417")
+set(GAFRO_EXAMPLE_OUTPUT_versor_log_exp_map "log(M) = 1.5708 e12 + 1 e1i + 2 e3i"
+    "H * H = 0.7071 - 0.7071 e12 - 0.4502 e1i - 0.7071 e3i + 0.7071 e123i")
+set(GAFRO_EXAMPLE_OUTPUT_versors_transforming_geometric_primitives "M2 a translation by (1, 0, 0): (1, 1, 2)" "~M applied to M P: (1, 0, 0)"
+    "sphere of radius 0.5 about (1, 0, 0) -> centre (2, 0, 0), radius 1")
+set(GAFRO_EXAMPLE_OUTPUT_create_system_from_code "tool at (0.4, 0.5, 0.1)" "elbow motor at 0.7: 0.9394 - 0.3429 e12 - 0.2348 e1i + 0.0857 e2i, angle 0.7, translation (0.5, 0, 0)"
+    "a system is one tree")
+set(GAFRO_EXAMPLE_OUTPUT_create_system_from_file "slider at q = (1.5708, 0.1): (0, 0.35, 0.3)" "ur5: root link base_link, 8 links, 6 degrees of freedom"
+    "RobotFileError: broken.yaml:3: the inertial of link 'a': key 'mass': expected a number, got 'heavy'")
+set(GAFRO_EXAMPLE_OUTPUT_create_manipulator_from_code "end effector at (0.5, 0.4, 0.1), tool z axis (0, 1, 0)" "gravity torques, gravity along -y: (12.2625, 0)")
+set(GAFRO_EXAMPLE_OUTPUT_create_manipulator_from_file "singular values at q = 0: (2.2756, 1.5479, 0.5977, 0.5325, 0.0691, 0)")
+set(GAFRO_EXAMPLE_OUTPUT_franka_emika_kinematics_and_dynamics "FD(q, dq, tau) = (1, -0.8, 0.5, 1.2, -1.5, 0.7, -0.4)"
+    "FD(q, 0, holding torques, with the wrench) = (0, 0, 0, 0, 0, 0, 0)")
+set(GAFRO_EXAMPLE_OUTPUT_franka_emika_geometric_primitives "the approach axis meets the table z = 0 at (0.3069, 0, 0)"
+    "~M applied to the moved rim: centre (0, 0, 0.06)")
+set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics "status: converged" "residual log(~T M(q)) at the solution: (0, 0, 0, 0, 0, 0)")
+set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_point_point "status: converged" "distance from the target 0 m")
+set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_point_line "status: converged" "distance from the line 0 m")
+set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_point_pointpair "status: converged" "distance from the nearer point 0 m")
+set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_point_circle "status: converged" "distance from the circle's plane 0 m, from its centre 0.1 m")
+set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_point_plane "status: converged" "distance from the plane 0 m")
+set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_point_sphere "status: converged" "distance from the sphere 0 m")
+set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_line_point "status: converged" "distance of the target from it 0 m")
+set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_line_line "status: converged"
+    "gripper axis at the solution: along (-0.6406, -0.7049, -0.3046), through (-0.3095, 0.1702, 0.257)")
 if(NOT DEFINED CATKIN_ENABLE_TESTING OR CATKIN_ENABLE_TESTING)
   enable_testing()
   foreach(example IN LISTS GAFRO_EXAMPLES)
     add_test(NAME gafro_example_${example}
-      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${example}> "-DEXPECT=check ${example}: max error"
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_output.cmake)
+      COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:${example}> -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_output.cmake
+              -- ${GAFRO_EXAMPLE_OUTPUT_${example}})
   endforeach()
   if(GAFRO_EXAMPLES_ROS)
     # Without ROS: the six solves and their independent check.

@@ -24,6 +24,8 @@ gafro_add_gtest(gafro_test_reference_algebra test_reference_algebra.cpp)
 gafro_add_gtest(gafro_test_multivector test_multivector.cpp)
 gafro_add_gtest(gafro_test_primitives test_primitives.cpp)
 gafro_add_gtest(gafro_test_versors test_versors.cpp)
+# The facts the tutorials (gafro_examples) show, against closed forms and references computed without gafro.
+gafro_add_gtest(gafro_test_algebra_closed_forms test_algebra_closed_forms.cpp)
 
 # The vectorised kernels: two-lane at the baseline (this test as every other), four-lane where AVX is enabled
 # (the second program, built for the host).
@@ -58,6 +60,11 @@ if(GAFRO_HAS_YAML)
   gafro_add_gtest(gafro_test_robot_model test_robot_model.cpp)
   gafro_add_gtest(gafro_test_robot_files test_robot_files.cpp)
   gafro_add_gtest(gafro_test_inverse_kinematics test_inverse_kinematics.cpp)
+  # The facts the tutorials about robots show, against closed forms and references computed without gafro.
+  gafro_add_gtest(gafro_test_closed_form_arm test_closed_form_arm.cpp)
+  gafro_add_gtest(gafro_test_robot_file_references test_robot_file_references.cpp)
+  gafro_add_gtest(gafro_test_panda_references test_panda_references.cpp)
+  gafro_add_gtest(gafro_test_panda_reaching_tasks test_panda_reaching_tasks.cpp)
   if(orocos_kdl_FOUND AND kdl_parser_FOUND)
     gafro_add_gtest(gafro_test_robot_kdl test_robot_kdl.cpp)
     target_include_directories(gafro_test_robot_kdl PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS})

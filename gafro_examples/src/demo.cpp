@@ -1,96 +1,82 @@
 // The gafro demo: a short worked example of the algebra (points, a sphere through four points, a motor
 // moving a line, the exponential and logarithm of a motor), then inverse kinematics of the Franka Emika
-// Panda towards targets of different kinds.
-#include <Eigen/Geometry>
-#include <algorithm>
+// Panda: a tool primitive, fixed to the end effector, brought onto a target primitive (or the end-effector
+// pose onto a target pose), from the same start.
+#include "example_support.hpp"
+
+#include <gafro/optimization.hpp>
+
 #include <chrono>
-#include <cmath>
-#include <gafro/robot.hpp>
-#include <iomanip>
+#include <cstdio>
 #include <iostream>
+#include <numbers>
+
+using namespace gafro;
+using examples::str;
 
 namespace
 {
+    /// Solves from q0 and prints one row of the table; returns whether the solver converged.
     template <class Cost>
-    double solveAndPrint(const char *kind, const gafro::FrankaEmikaRobot<double> &robot, const Cost &cost, const Eigen::Matrix<double, 7, 1> &q0)
+    bool solveAndPrint(const char *task, const FrankaEmikaRobot<double> &robot, const Cost &cost, const Eigen::Matrix<double, 7, 1> &q0)
     {
         const auto start = std::chrono::steady_clock::now();
-        const auto result = gafro::solveInverseKinematics(robot, cost, q0);  // the default options
+        const auto result = solveInverseKinematics(robot, cost, q0);  // the default options
         const double microseconds = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-        std::cout << std::left << std::setw(8) << kind << std::setw(12) << gafro::toString(result.status) << std::right << std::setw(6)
-                  << result.iterations << std::setw(10) << std::fixed << std::setprecision(1) << microseconds << " us" << std::setw(12)
-                  << std::scientific << std::setprecision(2) << result.residual << "   q = " << std::fixed << std::setprecision(4)
-                  << result.q.transpose() << "\n";
-        // The independent check: the residual recomputed at the returned configuration.
-        return result.converged() ? cost.getError(result.q).norm() : INFINITY;
+        std::printf("%-46s %-10s %5d %9.1f us %10.1e   q = %s\n", task, toString(result.status), result.iterations, microseconds, result.residual,
+                    str(result.q).c_str());
+        return result.converged();
     }
 }  // namespace
 
 int main()
 {
-    using namespace gafro;
-    using gafro::Circle;
-    double error = 0.0;
-
-    // Conformal points: P = e0 + x + 0.5 |x|^2 ei. P.Q is -1/2 of the squared distance.
+    // Conformal points P = e0 + x + 0.5 |x|^2 ei; P . Q is -1/2 of the squared distance.
     const Point<double> a(1.0, 0.0, 0.0), b(0.0, 1.0, 0.0), c(0.0, 0.0, 1.0), d(-1.0, 0.0, 0.0);
-    std::cout << "point a           = " << a << "\n";
-    std::cout << "a . b             = " << (a | b).evaluate() << "   (-|a - b|^2 / 2 = -1)\n";
-    error = std::max(error, std::abs((a | b).evaluate().get<blades::scalar>() + 1.0));
+    std::cout << "point a          = " << str(a) << "\n";
+    std::cout << "a . b            = " << str(a | b) << "   (-|a - b|^2 / 2)\n";
 
     // The sphere through four points is their outer product; its dual holds centre and radius.
     const Sphere<double> sphere(a, b, c, d);
-    std::cout << "sphere a^b^c^d    = " << sphere << "\n";
-    std::cout << "  centre          = " << sphere.getCenter().transpose() << "   (expected 0 0 0)\n";
-    std::cout << "  radius          = " << sphere.getRadius() << "   (expected 1)\n";
-    error = std::max({ error, sphere.getCenter().norm(), std::abs(sphere.getRadius() - 1.0) });
+    std::cout << "sphere a^b^c^d   = " << str(sphere) << "\n";
+    std::cout << "  centre " << str(sphere.getCenter()) << ", radius " << str(sphere.getRadius()) << "\n";
 
-    // A motor: rotate by 90 degrees about z, then translate by (1, 2, 3); apply it to a line.
-    const Motor<double> motor(Translator<double>(Translator<double>::Generator(1.0, 2.0, 3.0)),
-                              Rotor<double>(Rotor<double>::Generator(1.0, 0.0, 0.0), M_PI / 2));
+    // A motor: rotate by 90 degrees about z, then translate by (1, 2, 3); applied to the line through a and b.
+    const Motor<double> motor(Translator<double>(Eigen::Vector3d(1.0, 2.0, 3.0)), Rotor<double>::fromAxisAngle(Eigen::Vector3d::UnitZ(), 0.5 * std::numbers::pi));
     const Line<double> line(a, b);
     const Line<double> moved = motor.apply(line);
-    const Eigen::Isometry3d iso = motor.toIsometry();
-    std::cout << "motor             = " << motor << "\n";
-    std::cout << "line a^b^ei       = " << line << "\n";
-    std::cout << "moved line        = " << moved << "\n";
-    std::cout << "  direction       = " << moved.getDirection().transpose() << "   (Eigen: "
-              << (iso.linear() * Eigen::Vector3d(-1, 1, 0).normalized()).transpose() << ")\n";
-    error = std::max(error, (moved.getDirection() - iso.linear() * Eigen::Vector3d(-1, 1, 0).normalized()).norm());
+    std::cout << "motor            = " << str(motor) << "\n";
+    std::cout << "line a^b^ei      = " << str(line) << ", direction " << str(line.getDirection()) << "\n";
+    std::cout << "moved line       = " << str(moved) << ", direction " << str(moved.getDirection()) << "\n";
 
     // Exponential and logarithm: the screw motion generated by log(M) is M again.
-    const Motor<double>::Generator generator = motor.log();
-    const Motor<double> again = Motor<double>::exp(generator);
-    std::cout << "log(motor)        = " << generator << "\n";
-    std::cout << "exp(log(motor))   = " << again << "\n";
-    error = std::max(error, (again.vector() - motor.vector()).cwiseAbs().maxCoeff());
+    std::cout << "log(motor)       = " << str(motor.log()) << "\n";
+    std::cout << "exp(log(motor))  = " << str(Motor<double>::exp(motor.log())) << "\n";
 
-    // Inverse kinematics of the Panda: the tool centre point (and tool primitives attached to it) brought to
-    // targets of different kinds, from the same start.
-    const gafro::FrankaEmikaRobot<double> robot;
+    // Inverse kinematics of the Panda from the middle of its joint ranges. The targets: the pose and the tool
+    // point of a random configuration (so that they are reachable), and primitives placed in front of the robot.
+    const FrankaEmikaRobot<double> robot;
     const Eigen::Matrix<double, 7, 1> q0 = 0.5 * (robot.getJointLimitsMin() + robot.getJointLimitsMax());
-    const Eigen::Matrix<double, 7, 1> reachable = robot.getRandomConfiguration(std::uint64_t(7));
-    const Motor<double> pose = robot.getEEMotor(reachable);
-    const Point<double> tcp(0.0, 0.0, 0.0);
-    const Line<double> approach(Point<double>(0.0, 0.0, 0.0), Point<double>(0.0, 0.0, 1.0));
+    const Motor<double> pose = robot.getEEMotor(robot.getRandomConfiguration(std::uint64_t(7)));
+    const Point<double> tcp;  // the tool centre point, the origin of the end-effector frame
+    const Line<double> gripper_axis(Point<double>(0.0, 0.0, 0.0), Point<double>(0.0, 0.0, 1.0));  // the tool z axis
     const Point<double> goal(0.45, 0.1, 0.35);
     const Line<double> rail(Point<double>(0.5, -0.3, 0.3), Point<double>(0.5, 0.3, 0.3));
     const Plane<double> table = Plane<double>::fromNormalAndDistance(Eigen::Vector3d::UnitZ(), 0.2);
     const Sphere<double> ball(Point<double>(0.4, 0.0, 0.5), 0.15);
     const Circle<double> rim(Point<double>(0.55, 0.0, 0.4), Point<double>(0.45, 0.1, 0.4), Point<double>(0.45, -0.1, 0.4));
-    std::cout << "\nFranka Emika Panda inverse kinematics\n"
-              << "kind    status      iterations     time     residual\n";
-    const double ik_error = std::max({
-      solveAndPrint("pose", robot, gafro::SingleManipulatorMotorCost<double, 7>(robot, pose), q0),
-      solveAndPrint("point", robot, gafro::SingleManipulatorTarget<double, 7, Point<double>, Point<double>>(robot, tcp, goal), q0),
-      solveAndPrint("line", robot, gafro::SingleManipulatorTarget<double, 7, Point<double>, Line<double>>(robot, tcp, rail), q0),
-      solveAndPrint("plane", robot, gafro::SingleManipulatorTarget<double, 7, Point<double>, Plane<double>>(robot, tcp, table), q0),
-      solveAndPrint("sphere", robot, gafro::SingleManipulatorTarget<double, 7, Point<double>, Sphere<double>>(robot, tcp, ball), q0),
-      solveAndPrint("circle", robot, gafro::SingleManipulatorTarget<double, 7, Point<double>, Circle<double>>(robot, tcp, rim), q0),
-      solveAndPrint("axis", robot, gafro::SingleManipulatorTarget<double, 7, Line<double>, Point<double>>(robot, approach, goal), q0),
-    });
-    error = std::max(error, ik_error);
-
-    std::cout << "check demo: max error " << std::scientific << error << "\n";
-    return error < 1e-9 ? 0 : 1;
+    std::cout << "\nFranka Emika Panda inverse kinematics, from the middle of the joint ranges\n";
+    std::printf("%-46s %-10s %5s %12s %10s\n", "task (tool -> target)", "status", "iter.", "time", "residual");
+    using Point3 = Point<double>;
+    int reached = 0;
+    reached += solveAndPrint("end-effector pose -> target pose", robot, SingleManipulatorMotorCost<double, 7>(robot, pose), q0);
+    reached += solveAndPrint("tool point -> target point (0.45, 0.1, 0.35)", robot, SingleManipulatorTarget<double, 7, Point3, Point3>(robot, tcp, goal), q0);
+    reached += solveAndPrint("tool point -> target line (a rail along y)", robot, SingleManipulatorTarget<double, 7, Point3, Line<double>>(robot, tcp, rail), q0);
+    reached += solveAndPrint("tool point -> target plane (z = 0.2)", robot, SingleManipulatorTarget<double, 7, Point3, Plane<double>>(robot, tcp, table), q0);
+    reached += solveAndPrint("tool point -> target sphere (r = 0.15)", robot, SingleManipulatorTarget<double, 7, Point3, Sphere<double>>(robot, tcp, ball), q0);
+    reached += solveAndPrint("tool point -> target circle (r = 0.1)", robot, SingleManipulatorTarget<double, 7, Point3, Circle<double>>(robot, tcp, rim), q0);
+    reached += solveAndPrint("tool line (gripper axis) -> target point", robot, SingleManipulatorTarget<double, 7, Line<double>, Point3>(robot, gripper_axis, goal), q0);
+    // Converged: the residual (a distance in metres, or for the pose the screw between the frames) is at most 1e-10.
+    std::cout << reached << " of 7 targets reached (status converged: residual <= 1e-10)\n";
+    return reached == 7 ? 0 : 1;
 }

@@ -1,57 +1,82 @@
-// What the tutorial programs share: a log of the independent checks they perform.
+// What the tutorial programs share: numbers, vectors, matrices and multivectors printed the same way.
+// Numbers have at most four decimals with trailing zeros dropped, and whatever rounds to zero prints as 0:
+// never as -0, nor as the 1e-17 that rounding leaves where an exact computation gives zero.
 #pragma once
 
-#include <Eigen/Geometry>
+#include <gafro/gafro.hpp>
+
+#include <Eigen/Core>
 #include <cmath>
-#include <numbers>
-#include <iostream>
+#include <cstdio>
 #include <string>
+#include <type_traits>
 
 namespace examples
 {
-    /// Collects the numerical discrepancies of the independent checks and prints each one.
-    struct ErrorLog
+    /// x with four decimals, trailing zeros dropped ("0.5", "-1.2346", "3", "0").
+    inline std::string str(double x)
     {
-        double max_error = 0.0;
-
-        void add(const std::string &label, double error)
+        if (!std::isfinite(x))
         {
-            std::cout << "  verify " << label << ": " << error << "\n";
-            if (std::isnan(max_error))
-            {
-                return;
-            }
-            if (std::isnan(error) || error > max_error)
-            {
-                max_error = error;
-            }
+            return std::isnan(x) ? "nan" : (x > 0 ? "inf" : "-inf");
         }
-    };
-
-    template <class A, class B>
-    double maxAbsDiff(const A &a, const B &b)
-    {
-        return (a - b).cwiseAbs().maxCoeff();
+        char text[64];
+        std::snprintf(text, sizeof text, "%.4f", std::abs(x) < 5e-5 ? 0.0 : x);
+        std::string s = text;
+        s.erase(s.find_last_not_of('0') + 1);
+        if (s.back() == '.')
+        {
+            s.pop_back();
+        }
+        return s;
     }
 
-    /// The Panda's tool centre point from its published modified DH parameters (Craig's convention,
-    /// T_i = Rx(alpha_i) Tx(a_i) Rz(q_i) Tz(d_i)), followed by the flange (0.107 m) and the TCP (0.1034 m)
-    /// along z: an Eigen-only reference for the Franka tutorials.
-    inline Eigen::Isometry3d dhPose(const Eigen::Matrix<double, 7, 1> &q)
+    /// A vector as (x, y, z); a matrix one row per line, each line indented by two spaces.
+    template <class D>
+    std::string str(const Eigen::MatrixBase<D> &m)
     {
-        constexpr double h = 0.5 * std::numbers::pi;
-        const double a[7] = { 0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088 };
-        const double d[7] = { 0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0 };
-        const double alpha[7] = { 0.0, -h, h, h, -h, h, h };
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        for (int i = 0; i < 7; ++i)
+        std::string s;
+        if (m.rows() == 1 || m.cols() == 1)
         {
-            t.rotate(Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()));
-            t.translate(Eigen::Vector3d(a[i], 0.0, 0.0));
-            t.rotate(Eigen::AngleAxisd(q(i), Eigen::Vector3d::UnitZ()));
-            t.translate(Eigen::Vector3d(0.0, 0.0, d[i]));
+            for (Eigen::Index k = 0; k < m.size(); ++k)
+            {
+                s += (k == 0 ? "(" : ", ") + str(double(m(k)));
+            }
+            return s + ")";
         }
-        t.translate(Eigen::Vector3d(0.0, 0.0, 0.107 + 0.1034));
-        return t;
+        for (Eigen::Index r = 0; r < m.rows(); ++r)
+        {
+            s += "  ";
+            for (Eigen::Index c = 0; c < m.cols(); ++c)
+            {
+                const std::string entry = str(double(m(r, c)));
+                s += std::string(entry.size() < 9 ? 9 - entry.size() : 1, ' ') + entry;
+            }
+            s += r + 1 < m.rows() ? "\n" : "";
+        }
+        return s;
+    }
+
+    /// A multivector as the sum of its nonzero terms ("1 e0 + 0.5 e1 - 2 ei"); an expression is evaluated first.
+    template <class X>
+        requires requires(const X &x) { x.evaluate(); }
+    std::string str(const X &x)
+    {
+        const auto m = x.evaluate();
+        constexpr auto blade_list = std::remove_cvref_t<decltype(m)>::bladeList();
+        std::string s;
+        for (int k = 0; k < m.size; ++k)
+        {
+            const std::string c = str(double(m.vector()(k)));
+            if (c == "0")
+            {
+                continue;
+            }
+            const bool negative = c.front() == '-';
+            s += s.empty() ? (negative ? "-" : "") : (negative ? " - " : " + ");
+            s += negative ? c.substr(1) : c;
+            s += blade_list[k] == gafro::blades::scalar ? "" : " " + std::string(gafro::bladeName(blade_list[k]));
+        }
+        return s.empty() ? "0" : s;
     }
 }  // namespace examples

@@ -1,122 +1,84 @@
-// What the tutorials inverse_kinematics_<tool>_<target>.cpp share: everything but their Task (the tool,
-// the target and the Euclidean incidence check). The program checks the cost (zero at the reference
-// configuration, its Jacobian against central differences at the start), solves from the "ready"
-// configuration, and verifies the solution independently of gafro: the tool moved by the pose of the
-// Panda's Denavit-Hartenberg chain (Eigen only) lies on the target, and the solution lies within the
-// joint limits.
+// What the inverse-kinematics tutorials share (inverse_kinematics.cpp and inverse_kinematics_<tool>_<target>.cpp),
+// and the one place that says how they work.
+//
+// Inverse kinematics looks for a joint vector q that brings the end effector to a target. gafro states
+// the mismatch as a residual r(q), zero exactly at the target, and minimises 0.5 |r|^2:
+//   - towards a pose T (SingleManipulatorMotorCost): r(q) = log(~T M(q)), the screw that takes the target
+//     frame to the end-effector frame M(q), six constraints (radians and metres);
+//   - towards a primitive (SingleManipulatorTarget<T, N, Tool, Target>): a tool primitive, given in the
+//     end-effector frame and moved by M(q), brought onto a target primitive in the base frame. The residual
+//     of each pair is a Euclidean quantity (a distance, an offset, a difference of directions: the table in
+//     SingleManipulatorTarget.hpp), zero exactly when the incidence holds. A task of fewer than six
+//     constraints leaves the Panda (seven joints) more freedom: the solution is one of many.
+// solveInverseKinematics minimises 0.5 |r|^2 within the joint limits, by a bounded Gauss-Newton /
+// Levenberg-Marquardt iteration: each step solves (J^T J + lambda I) dq = -J^T r with the exact Jacobian J of
+// the residual; the damping lambda shrinks while steps succeed and grows when they fail; joints at a limit
+// are held there, and no joint moves more than max_step at once. A start that does not converge is followed
+// by others (options.restarts: the middle of the joint ranges, then random configurations). The result says
+// converged when |r| <= tolerance (1e-10).
+//
+// Each tutorial builds its target from the tool moved by the end-effector pose of one random configuration
+// (the reference, seed 7), so that the target is reachable, and solves from the Panda's "ready"
+// configuration. It prints the task, the solver's result and the tool at the solution; it exits with 0 when
+// the solver converged.
 #pragma once
 
 #include "example_support.hpp"
 
-#include <gafro/robot.hpp>
+#include <gafro/optimization.hpp>
 
-#include <Eigen/Geometry>
-#include <algorithm>
-#include <cmath>
-#include <exception>
+#include <cstdint>
 #include <iostream>
-#include <limits>
 #include <numbers>
-#include <string>
 
-using namespace gafro;
-using examples::ErrorLog;
-using examples::maxAbsDiff;
-#include <type_traits>
-
-namespace
+namespace examples
 {
-    using Robot = FrankaEmikaRobot<double>;
-    using Vector7 = Robot::Vector;
+    using Panda = gafro::FrankaEmikaRobot<double>;
 
-    using examples::dhPose;
-
-    /// How far q lies outside the joint limits (0 when within).
-    double limitViolation(const Robot &robot, const Vector7 &q)
+    inline const Panda &panda()
     {
-        return std::max({ 0.0, (robot.getJointLimitsMin() - q).maxCoeff(), (q - robot.getJointLimitsMax()).maxCoeff() });
+        static const Panda robot;
+        return robot;
     }
 
-    /// The distance of the point x from the line through a with the unit direction d (not every task uses it).
-    [[maybe_unused]] double distanceFromLine(const Eigen::Vector3d &x, const Eigen::Vector3d &a, const Eigen::Vector3d &d)
+    /// The configuration whose end-effector pose places the targets.
+    inline Panda::Vector referenceConfiguration()
     {
-        const Eigen::Vector3d offset = x - a;
-        return (offset - d * d.dot(offset)).norm();
+        return panda().getRandomConfiguration(std::uint64_t(7));
     }
 
-    std::string str(const Eigen::Vector3d &v)
+    /// The Panda's "ready" configuration, where every solve starts.
+    inline Panda::Vector ready()
     {
-        // (rounding-level values, such as -1e-17, print as 0)
-        const auto clean = [](double x) { return std::abs(x) < 5e-7 ? 0.0 : x; };
-        return "(" + std::to_string(clean(v.x())) + ", " + std::to_string(clean(v.y())) + ", " + std::to_string(clean(v.z())) + ")";
-    }
-}  // namespace
-
-template <class Task>
-int runInverseKinematicsExample(const std::string &name)
-{
-    ErrorLog log;
-    try
-    {
-        const Robot robot;
-        const double pi = std::numbers::pi;
-
-        // The tool and a reachable target, built from the tool moved by the pose of a random configuration.
-        const Vector7 q_reference = robot.getRandomConfiguration(std::uint64_t(7));
-        const Task task(robot, q_reference);
-        std::cout << "=== Tool and target ===\n";
-        std::cout << "reference configuration (seed 7): " << q_reference.transpose() << "\n";
-        task.print();
-        task.checkTarget(log);
-        log.add("the target is reachable: incidence error at the reference configuration", task.incidenceError(dhPose(q_reference)));
-
-        // The cost, at the reference configuration and at the start.
-        using Cost = SingleManipulatorTarget<double, 7, std::remove_cvref_t<decltype(task.tool)>, std::remove_cvref_t<decltype(task.target)>>;
-        const Cost cost(robot, task.tool, task.target);
-        const Vector7 q0 = (Vector7() << 0.0, -0.25 * pi, 0.0, -0.75 * pi, 0.0, 0.5 * pi, 0.25 * pi).finished();
-        std::cout << "\n=== The cost (residual size " << Cost::residual_size << ") at the start q0 = " << q0.transpose() << " ===\n";
-        std::cout << "residual: " << cost.getError(q0).transpose() << "\n";
-        std::cout << "value 0.5 |r|^2: " << cost.getValue(q0) << "\n";
-        std::cout << "incidence error at the start, " << task.incidence_label << ": " << task.incidenceError(dhPose(q0)) << "\n";
-        log.add("cost residual at the reference configuration is zero", cost.getError(q_reference).norm());
-        const double step = 1e-6;
-        typename Cost::Jacobian jacobian_fd;
-        for (int i = 0; i < 7; ++i)
-        {
-            Vector7 dq = Vector7::Zero();
-            dq(i) = step;
-            jacobian_fd.col(i) = (cost.getError(q0 + dq) - cost.getError(q0 - dq)) / (2.0 * step);
-        }
-        log.add("Jacobian at the start against central differences of getError", maxAbsDiff(cost.getJacobian(q0), jacobian_fd));
-
-        // Solve.
-        const InverseKinematicsResult<double, 7> result = solveInverseKinematics(robot, cost, q0);  // the default options
-        std::cout << "\n=== Gauss-Newton / Levenberg-Marquardt ===\n";
-        std::cout << "status: " << toString(result.status) << "\n";
-        std::cout << "iterations: " << result.iterations << " (restarts used: " << result.restarts << ")\n";
-        std::cout << "final residual |r|: " << result.residual << "\n";
-        std::cout << "solution q: " << result.q.transpose() << "\n";
-        log.add("status is converged (inf otherwise)", result.converged() ? 0.0 : std::numeric_limits<double>::infinity());
-        log.add("reported residual against |r| recomputed at the solution", std::abs(result.residual - cost.getError(result.q).norm()));
-
-        // Independent checks of the solution, with Eigen and the DH chain.
-        const Eigen::Isometry3d solution_pose = dhPose(result.q);
-        log.add("getEEMotor at the solution against the DH pose", maxAbsDiff(robot.getEEMotor(result.q).toTransformationMatrix(), solution_pose.matrix()));
-        log.add("solution within the joint limits (violation)", limitViolation(robot, result.q));
-        log.add("final incidence error: " + task.incidence_label, task.incidenceError(solution_pose, true));
-    }
-    catch (const std::exception &error)
-    {
-        std::cout << "error: " << error.what() << "\n";
-        log.max_error = std::numeric_limits<double>::infinity();
-    }
-    catch (...)
-    {
-        std::cout << "error: unknown exception\n";
-        log.max_error = std::numeric_limits<double>::infinity();
+        constexpr double pi = std::numbers::pi;
+        return (Panda::Vector() << 0.0, -0.25 * pi, 0.0, -0.75 * pi, 0.0, 0.5 * pi, 0.25 * pi).finished();
     }
 
-    const double max_error = std::isnan(log.max_error) ? std::numeric_limits<double>::infinity() : log.max_error;
-    std::cout << "check " << name << ": max error " << max_error << std::endl;
-    return max_error < 1e-6 ? 0 : 1;
-}
+    /// Solves from the "ready" configuration with the default options and prints the result.
+    template <class Cost>
+    gafro::InverseKinematicsResult<double, 7> solveFromReady(const Cost &cost)
+    {
+        const Panda::Vector q0 = ready();
+        std::cout << "start (ready): q0 = " << str(q0) << ", residual |r(q0)| = " << str(cost.getError(q0).norm()) << "\n";
+        const gafro::InverseKinematicsResult<double, 7> result = gafro::solveInverseKinematics(panda(), cost, q0);
+        std::cout << "status: " << gafro::toString(result.status) << "\n";
+        std::cout << "iterations: " << result.iterations << ", restarts: " << result.restarts << "\n";
+        std::cout << "residual |r| " << (result.residual <= 1e-10 ? "<= 1e-10" : "= " + str(result.residual)) << "\n";
+        std::cout << "solution q = " << str(result.q) << "\n";
+        return result;
+    }
+
+    /// solveFromReady towards a primitive: the tool brought onto the target.
+    template <class Tool, class Target>
+    gafro::InverseKinematicsResult<double, 7> reach(const Tool &tool, const Target &target)
+    {
+        return solveFromReady(gafro::SingleManipulatorTarget<double, 7, Tool, Target>(panda(), tool, target));
+    }
+
+    /// The tool where the configuration q puts it.
+    template <class Tool>
+    Tool moved(const Panda::Vector &q, const Tool &tool)
+    {
+        return panda().getEEMotor(q).apply(tool);
+    }
+}  // namespace examples

@@ -1,82 +1,29 @@
 // Tutorial 13 (point - line): inverse kinematics of the Franka Emika Panda, a point of the tool onto a line.
 //
-// The tool point is brought onto a target line, a rail parallel to the y axis: two constraints (the
-// residual (1 - d d^T)(p - a) has three components, but its part along d is always zero); the tool point
-// may slide along the rail.
-//
-// A pose fixes all six degrees of freedom of the end effector (tutorial 12). Many tasks ask for less: a
-// point of the tool on a line or a plane, the approach axis through a point. gafro states such a task as
-// the incidence of two primitives: a tool primitive, given in the end-effector frame and moved by the
-// forward kinematics M(q), and a target primitive in the base frame. SingleManipulatorTarget<T, N, Tool,
-// Target> turns the pair into a Euclidean residual that is zero exactly when the incidence holds (the
-// table in SingleManipulatorTarget.hpp), with an analytic Jacobian, and solveInverseKinematics minimises
-// 0.5 |r|^2 within the joint limits with the same bounded Gauss-Newton / Levenberg-Marquardt iteration
-// as for the pose. A task of fewer than six constraints leaves the Panda more redundancy than the pose's
-// one degree: the solution is one of many.
-//
-// The tutorials inverse_kinematics_<tool>_<target> are identical except for the Task below: the tool, the
-// target and the Euclidean incidence check. The target is built from the tool moved by the end-effector
-// motor of a random configuration, so that it is known to be reachable. The program checks the cost (zero
-// at that configuration, its Jacobian against central differences at the start), solves from the "ready"
-// configuration, and verifies the solution independently of gafro: the tool moved by the pose of the
-// Panda's Denavit-Hartenberg chain (Eigen only) lies on the target, by Euclidean geometry, and the
-// solution lies within the joint limits.
-
+// The tool point is brought onto a rail parallel to the y axis: two constraints (the residual
+// (1 - d d^T)(p - a) has three components, but its part along d is always zero); the tool point may slide
+// along the rail. How these tasks are built and solved: inverse_kinematics_example.hpp.
 #include "inverse_kinematics_example.hpp"
 
-// ---- The task: the tool in the end-effector frame, the target, and the Euclidean incidence check ----
-namespace
-{
-    using Tool = Point<double>;
-    using Target = Line<double>;
+#include <gafro/optimization.hpp>
 
-    // The tool: a point 5 cm beyond the TCP along the tool z axis, in the end-effector frame. (It lies on
-    // the axis of joint 7, which therefore does not move it: q7 keeps its start value.)
-    const Eigen::Vector3d tool_offset(0.0, 0.0, 0.05);
+#include <iostream>
 
-    struct Task
-    {
-        Point<double> tool{ Point<double>(tool_offset) };
-        Eigen::Vector3d a, b, u;  // two points of the target line and its unit direction
-        Target target;
-        std::string incidence_label = "distance of p from the line";
-
-        Task(const Robot &robot, const Vector7 &q_reference)
-        {
-            const Eigen::Vector3d x = robot.getEEMotor(q_reference).apply(tool).getEuclideanPoint();
-            u = Eigen::Vector3d::UnitY();
-            a = x - 0.2 * u;
-            b = x + 0.3 * u;
-            target = Line<double>(Point<double>(a), Point<double>(b));
-        }
-
-        void print() const
-        {
-            std::cout << "tool point in the EE frame: " << tool << "\n";
-            std::cout << "target line through " << str(a) << " and " << str(b) << ": " << target << "\n";
-        }
-
-        void checkTarget(ErrorLog &log) const
-        {
-            log.add("target line's direction", maxAbsDiff(target.getDirection(), u));
-            log.add("target line's closest point to the origin lies on it", distanceFromLine(target.getClosestPointToOrigin(), a, u));
-        }
-
-        /// The distance of the moved tool point p from the target line.
-        double incidenceError(const Eigen::Isometry3d &ee, bool verbose = false) const
-        {
-            const Eigen::Vector3d p = ee * tool_offset;
-            if (verbose)
-            {
-                std::cout << "moved tool point p = " << str(p) << ", at " << u.dot(p - a) << " m along the line from a\n";
-            }
-            return distanceFromLine(p, a, u);
-        }
-    };
-}  // namespace
-// ---- (end of the task) ----
+using namespace gafro;
+using examples::str;
 
 int main()
 {
-    return runInverseKinematicsExample<Task>("inverse_kinematics_point_line");
+    // The tool: a point 5 cm beyond the TCP along the tool z axis, in the end-effector frame.
+    const Point<double> tool(0.0, 0.0, 0.05);
+    // The target: the rail through where the reference configuration puts the tool point.
+    const Eigen::Vector3d x = examples::moved(examples::referenceConfiguration(), tool).getEuclideanPoint();
+    const Line<double> target(Point<double>(Eigen::Vector3d(x - 0.2 * Eigen::Vector3d::UnitY())), Point<double>(Eigen::Vector3d(x + 0.3 * Eigen::Vector3d::UnitY())));
+    std::cout << "tool point " << str(tool.getEuclideanPoint()) << " -> target line through " << str(target.getClosestPointToOrigin()) << " along "
+              << str(target.getDirection()) << "\n";
+
+    const InverseKinematicsResult<double, 7> result = examples::reach(tool, target);
+    const Point<double> p = examples::moved(result.q, tool);
+    std::cout << "tool point at the solution: " << str(p.getEuclideanPoint()) << ", distance from the line " << str(distance(p, target)) << " m\n";
+    return result.converged() ? 0 : 1;
 }

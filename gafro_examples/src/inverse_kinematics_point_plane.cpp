@@ -1,85 +1,29 @@
 // Tutorial 13 (point - plane): inverse kinematics of the Franka Emika Panda, a point of the tool onto a plane.
 //
-// The tool point is brought onto a tilted plane: one constraint, the signed distance n.p - delta.
-//
-// A pose fixes all six degrees of freedom of the end effector (tutorial 12). Many tasks ask for less: a
-// point of the tool on a line or a plane, the approach axis through a point. gafro states such a task as
-// the incidence of two primitives: a tool primitive, given in the end-effector frame and moved by the
-// forward kinematics M(q), and a target primitive in the base frame. SingleManipulatorTarget<T, N, Tool,
-// Target> turns the pair into a Euclidean residual that is zero exactly when the incidence holds (the
-// table in SingleManipulatorTarget.hpp), with an analytic Jacobian, and solveInverseKinematics minimises
-// 0.5 |r|^2 within the joint limits with the same bounded Gauss-Newton / Levenberg-Marquardt iteration
-// as for the pose. A task of fewer than six constraints leaves the Panda more redundancy than the pose's
-// one degree: the solution is one of many.
-//
-// The tutorials inverse_kinematics_<tool>_<target> are identical except for the Task below: the tool, the
-// target and the Euclidean incidence check. The target is built from the tool moved by the end-effector
-// motor of a random configuration, so that it is known to be reachable. The program checks the cost (zero
-// at that configuration, its Jacobian against central differences at the start), solves from the "ready"
-// configuration, and verifies the solution independently of gafro: the tool moved by the pose of the
-// Panda's Denavit-Hartenberg chain (Eigen only) lies on the target, by Euclidean geometry, and the
-// solution lies within the joint limits.
-
+// The tool point is brought onto a tilted plane: one constraint, the signed distance n.p - delta. How these
+// tasks are built and solved: inverse_kinematics_example.hpp.
 #include "inverse_kinematics_example.hpp"
 
-// ---- The task: the tool in the end-effector frame, the target, and the Euclidean incidence check ----
-namespace
-{
-    using Tool = Point<double>;
-    using Target = Plane<double>;
+#include <gafro/optimization.hpp>
 
-    // The tool: a point 5 cm beyond the TCP along the tool z axis, in the end-effector frame. (It lies on
-    // the axis of joint 7, which therefore does not move it: q7 keeps its start value.)
-    const Eigen::Vector3d tool_offset(0.0, 0.0, 0.05);
+#include <iostream>
 
-    struct Task
-    {
-        Point<double> tool{ Point<double>(tool_offset) };
-        Eigen::Vector3d x, s, t;  // a point of the plane and two directions in it
-        Target target;
-        std::string incidence_label = "distance of p from the plane";
-
-        Task(const Robot &robot, const Vector7 &q_reference)
-        {
-            x = robot.getEEMotor(q_reference).apply(tool).getEuclideanPoint();
-            s = Eigen::Vector3d(0.3, 0.0, 0.1);
-            t = Eigen::Vector3d(0.0, 0.3, -0.05);
-            target = Plane<double>(Point<double>(x), Point<double>(Eigen::Vector3d(x + s)), Point<double>(Eigen::Vector3d(x + t)));
-        }
-
-        Eigen::Vector3d normal() const
-        {
-            return s.cross(t).normalized();
-        }
-
-        void print() const
-        {
-            std::cout << "tool point in the EE frame: " << tool << "\n";
-            std::cout << "target plane through " << str(x) << " with normal " << str(normal()) << ": " << target << "\n";
-        }
-
-        void checkTarget(ErrorLog &log) const
-        {
-            log.add("target plane's normal", maxAbsDiff(target.getNormal(), normal()));
-            log.add("target plane's distance n.x", std::abs(target.getDistance() - normal().dot(x)));
-        }
-
-        /// The distance of the moved tool point p from the plane.
-        double incidenceError(const Eigen::Isometry3d &ee, bool verbose = false) const
-        {
-            const Eigen::Vector3d p = ee * tool_offset;
-            const double distance = normal().dot(p - x);
-            if (verbose)
-            {
-                std::cout << "moved tool point p = " << str(p) << ": signed distance from the plane " << distance << " m\n";
-            }
-            return std::abs(distance);
-        }
-    };
-}  // namespace
-// ---- (end of the task) ----
+using namespace gafro;
+using examples::str;
 
 int main()
 {
-    return runInverseKinematicsExample<Task>("inverse_kinematics_point_plane");
+    // The tool: a point 5 cm beyond the TCP along the tool z axis, in the end-effector frame.
+    const Point<double> tool(0.0, 0.0, 0.05);
+    // The target: a tilted plane through where the reference configuration puts the tool point.
+    const Eigen::Vector3d x = examples::moved(examples::referenceConfiguration(), tool).getEuclideanPoint();
+    const Plane<double> target(Point<double>(x), Point<double>(Eigen::Vector3d(x + Eigen::Vector3d(0.3, 0.0, 0.1))),
+                               Point<double>(Eigen::Vector3d(x + Eigen::Vector3d(0.0, 0.3, -0.05))));
+    std::cout << "tool point " << str(tool.getEuclideanPoint()) << " -> target plane, normal " << str(target.getNormal()) << ", distance "
+              << str(target.getDistance()) << "\n";
+
+    const InverseKinematicsResult<double, 7> result = examples::reach(tool, target);
+    const Point<double> p = examples::moved(result.q, tool);
+    std::cout << "tool point at the solution: " << str(p.getEuclideanPoint()) << ", distance from the plane " << str(distance(p, target)) << " m\n";
+    return result.converged() ? 0 : 1;
 }

@@ -1,77 +1,27 @@
 // Tutorial 13 (point - point): inverse kinematics of the Franka Emika Panda, a point of the tool onto a point.
 //
-// The tool point is brought onto a target point: three constraints, the residual p - x in metres. Only the
-// position of the tool point is prescribed; its orientation is free.
-//
-// A pose fixes all six degrees of freedom of the end effector (tutorial 12). Many tasks ask for less: a
-// point of the tool on a line or a plane, the approach axis through a point. gafro states such a task as
-// the incidence of two primitives: a tool primitive, given in the end-effector frame and moved by the
-// forward kinematics M(q), and a target primitive in the base frame. SingleManipulatorTarget<T, N, Tool,
-// Target> turns the pair into a Euclidean residual that is zero exactly when the incidence holds (the
-// table in SingleManipulatorTarget.hpp), with an analytic Jacobian, and solveInverseKinematics minimises
-// 0.5 |r|^2 within the joint limits with the same bounded Gauss-Newton / Levenberg-Marquardt iteration
-// as for the pose. A task of fewer than six constraints leaves the Panda more redundancy than the pose's
-// one degree: the solution is one of many.
-//
-// The tutorials inverse_kinematics_<tool>_<target> are identical except for the Task below: the tool, the
-// target and the Euclidean incidence check. The target is built from the tool moved by the end-effector
-// motor of a random configuration, so that it is known to be reachable. The program checks the cost (zero
-// at that configuration, its Jacobian against central differences at the start), solves from the "ready"
-// configuration, and verifies the solution independently of gafro: the tool moved by the pose of the
-// Panda's Denavit-Hartenberg chain (Eigen only) lies on the target, by Euclidean geometry, and the
-// solution lies within the joint limits.
-
+// Three constraints, the residual p - x in metres: the position of the tool point is prescribed, its
+// orientation is free. How these tasks are built and solved: inverse_kinematics_example.hpp.
 #include "inverse_kinematics_example.hpp"
 
-// ---- The task: the tool in the end-effector frame, the target, and the Euclidean incidence check ----
-namespace
-{
-    using Tool = Point<double>;
-    using Target = Point<double>;
+#include <gafro/optimization.hpp>
 
-    // The tool: a point 5 cm beyond the TCP along the tool z axis, in the end-effector frame. (It lies on
-    // the axis of joint 7, which therefore does not move it: q7 keeps its start value.)
-    const Eigen::Vector3d tool_offset(0.0, 0.0, 0.05);
+#include <iostream>
 
-    struct Task
-    {
-        Point<double> tool{ Point<double>(tool_offset) };
-        Eigen::Vector3d x;  // the target point
-        Target target;
-        std::string incidence_label = "|p - x|";
-
-        Task(const Robot &robot, const Vector7 &q_reference)
-        {
-            x = robot.getEEMotor(q_reference).apply(tool).getEuclideanPoint();
-            target = Point<double>(x);
-        }
-
-        void print() const
-        {
-            std::cout << "tool point in the EE frame: " << tool << "\n";
-            std::cout << "target point: " << target << " at " << str(x) << "\n";
-        }
-
-        void checkTarget(ErrorLog &log) const
-        {
-            log.add("target point's Euclidean point", maxAbsDiff(target.getEuclideanPoint(), x));
-        }
-
-        /// The distance of the moved tool point p from the target point.
-        double incidenceError(const Eigen::Isometry3d &ee, bool verbose = false) const
-        {
-            const Eigen::Vector3d p = ee * tool_offset;
-            if (verbose)
-            {
-                std::cout << "moved tool point p = " << str(p) << ", target point x = " << str(x) << "\n";
-            }
-            return (p - x).norm();
-        }
-    };
-}  // namespace
-// ---- (end of the task) ----
+using namespace gafro;
+using examples::str;
 
 int main()
 {
-    return runInverseKinematicsExample<Task>("inverse_kinematics_point_point");
+    // The tool: a point 5 cm beyond the TCP along the tool z axis, in the end-effector frame. It lies on the
+    // axis of joint 7, which therefore does not move it.
+    const Point<double> tool(0.0, 0.0, 0.05);
+    // The target: where the reference configuration puts the tool point.
+    const Point<double> target = examples::moved(examples::referenceConfiguration(), tool);
+    std::cout << "tool point " << str(tool.getEuclideanPoint()) << " -> target point " << str(target.getEuclideanPoint()) << "\n";
+
+    const InverseKinematicsResult<double, 7> result = examples::reach(tool, target);
+    const Point<double> p = examples::moved(result.q, tool);
+    std::cout << "tool point at the solution: " << str(p.getEuclideanPoint()) << ", distance from the target " << str(distance(p, target)) << " m\n";
+    return result.converged() ? 0 : 1;
 }

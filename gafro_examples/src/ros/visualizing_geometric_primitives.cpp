@@ -19,7 +19,7 @@
 
 #include <gafro/gafro.hpp>
 #include <gafro_ros/conversions.hpp>
-#include <gafro/robot.hpp>
+#include <gafro/optimization.hpp>
 #include <gafro_ros/inverse_kinematics_solver.hpp>
 #include <gafro_ros/joint_state.hpp>
 #include <gafro_ros/robot_description.hpp>
@@ -28,14 +28,41 @@
 #include <sensor_msgs/JointState.h>
 #include <visualization_msgs/Marker.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-
-#include "../example_support.hpp"
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
 
 namespace
 {
+    /// The Panda's tool centre point from its published modified DH parameters (Craig's convention,
+    /// T_i = Rx(alpha_i) Tx(a_i) Rz(q_i) Tz(d_i)), followed by the flange (0.107 m) and the TCP (0.1034 m)
+    /// along z: the Eigen-only reference of --check.
+    Eigen::Isometry3d dhPose(const Eigen::Matrix<double, 7, 1> &q)
+    {
+        constexpr double h = 0.5 * std::numbers::pi;
+        const double a[7] = { 0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088 };
+        const double d[7] = { 0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0 };
+        const double alpha[7] = { 0.0, -h, h, h, -h, h, h };
+        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+        for (int i = 0; i < 7; ++i)
+        {
+            t.rotate(Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()));
+            t.translate(Eigen::Vector3d(a[i], 0.0, 0.0));
+            t.rotate(Eigen::AngleAxisd(q(i), Eigen::Vector3d::UnitZ()));
+            t.translate(Eigen::Vector3d(0.0, 0.0, d[i]));
+        }
+        t.translate(Eigen::Vector3d(0.0, 0.0, 0.107 + 0.1034));
+        return t;
+    }
+
     using gafro::Point;
     using Vector3 = Eigen::Vector3d;
 
@@ -130,17 +157,20 @@ namespace
     int check()
     {
         const gafro_ros::ManipulatorSolver solver(gafro::loadSystem<double>(gafro::robotDirectory() + "/panda.yaml"), "panda_hand_tcp_joint");
-        examples::ErrorLog log;
+        double max_error = 0.0;
         for (const Task &task : tasks())
         {
             const auto s = solver.solve(task.tool, task.target, ready(), options());
             std::cout << task.name << ": " << s.status << ", residual " << s.residual << ", " << s.iterations << " iterations\n";
-            const Eigen::Isometry3d pose = examples::dhPose(s.q.head<7>());
+            const Eigen::Isometry3d pose = dhPose(s.q.head<7>());
             const bool inside = ((s.q - solver.getJointLimitsMin()).array() >= 0).all() && ((solver.getJointLimitsMax() - s.q).array() >= 0).all();
-            log.add(task.name + ": Euclidean incidence at the DH pose", s.success() && inside ? task.error(pose.translation(), pose.linear().col(2)) : NAN);
+            // A failed solve, or one outside the limits, counts as an infinite error.
+            const double error = s.success() && inside ? task.error(pose.translation(), pose.linear().col(2)) : std::numeric_limits<double>::infinity();
+            std::cout << "  verify " << task.name << ": Euclidean incidence at the DH pose: " << error << "\n";
+            max_error = std::isnan(error) ? std::numeric_limits<double>::infinity() : std::max(max_error, error);
         }
-        std::cout << "check visualizing_geometric_primitives: max error " << log.max_error << "\n";
-        return log.max_error < 1e-6 ? 0 : 1;
+        std::cout << "check visualizing_geometric_primitives: max error " << max_error << "\n";
+        return max_error < 1e-6 ? 0 : 1;
     }
 }  // namespace
 

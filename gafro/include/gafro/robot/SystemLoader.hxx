@@ -53,7 +53,7 @@ namespace gafro
             return configured;
         }
         const fs::path header = fs::path(__FILE__).parent_path();
-        for (const fs::path candidate : { header / ".." / ".." / ".." / "share" / "gafro" / "robots", header / ".." / ".." / ".." / "robots" })
+        for (const fs::path &candidate : { header / ".." / ".." / ".." / "share" / "gafro" / "robots", header / ".." / ".." / ".." / "robots" })
         {
             if (holds_robots(candidate))
             {
