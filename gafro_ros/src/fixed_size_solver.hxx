@@ -2,7 +2,7 @@
 // by CMake) so that the seven sizes compile in parallel.
 #pragma once
 
-#include <gafro/robot.hpp>
+#include <gafro/optimization.hpp>
 #include <limits>
 #include <gafro_ros/inverse_kinematics_solver.hpp>
 
