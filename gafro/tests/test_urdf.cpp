@@ -213,7 +213,7 @@ TEST(UrdfLoader, MalformedDescriptionsGiveClearErrors)
 TEST(UrdfLoader, MissingFileIsAnError)
 {
     EXPECT_THROW(
-     (void) {
+      {
           try
           {
               loadSystemFromUrdf<double>("/nonexistent/robot.urdf");
