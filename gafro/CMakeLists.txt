@@ -71,6 +71,55 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gafroConfig.cmake ${CMAKE_CURRENT_BINA
 configure_file(cmake/gafro.pc.in ${CMAKE_CURRENT_BINARY_DIR}/gafro.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gafro.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 
+# Python bindings (pybind11; Debian: pybind11-dev, python3-dev, python3-numpy): the module `gafro`, built when pybind11
+# and the interpreter's headers are found. The interpreter is the one given (PYTHON_EXECUTABLE, as catkin sets it), else
+# the first python3 that can import numpy: one first on PATH without it (a pyenv or conda interpreter) is passed over.
+if(NOT DEFINED PYTHON_EXECUTABLE)
+  if(DEFINED Python3_EXECUTABLE)
+    set(PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE FILEPATH "The Python interpreter of the gafro module")
+  else()
+    find_program(GAFRO_PATH_PYTHON3 python3)
+    foreach(candidate IN ITEMS ${GAFRO_PATH_PYTHON3} /usr/bin/python3)
+      if(EXISTS "${candidate}")
+        execute_process(COMMAND "${candidate}" -c "import numpy" RESULT_VARIABLE imports OUTPUT_QUIET ERROR_QUIET)
+        if(imports EQUAL 0)
+          set(PYTHON_EXECUTABLE "${candidate}" CACHE FILEPATH "The Python interpreter of the gafro module")
+          break()
+        endif()
+      endif()
+    endforeach()
+  endif()
+endif()
+set(GAFRO_PYTHON_HEADERS_FOUND OFF)
+if(DEFINED PYTHON_EXECUTABLE)
+  execute_process(COMMAND "${PYTHON_EXECUTABLE}" -c "import sysconfig; print(sysconfig.get_paths()['include'])"
+    OUTPUT_VARIABLE GAFRO_PYTHON_INCLUDE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(GAFRO_PYTHON_INCLUDE AND EXISTS "${GAFRO_PYTHON_INCLUDE}/Python.h")
+    set(GAFRO_PYTHON_HEADERS_FOUND ON)
+  endif()
+endif()
+if(GAFRO_PYTHON_HEADERS_FOUND)
+  # catkin defines PYTHON_VERSION (the version it asks for); pybind11 reads its own variable.
+  if(DEFINED PYTHON_VERSION AND NOT DEFINED PYBIND11_PYTHON_VERSION)
+    set(PYBIND11_PYTHON_VERSION "${PYTHON_VERSION}")
+  endif()
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  set(GAFRO_PYTHON_DEFAULT ON)
+else()
+  set(GAFRO_PYTHON_DEFAULT OFF)
+endif()
+option(GAFRO_BUILD_PYTHON "Build the Python module gafro (needs pybind11 and the Python headers)" ${GAFRO_PYTHON_DEFAULT})
+if(GAFRO_BUILD_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "gafro: GAFRO_BUILD_PYTHON is ON but pybind11 or the headers of ${PYTHON_EXECUTABLE} were not found "
+                      "(pybind11-dev, python3-dev)")
+elseif(GAFRO_BUILD_PYTHON)
+  message(STATUS "gafro: pybind11 found, the Python module gafro is built for ${PYTHON_EXECUTABLE}")
+else()
+  message(STATUS "gafro: the Python module is not built (pybind11-dev, python3-dev, python3-numpy)")
+endif()
+
 option(GAFRO_BUILD_TESTS "Build the gafro tests" ON)
 # The benchmarks are built only on request (scripts/run_benchmarks.sh asks): they are no test.
 option(GAFRO_BUILD_BENCHMARKS "Build the gafro benchmarks (needs Google Benchmark)" OFF)
@@ -80,6 +129,11 @@ if(GAFRO_BUILD_TESTS AND (NOT GAFRO_CATKIN OR CATKIN_ENABLE_TESTING))
     enable_testing()
   endif()
   add_subdirectory(tests)
+endif()
+
+# After the tests: the module's pytest suite joins them.
+if(GAFRO_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(GAFRO_BUILD_BENCHMARKS)

@@ -157,3 +157,70 @@ if(NOT DEFINED CATKIN_ENABLE_TESTING OR CATKIN_ENABLE_TESTING)
     roslaunch_add_file_check(launch)
   endif()
 endif()
+
+# The tutorials in Python: python/<tutorial>.py for each C++ tutorial, run with the Python module gafro;
+# example_support.py and inverse_kinematics_example.py are the modules they share. Every other script must be
+# one of GAFRO_PYTHON_EXAMPLES, each of which has a test: a script without a test, or a tutorial without a
+# script, fails the configuration.
+set(GAFRO_PYTHON_EXAMPLES ${GAFRO_TUTORIALS})
+file(GLOB GAFRO_PYTHON_EXAMPLE_SCRIPTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/python CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/python/*.py)
+list(REMOVE_ITEM GAFRO_PYTHON_EXAMPLE_SCRIPTS example_support.py inverse_kinematics_example.py)
+list(TRANSFORM GAFRO_PYTHON_EXAMPLE_SCRIPTS REPLACE "\\.py$" "")
+set(untested ${GAFRO_PYTHON_EXAMPLE_SCRIPTS})
+list(REMOVE_ITEM untested ${GAFRO_PYTHON_EXAMPLES})
+set(missing ${GAFRO_PYTHON_EXAMPLES})
+list(REMOVE_ITEM missing ${GAFRO_PYTHON_EXAMPLE_SCRIPTS})
+if(untested OR missing)
+  message(FATAL_ERROR "gafro_examples: every script in python/ is a tutorial with a test (GAFRO_PYTHON_EXAMPLES); "
+                      "without a test: '${untested}', without a script: '${missing}'")
+endif()
+
+# Each script prints the lesson of its C++ namesake: its test requires exit code 0, the C++ tutorial's lines
+# above and, where that is not among them, the script's last line, below.
+set(GAFRO_PYTHON_EXAMPLE_OUTPUT_multivector "<P ~P>_0 of Point(1, 2, 3) = 0")
+set(GAFRO_PYTHON_EXAMPLE_OUTPUT_geometric_primitives "Sphere(Point(c), r) = -1 e0123 - 2 e012i - 1 e013i - 0.5 e023i - 1.5 e123i")
+set(GAFRO_PYTHON_EXAMPLE_OUTPUT_versor_log_exp_map "dilator D = exp(0.5 log(2) e0i) = 1.0607 + 0.3536 e0i,  log 0.6931,  scale 2")
+set(GAFRO_PYTHON_EXAMPLE_OUTPUT_versors_transforming_geometric_primitives "weight of the scaled point: 0.5   (1 / s)")
+set(GAFRO_PYTHON_EXAMPLE_OUTPUT_create_manipulator_from_code "gravity torques, gravity along -z: (0, 0)")
+set(GAFRO_PYTHON_EXAMPLE_OUTPUT_inverse_kinematics "100 of 100 reached" "largest difference of the reached and the target matrices: 0")
+
+# Where the module is: GAFRO_PYTHON_MODULE_DIR when given (the directory that holds the package directory
+# gafro/, as PYTHONPATH takes it); else where this build puts it (the target _gafro of the gafro package in
+# the same catkin workspace, built into that package directory); else, under catkin, the devel space's Python
+# directory when gafro was built there before. Against an installed gafro the module is where the
+# interpreter finds it, if anywhere: the Python tutorials are not tested then.
+set(GAFRO_EXAMPLES_PYTHON_PATH)
+if(DEFINED GAFRO_PYTHON_MODULE_DIR)
+  set(GAFRO_EXAMPLES_PYTHON_PATH "${GAFRO_PYTHON_MODULE_DIR}")
+elseif(TARGET _gafro)
+  get_target_property(package_directory _gafro LIBRARY_OUTPUT_DIRECTORY)
+  get_filename_component(GAFRO_EXAMPLES_PYTHON_PATH "${package_directory}" DIRECTORY)
+elseif(DEFINED CATKIN_DEVEL_PREFIX AND EXISTS "${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION}/gafro/__init__.py")
+  set(GAFRO_EXAMPLES_PYTHON_PATH "${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION}")
+endif()
+# The interpreter the module was built for (PYTHON_EXECUTABLE, as catkin and the gafro package set it), else python3.
+if(DEFINED PYTHON_EXECUTABLE)
+  set(GAFRO_EXAMPLES_PYTHON "${PYTHON_EXECUTABLE}")
+else()
+  find_program(GAFRO_EXAMPLES_PYTHON python3 HINTS /usr/bin)
+endif()
+
+if(NOT DEFINED CATKIN_ENABLE_TESTING OR CATKIN_ENABLE_TESTING)
+  if(NOT GAFRO_EXAMPLES_PYTHON_PATH)
+    message(STATUS "gafro_examples: the Python module gafro is not built here (set GAFRO_PYTHON_MODULE_DIR to the "
+                   "directory that holds it): the Python tutorials are not tested")
+  elseif(NOT GAFRO_EXAMPLES_PYTHON)
+    message(STATUS "gafro_examples: no Python interpreter found: the Python tutorials are not tested")
+  else()
+    foreach(example IN LISTS GAFRO_PYTHON_EXAMPLES)
+      add_test(NAME gafro_example_python_${example}
+        COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${GAFRO_EXAMPLES_PYTHON};${CMAKE_CURRENT_SOURCE_DIR}/python/${example}.py"
+                -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_output.cmake
+                -- ${GAFRO_EXAMPLE_OUTPUT_${example}} ${GAFRO_PYTHON_EXAMPLE_OUTPUT_${example}})
+      # The scripts leave no bytecode in the source tree.
+      set_tests_properties(gafro_example_python_${example} PROPERTIES
+        ENVIRONMENT "PYTHONPATH=${GAFRO_EXAMPLES_PYTHON_PATH};PYTHONDONTWRITEBYTECODE=1")
+    endforeach()
+  endif()
+endif()

@@ -13,6 +13,8 @@ PACKAGES=(
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs
   # gafro_rviz_plugins and the ROS example; headless rviz (tests, screenshots): Xvfb, Mesa's software GL, ImageMagick
   librviz-dev libvisualization-msgs-dev python3-rospy python3-numpy xvfb libgl1-mesa-dri imagemagick
+  # the Python module gafro and its tests
+  pybind11-dev python3-dev python3-pytest
 )
 
 missing=()

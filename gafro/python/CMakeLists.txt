@@ -1,0 +1,111 @@
+# The Python module `gafro` (pybind11): a package directory gafro/ holding __init__.py and the extension _gafro.
+# Under catkin it is built into the devel space's Python directory (on PYTHONPATH after `source devel/setup.bash`);
+# standalone into <build>/python (PYTHONPATH=<build>/python). Both install to the Python directory of the prefix.
+#
+# The bindings are split into translation units that build in parallel. The manipulators (1 to 7 joints) and their
+# inverse kinematics are plain C++: an object library that includes no pybind11 (whose inline core costs every unit
+# that includes it several seconds), a few sizes per unit (most of a unit's time goes to the algebra they share).
+
+set(GAFRO_PYTHON_MODEL_SOURCES
+  src/manipulator_dof_1_2_3.cpp
+  src/manipulator_dof_4_5_6_7.cpp
+  src/inverse_kinematics_dof_1_2_3_4.cpp
+  src/inverse_kinematics_dof_5_6_7.cpp)
+set(GAFRO_PYTHON_BINDING_SOURCES
+  src/module.cpp
+  src/algebra.cpp
+  src/primitives.cpp
+  src/versors.cpp
+  src/robot.cpp
+  src/optimization.cpp)
+
+add_library(_gafro_models OBJECT ${GAFRO_PYTHON_MODEL_SOURCES})
+target_link_libraries(_gafro_models PRIVATE gafro::gafro)
+set_target_properties(_gafro_models PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_precompile_headers(_gafro_models PRIVATE <gafro/optimization.hpp>)
+
+add_library(_gafro_bindings OBJECT ${GAFRO_PYTHON_BINDING_SOURCES})
+target_link_libraries(_gafro_bindings PRIVATE pybind11::module gafro::gafro)
+if(GAFRO_HAS_URDF)
+  target_link_libraries(_gafro_bindings PRIVATE gafro::urdf)
+  target_compile_definitions(_gafro_bindings PRIVATE GAFRO_PYTHON_HAS_URDF)
+endif()
+set_target_properties(_gafro_bindings PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# The headers of pybind11 and gafro are parsed once for all binding units.
+target_precompile_headers(_gafro_bindings PRIVATE <pybind11/numpy.h> <pybind11/pybind11.h> <pybind11/stl.h> <gafro/optimization.hpp>)
+
+# The computations' objects come first on the link line: a template function that both they (-O3) and the glue (-Os)
+# instantiate is then linked from them (the linker keeps the first copy), and the kinematics run at C++ speed.
+pybind11_add_module(_gafro MODULE NO_EXTRAS $<TARGET_OBJECTS:_gafro_models> $<TARGET_OBJECTS:_gafro_bindings>)
+target_link_libraries(_gafro PRIVATE gafro::gafro)
+if(GAFRO_HAS_URDF)
+  target_link_libraries(_gafro PRIVATE gafro::urdf)
+endif()
+
+# Flags. The computations (manipulators, inverse kinematics) have the build type's flags, and -O3 -DNDEBUG when no build
+# type is chosen (a plain `cmake -S gafro -B build`). The binding units hold glue code, where size matters more than
+# speed: -Os except in Debug builds (pybind11's OPT_SIZE). The flags are recorded for the benchmark (gafro._benchmark.flags).
+get_property(GAFRO_PYTHON_MULTI_CONFIG GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" GAFRO_PYTHON_BUILD_TYPE)
+if(NOT GAFRO_PYTHON_MULTI_CONFIG AND NOT CMAKE_BUILD_TYPE)
+  target_compile_options(_gafro_models PRIVATE -O3 -DNDEBUG)
+  target_compile_options(_gafro_bindings PRIVATE -Os -DNDEBUG)
+  set(GAFRO_PYTHON_MODEL_FLAGS "${CMAKE_CXX_FLAGS} -O3 -DNDEBUG (no build type: the module's default)")
+  set(GAFRO_PYTHON_GLUE_FLAGS "${CMAKE_CXX_FLAGS} -Os -DNDEBUG")
+else()
+  target_compile_options(_gafro_bindings PRIVATE $<$<NOT:$<CONFIG:Debug>>:-Os>)
+  set(GAFRO_PYTHON_MODEL_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GAFRO_PYTHON_BUILD_TYPE}} (build type ${CMAKE_BUILD_TYPE})")
+  if(GAFRO_PYTHON_BUILD_TYPE STREQUAL "DEBUG")
+    set(GAFRO_PYTHON_GLUE_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_DEBUG}")
+  else()
+    set(GAFRO_PYTHON_GLUE_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GAFRO_PYTHON_BUILD_TYPE}} -Os")
+  endif()
+endif()
+string(STRIP "${GAFRO_PYTHON_MODEL_FLAGS}" GAFRO_PYTHON_MODEL_FLAGS)
+string(STRIP "${GAFRO_PYTHON_GLUE_FLAGS}" GAFRO_PYTHON_GLUE_FLAGS)
+set(GAFRO_PYTHON_FLAG_TEXT "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}; computations: ${GAFRO_PYTHON_MODEL_FLAGS}; bindings: ${GAFRO_PYTHON_GLUE_FLAGS}")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/generated/gafro_python_flags.hpp"
+  "// Written at configure time: the flags the module was built with.\n#define GAFRO_PYTHON_FLAGS \"${GAFRO_PYTHON_FLAG_TEXT}\"\n")
+target_include_directories(_gafro_bindings PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+string(TOUPPER "${CMAKE_BUILD_TYPE}" GAFRO_PYTHON_BUILD_TYPE_UPPER)
+if(NOT GAFRO_PYTHON_BUILD_TYPE_UPPER MATCHES "DEBUG|RELWITHDEBINFO")
+  pybind11_strip(_gafro)
+endif()
+
+# Where the package directory is built and installed.
+if(GAFRO_CATKIN)
+  set(GAFRO_PYTHON_PATH "${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION}")
+  set(GAFRO_PYTHON_INSTALL_DIR "${CATKIN_GLOBAL_PYTHON_DESTINATION}")
+else()
+  set(GAFRO_PYTHON_PATH "${CMAKE_CURRENT_BINARY_DIR}")
+  set(GAFRO_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where `cmake --install` puts the Python package gafro, relative to the prefix")
+endif()
+set(GAFRO_PYTHON_PACKAGE_DIR "${GAFRO_PYTHON_PATH}/gafro")
+set_target_properties(_gafro PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${GAFRO_PYTHON_PACKAGE_DIR}")
+configure_file(gafro/__init__.py "${GAFRO_PYTHON_PACKAGE_DIR}/__init__.py" COPYONLY)
+
+# Installed, the package finds the installed robot files relative to itself.
+file(RELATIVE_PATH GAFRO_PYTHON_ROBOT_DIRECTORY "/prefix/${GAFRO_PYTHON_INSTALL_DIR}/gafro" "/prefix/${CMAKE_INSTALL_DATADIR}/gafro/robots")
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/installation/_installation.py"
+  "# Written at configure time for the installed package: the robot files relative to this directory.\n"
+  "robot_directory = \"${GAFRO_PYTHON_ROBOT_DIRECTORY}\"\n")
+# OPTIONAL: an installation of the headers alone (cmake --install before any build) does not need the module built.
+install(TARGETS _gafro LIBRARY DESTINATION "${GAFRO_PYTHON_INSTALL_DIR}/gafro" OPTIONAL)
+install(FILES gafro/__init__.py "${CMAKE_CURRENT_BINARY_DIR}/installation/_installation.py" DESTINATION "${GAFRO_PYTHON_INSTALL_DIR}/gafro")
+
+# The pytest suite, a CTest test in both builds; it runs the module just built (and fails when it cannot import it).
+if(GAFRO_BUILD_TESTS AND (NOT GAFRO_CATKIN OR CATKIN_ENABLE_TESTING))
+  set(GAFRO_PYTHON_TEST_ENVIRONMENT
+    "PYTHONPATH=${GAFRO_PYTHON_PATH}" "PYTHONDONTWRITEBYTECODE=1" "GAFRO_PYTHON_MODULE_DIRECTORY=${GAFRO_PYTHON_PACKAGE_DIR}")
+  # A module built with AddressSanitizer (scripts/run_sanitizers.sh) loads into the uninstrumented interpreter only
+  # with the sanitizer's runtime preloaded; the interpreter's own allocations at exit are no leaks of the module.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so OUTPUT_VARIABLE GAFRO_PYTHON_ASAN_RUNTIME
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND GAFRO_PYTHON_TEST_ENVIRONMENT "LD_PRELOAD=${GAFRO_PYTHON_ASAN_RUNTIME}" "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1")
+  endif()
+  add_test(NAME gafro_python_tests
+    COMMAND "${PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
+  set_tests_properties(gafro_python_tests PROPERTIES ENVIRONMENT "${GAFRO_PYTHON_TEST_ENVIRONMENT}")
+endif()

@@ -1,0 +1,491 @@
+// The general multivector (all 32 blades), the blades, the products of general multivectors, and the interface
+// every algebra class shares. Every product of two different bound types goes through here, so the 32 x 32
+// product tables and the shared methods are compiled once; each class only adds its own constructors and accessors.
+#include "common.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace gafro_python
+{
+    Full combine(Operation operation, const Full &a, const Full &b)
+    {
+        switch (operation)
+        {
+            case Operation::geometric:
+                return Full(a * b);
+            case Operation::outer:
+                return Full(a ^ b);
+            case Operation::inner:
+                return Full(a | b);
+            case Operation::left_contraction:
+                return Full(gafro::leftContraction(a, b));
+            case Operation::right_contraction:
+                return Full(gafro::rightContraction(a, b));
+            case Operation::sum:
+                return Full(a.vector() + b.vector());
+            case Operation::difference:
+                return Full(a.vector() - b.vector());
+        }
+        throw std::logic_error("combine: unknown operation");
+    }
+
+    Full dualOf(const Full &x)
+    {
+        return Full(x.dual());
+    }
+
+    Full gradePart(const Full &x, int g)
+    {
+        if (g < 0 || g > 5)
+        {
+            throw py::value_error("grade: g = " + std::to_string(g) + " is not a grade of the algebra (0 to 5)");
+        }
+        Full out;
+        for (int b = 0; b < gafro::blades::count; ++b)
+        {
+            if (gafro::grade(b) == g)
+            {
+                out.vector()(b) = x.vector()(b);
+            }
+        }
+        return out;
+    }
+
+    std::string coefficientText(const double *coefficients, const AlgebraType &type)
+    {
+        // The format of gafro's operator<< for multivectors.
+        std::ostringstream s;
+        bool first = true;
+        for (int k = 0; k < type.size; ++k)
+        {
+            const double c = coefficients[k];
+            if (c == 0)
+            {
+                continue;
+            }
+            if (!first)
+            {
+                s << (c < 0 ? " - " : " + ");
+            }
+            else if (c < 0)
+            {
+                s << "-";
+            }
+            s << std::abs(c);
+            if (type.blades[k] != gafro::blades::scalar)
+            {
+                s << " " << gafro::bladeName(type.blades[k]);
+            }
+            first = false;
+        }
+        if (first)
+        {
+            s << "0";
+        }
+        return s.str();
+    }
+
+    namespace
+    {
+        template <class F, class... Extra>
+        void method(py::handle cls, const char *name, F f, const Extra &...extra)
+        {
+            py::setattr(cls, name,
+                        py::cpp_function(std::move(f), py::name(name), py::is_method(cls), py::sibling(py::getattr(cls, name, py::none())), extra...));
+        }
+
+        template <class F, class... Extra>
+        void staticMethod(py::handle cls, const char *name, F f, const Extra &...extra)
+        {
+            py::setattr(cls, name,
+                        py::staticmethod(py::cpp_function(std::move(f), py::name(name), py::scope(cls),
+                                                          py::sibling(py::getattr(cls, name, py::none())), extra...)));
+        }
+
+        py::object notImplemented()
+        {
+            return py::reinterpret_borrow<py::object>(Py_NotImplemented);
+        }
+
+        Full toFullOf(const AlgebraType &type, py::handle self)
+        {
+            const double *data = type.data(self);
+            Full f;
+            for (int k = 0; k < type.size; ++k)
+            {
+                f.vector()(type.blades[k]) = data[k];
+            }
+            return f;
+        }
+
+        /// The blades of `type` from a general multivector; the others are dropped.
+        py::object restricted(const AlgebraType &type, const Full &f)
+        {
+            double coefficients[32];
+            for (int k = 0; k < type.size; ++k)
+            {
+                coefficients[k] = f.vector()(type.blades[k]);
+            }
+            return type.create(coefficients);
+        }
+
+        int storageIndex(const AlgebraType &type, py::handle blade)
+        {
+            const int b = toBlade(blade, "blade");
+            for (int k = 0; k < type.size; ++k)
+            {
+                if (type.blades[k] == b)
+                {
+                    return k;
+                }
+            }
+            std::string list;
+            for (int k = 0; k < type.size; ++k)
+            {
+                list += (list.empty() ? "" : ", ") + gafro::bladeName(type.blades[k]);
+            }
+            throw py::value_error(type.name + " has no blade " + gafro::bladeName(b) + "; its blades are " + list);
+        }
+
+        std::string textOf(const AlgebraType &type, py::handle self)
+        {
+            return coefficientText(type.data(self), type);
+        }
+
+        Full scalarMultivector(double value)
+        {
+            Full f;
+            f.vector()(0) = value;
+            return f;
+        }
+
+        Full requireMultivector(py::handle value, const char *argument)
+        {
+            if (const auto full = asFull(value))
+            {
+                return *full;
+            }
+            throw py::type_error(std::string(argument) + ": expected a multivector (Multivector, Point, Motor, ...), got " + describe(value));
+        }
+
+        Full construct(py::handle value)
+        {
+            if (const auto full = asFull(value))
+            {
+                return *full;
+            }
+            if (py::isinstance<py::dict>(value))
+            {
+                Full f;
+                for (const auto &[blade, coefficient] : py::reinterpret_borrow<py::dict>(value))
+                {
+                    f.vector()(toBlade(blade, "blade")) = toScalar(coefficient, "coefficient");
+                }
+                return f;
+            }
+            if (const auto scalar = asScalar(value))
+            {
+                return scalarMultivector(*scalar);
+            }
+            Full f;
+            f.vector() = toEigen<32>(value, "coefficients");
+            return f;
+        }
+
+    }  // namespace
+
+    void defineMultivectorInterface(py::handle cls, const AlgebraType &type)
+    {
+        const AlgebraType *t = &type;
+        // numpy defers to these classes' operators (array * motor is not an elementwise object product).
+        py::setattr(cls, "__array_ufunc__", py::none());
+        py::setattr(cls, "size", py::int_(type.size));
+
+        staticMethod(
+          cls, "bladeList", [t] { return std::vector<int>(t->blades.begin(), t->blades.begin() + t->size); },
+          py::doc("The stored blades (bitmasks: e0 = 1, e1 = 2, e2 = 4, e3 = 8, ei = 16), in storage order."));
+        staticMethod(
+          cls, "fromVector",
+          [t](py::handle coefficients) {
+              const auto array = toArray(coefficients, "coefficients");
+              requireShape(array, { t->size }, "coefficients");
+              return t->create(array.data());
+          },
+          py::arg("coefficients"), py::doc("From the coefficients of the stored blades, in the order of bladeList()."));
+        method(
+          cls, "vector",
+          [t](py::handle self) {
+              // A view of the coefficients: writing to it changes the object, as C++'s vector() reference does.
+              return py::array_t<double>({ static_cast<py::ssize_t>(t->size) }, { static_cast<py::ssize_t>(sizeof(double)) }, t->data(self), self);
+          },
+          py::doc("The coefficients in the order of bladeList(), as a numpy view of this object's storage."));
+        method(
+          cls, "get", [t](py::handle self, py::handle blade) { return t->data(self)[storageIndex(*t, blade)]; }, py::arg("blade"),
+          py::doc("The coefficient of a blade, by bitmask (gafro.blades.e12) or name ('e12')."));
+        method(
+          cls, "set", [t](py::handle self, py::handle blade, py::handle value) { t->data(self)[storageIndex(*t, blade)] = toScalar(value, "value"); },
+          py::arg("blade"), py::arg("value"));
+        method(cls, "__getitem__", [t](py::handle self, py::handle blade) { return t->data(self)[storageIndex(*t, blade)]; });
+        method(cls, "__setitem__",
+               [t](py::handle self, py::handle blade, py::handle value) { t->data(self)[storageIndex(*t, blade)] = toScalar(value, "value"); });
+        method(cls, "__len__", [t](py::handle) { return t->size; });
+
+        method(
+          cls, "reverse",
+          [t](py::handle self) {
+              double c[32];
+              const double *d = t->data(self);
+              for (int k = 0; k < t->size; ++k)
+              {
+                  c[k] = gafro::detail::reverseSign(t->blades[k]) * d[k];
+              }
+              return t->create(c);
+          },
+          py::doc("~X: each blade of grade g times (-1)^(g(g-1)/2), as this type."));
+        method(
+          cls, "inverse",
+          [t](py::handle self) {
+              const Full x = toFullOf(*t, self);
+              const Full y = x.inverse();
+              const double largest = y.maxAbsCoefficient();
+              for (int b = 0; b < gafro::blades::count; ++b)
+              {
+                  if (!((t->mask >> b) & 1u) && std::abs(y.vector()(b)) > gafro::Tolerance<double>::degenerate() * largest)
+                  {
+                      throw std::domain_error("Multivector::inverse: the inverse of " + textOf(*t, self) + " has the blade " + gafro::bladeName(b) +
+                                              ", which this type does not store; convert to a type with all 32 blades first");
+                  }
+              }
+              return restricted(*t, y);
+          },
+          py::doc("X^-1 with X X^-1 = 1, as this type; ValueError when X is not invertible or its inverse has blades this type does not store."));
+        method(
+          cls, "dual", [t](py::handle self) { return dualOf(toFullOf(*t, self)); }, py::doc("X I^-1 with I = e0123i, as a Multivector."));
+        method(
+          cls, "grade", [t](py::handle self, int g) { return gradePart(toFullOf(*t, self), g); }, py::arg("g"),
+          py::doc("The part of grade g, as a Multivector."));
+        method(
+          cls, "squaredNorm", [t](py::handle self) { return toFullOf(*t, self).squaredNorm(); },
+          py::doc("<X ~X>_0 (it can be negative or zero in CGA)."));
+        method(
+          cls, "norm", [t](py::handle self) { return toFullOf(*t, self).norm(); }, py::doc("sqrt(|<X ~X>_0|)."));
+        method(
+          cls, "normalized",
+          [t](py::handle self) {
+              const Full x = toFullOf(*t, self);
+              const double n = x.norm();
+              if (!(n > gafro::Tolerance<double>::degenerate() * x.maxAbsCoefficient()))
+              {
+                  throw std::domain_error("Multivector::normalized: |<X ~X>_0| is zero for " + textOf(*t, self) +
+                                          " (null multivectors such as points have no such norm)");
+              }
+              double c[32];
+              const double *d = t->data(self);
+              for (int k = 0; k < t->size; ++k)
+              {
+                  c[k] = d[k] / n;
+              }
+              return t->create(c);
+          },
+          py::doc("X / norm(), as this type; ValueError when the norm is zero (points)."));
+        method(cls, "maxAbsCoefficient", [t](py::handle self) { return toFullOf(*t, self).maxAbsCoefficient(); });
+
+        // Linear operations keep the type.
+        const auto scaled = [](const AlgebraType &type, py::handle self, double factor) {
+            double c[32];
+            const double *d = type.data(self);
+            for (int k = 0; k < type.size; ++k)
+            {
+                c[k] = d[k] * factor;
+            }
+            return type.create(c);
+        };
+        method(
+          cls, "__neg__", [t, scaled](py::handle self) { return scaled(*t, self, -1.0); }, py::is_operator());
+        method(
+          cls, "__pos__", [t, scaled](py::handle self) { return scaled(*t, self, 1.0); }, py::is_operator());
+        method(
+          cls, "__truediv__",
+          [t, scaled](py::handle self, py::handle other) -> py::object {
+              if (const auto s = asScalar(other))
+              {
+                  return scaled(*t, self, 1.0 / *s);
+              }
+              return notImplemented();
+          },
+          py::is_operator());
+        method(
+          cls, "__mul__",
+          [t, scaled](py::handle self, py::handle other) -> py::object {
+              if (const auto s = asScalar(other))
+              {
+                  return scaled(*t, self, *s);
+              }
+              if (const auto f = asFull(other))
+              {
+                  return py::cast(combine(Operation::geometric, toFullOf(*t, self), *f));
+              }
+              return notImplemented();
+          },
+          py::is_operator());
+        method(
+          cls, "__rmul__",
+          [t, scaled](py::handle self, py::handle other) -> py::object {
+              if (const auto s = asScalar(other))
+              {
+                  return scaled(*t, self, *s);
+              }
+              if (const auto f = asFull(other))
+              {
+                  return py::cast(combine(Operation::geometric, *f, toFullOf(*t, self)));
+              }
+              return notImplemented();
+          },
+          py::is_operator());
+        for (const auto &[name, operation] : { std::pair{ "__xor__", Operation::outer }, std::pair{ "__or__", Operation::inner } })
+        {
+            const Operation op = operation;
+            method(
+              cls, name,
+              [t, op](py::handle self, py::handle other) -> py::object {
+                  if (const auto f = asFull(other))
+                  {
+                      return py::cast(combine(op, toFullOf(*t, self), *f));
+                  }
+                  if (const auto s = asScalar(other))
+                  {
+                      return py::cast(combine(op, toFullOf(*t, self), scalarMultivector(*s)));
+                  }
+                  return notImplemented();
+              },
+              py::is_operator());
+        }
+        for (const auto &[name, operation] : { std::pair{ "__add__", Operation::sum }, std::pair{ "__sub__", Operation::difference } })
+        {
+            const Operation op = operation;
+            method(
+              cls, name,
+              [t, op](py::handle self, py::handle other) -> py::object {
+                  if (algebraType(other) == t)
+                  {
+                      double c[32];
+                      const double *a = t->data(self), *b = t->data(other);
+                      for (int k = 0; k < t->size; ++k)
+                      {
+                          c[k] = op == Operation::sum ? a[k] + b[k] : a[k] - b[k];
+                      }
+                      return t->create(c);
+                  }
+                  if (const auto f = asFull(other))
+                  {
+                      return py::cast(combine(op, toFullOf(*t, self), *f));
+                  }
+                  return notImplemented();
+              },
+              py::is_operator());
+        }
+
+        method(cls, "__repr__", [t](py::handle self) {
+            return t->representation ? t->representation(self) : t->name + "(" + textOf(*t, self) + ")";
+        });
+        method(cls, "__str__", [t](py::handle self) { return textOf(*t, self); });
+        // Pickling and copying: gafro._reconstruct(class, coefficients), a Python function of the package (functions of
+        // an extension module cannot be pickled by reference, and pybind11 reserves __setstate__ for constructors).
+        method(cls, "__reduce__", [t](py::handle self) {
+            const auto cls = py::reinterpret_borrow<py::object>(reinterpret_cast<PyObject *>(Py_TYPE(self.ptr())));
+            return py::make_tuple(py::module_::import("gafro").attr("_reconstruct"), py::make_tuple(cls, py::array_t<double>(t->size, t->data(self))));
+        });
+    }
+
+    void bindAlgebra(py::module_ &m)
+    {
+        auto blades = m.def_submodule("blades", "The blades as bitmasks of the null basis: e0 = 1, e1 = 2, e2 = 4, e3 = 8, ei = 16; "
+                                                "a blade is the outer product of its vectors in ascending order.");
+        for (int b = 0; b < gafro::blades::count; ++b)
+        {
+            blades.attr(gafro::bladeName(b).c_str()) = b;
+        }
+        blades.attr("count") = gafro::blades::count;
+
+        m.def("bladeName", &gafro::bladeName, py::arg("blade"), "The name of a blade: 'scalar', 'e0', 'e12', ..., 'e0123i'.");
+        m.def(
+          "grade", [](py::handle blade) { return gafro::grade(toBlade(blade, "blade")); }, py::arg("blade"),
+          "The grade of a blade (the number of its basis vectors).");
+
+        py::class_<Full> cls(m, "Multivector",
+                             "A general multivector: all 32 blades of conformal geometric algebra G(4,1), indexed by their bitmask. Every bound "
+                             "type converts to it.");
+        static AlgebraType type;
+        type.name = "Multivector";
+        type.mask = Full::blade_mask;
+        type.size = Full::size;
+        for (int b = 0; b < 32; ++b)
+        {
+            type.blades[b] = b;
+        }
+        type.data = [](py::handle h) { return py::cast<Full &>(h).vector().data(); };
+        type.create = [](const double *coefficients) { return py::cast(Full(Eigen::Map<const Eigen::Matrix<double, 32, 1>>(coefficients))); };
+        registerAlgebraType(cls, &type);
+        defineMultivectorInterface(cls, type);
+        cls.def(py::init<>(), "The zero multivector.");
+        cls.def(py::init(&construct), py::arg("value"),
+                "From another multivector (a Point, a Motor, ...), from {blade: coefficient} (bitmasks or names), from a number (the "
+                "scalar part) or from the 32 coefficients in blade order.");
+        cls.def_static(
+          "blade",
+          [](py::handle blade, py::handle value) {
+              Full f;
+              f.vector()(toBlade(blade, "blade")) = toScalar(value, "value");
+              return f;
+          },
+          py::arg("blade"), py::arg("value") = 1.0, "The multivector value * blade, e.g. Multivector.blade('ei').");
+
+        m.def(
+          "leftContraction",
+          [](py::handle a, py::handle b) {
+              return combine(Operation::left_contraction, requireMultivector(a, "a"), requireMultivector(b, "b"));
+          },
+          py::arg("a"), py::arg("b"), "A _| B: for blades of grades r <= s the grade s - r part of A B.");
+        m.def(
+          "rightContraction",
+          [](py::handle a, py::handle b) {
+              return combine(Operation::right_contraction, requireMultivector(a, "a"), requireMultivector(b, "b"));
+          },
+          py::arg("a"), py::arg("b"), "A |_ B: for blades of grades r >= s the grade r - s part of A B.");
+        m.def(
+          "scalarProduct",
+          [](py::handle a, py::handle b) { return Full(gafro::scalarProduct(requireMultivector(a, "a"), requireMultivector(b, "b"))).vector()(0); },
+          py::arg("a"), py::arg("b"), "<A B>_0, as a number.");
+        m.def(
+          "undual", [](py::handle x) { return Full(gafro::undual(requireMultivector(x, "x"))); }, py::arg("x"), "X I, the inverse of dual().");
+        m.def(
+          "meet",
+          [](py::handle a, py::handle b) { return Full(gafro::meet(requireMultivector(a, "a"), requireMultivector(b, "b"))); }, py::arg("a"),
+          py::arg("b"), "The meet (intersection) of two blades in their outer representation, (A* ^ B*) undualised.");
+    }
+
+    void defineGenericApply(py::handle cls)
+    {
+        // V X ~V for any bound X, as the type of X (the blades of V X ~V outside X's are dropped, as C++'s apply does).
+        method(
+          cls, "apply",
+          [](py::handle self, py::handle object) -> py::object {
+              const AlgebraType *x = algebraType(object);
+              if (!x)
+              {
+                  throw py::type_error("apply: expected a multivector (Point, Line, Motor, ...), got " + describe(object));
+              }
+              const AlgebraType *v = algebraType(self);
+              const Full versor = toFullOf(*v, self);
+              Full reversed = versor;
+              for (int b = 0; b < gafro::blades::count; ++b)
+              {
+                  reversed.vector()(b) *= gafro::detail::reverseSign(b);
+              }
+              return restricted(*x, combine(Operation::geometric, combine(Operation::geometric, versor, toFullOf(*x, object)), reversed));
+          },
+          py::arg("object"), py::doc("V X ~V, as the type of X."));
+    }
+
+}  // namespace gafro_python

@@ -1,0 +1,6 @@
+// The inverse kinematics of manipulators with 5 to 7 moving joints.
+#include "inverse_kinematics.hxx"
+
+GAFRO_PYTHON_INSTANTIATE_INVERSE_KINEMATICS(5)
+GAFRO_PYTHON_INSTANTIATE_INVERSE_KINEMATICS(6)
+GAFRO_PYTHON_INSTANTIATE_INVERSE_KINEMATICS(7)

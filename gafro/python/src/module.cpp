@@ -1,0 +1,321 @@
+// The extension module gafro._gafro: the exceptions, each part of the bindings, and the argument checks and
+// conversions every part uses.
+#include "common.hpp"
+#include "manipulator.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <unordered_map>
+
+#include <gafro_python_flags.hpp>
+
+namespace gafro_python
+{
+    std::string describe(py::handle value)
+    {
+        if (py::isinstance<py::array>(value))
+        {
+            const auto array = py::reinterpret_borrow<py::array>(value);
+            std::vector<py::ssize_t> shape(array.shape(), array.shape() + array.ndim());
+            return "an array of shape " + shapeText(shape) + " and dtype " + py::str(array.dtype()).cast<std::string>();
+        }
+        return std::string("a ") + Py_TYPE(value.ptr())->tp_name;
+    }
+
+    py::array_t<double, py::array::c_style> toArray(py::handle value, const char *argument)
+    {
+        using Array = py::array_t<double, py::array::c_style>;
+        // The common case first: a C-contiguous float64 array is used as it is.
+        if (py::isinstance<Array>(value))
+        {
+            auto array = py::reinterpret_borrow<py::array>(value);
+            if (array.flags() & py::array::c_style)
+            {
+                return py::reinterpret_borrow<Array>(value);
+            }
+        }
+        py::array array;
+        if (py::isinstance<py::array>(value))
+        {
+            array = py::reinterpret_borrow<py::array>(value);
+        }
+        else
+        {
+            // Sequences (lists, tuples, numbers) become arrays of their natural dtype, which is checked below.
+            array = py::array::ensure(value);
+            if (!array)
+            {
+                throw py::value_error(std::string(argument) + ": expected an array of numbers, got " + describe(value));
+            }
+        }
+        const char kind = array.dtype().kind();
+        if (kind != 'b' && kind != 'i' && kind != 'u' && kind != 'f')
+        {
+            throw py::value_error(std::string(argument) + ": expected an array of numbers, got " +
+                                  (py::isinstance<py::array>(value) ? describe(value) : describe(value) + " (dtype " +
+                                                                                            py::str(array.dtype()).cast<std::string>() + ")"));
+        }
+        return Array::ensure(array);
+    }
+
+    std::string shapeText(const std::vector<py::ssize_t> &shape, const char *any)
+    {
+        std::string s = "(";
+        for (std::size_t k = 0; k < shape.size(); ++k)
+        {
+            s += (k ? ", " : "") + (shape[k] < 0 ? std::string(any) : std::to_string(shape[k]));
+        }
+        return s + (shape.size() == 1 ? ",)" : ")");
+    }
+
+    void requireShape(const py::array &array, const std::vector<py::ssize_t> &shape, const char *argument)
+    {
+        bool fits = array.ndim() == static_cast<py::ssize_t>(shape.size());
+        for (std::size_t k = 0; fits && k < shape.size(); ++k)
+        {
+            fits = shape[k] < 0 || array.shape(static_cast<py::ssize_t>(k)) == shape[k];
+        }
+        if (!fits)
+        {
+            std::vector<py::ssize_t> actual(array.shape(), array.shape() + array.ndim());
+            throw py::value_error(std::string(argument) + ": expected shape " + shapeText(shape) + ", got shape " + shapeText(actual));
+        }
+    }
+
+    std::optional<double> asScalar(py::handle value)
+    {
+        if (PyBool_Check(value.ptr()))
+        {
+            return std::nullopt;
+        }
+        if (PyFloat_Check(value.ptr()))
+        {
+            return PyFloat_AS_DOUBLE(value.ptr());
+        }
+        if (PyLong_Check(value.ptr()))
+        {
+            const double d = PyLong_AsDouble(value.ptr());
+            if (d == -1.0 && PyErr_Occurred())
+            {
+                throw py::error_already_set();
+            }
+            return d;
+        }
+        // numpy scalars (np.float32(1), np.int64(2)) and 0-d arrays of numbers.
+        if (py::isinstance<py::array>(value) || PyObject_HasAttrString(value.ptr(), "dtype"))
+        {
+            const auto array = py::array::ensure(value);
+            if (array && array.ndim() == 0)
+            {
+                const char kind = array.dtype().kind();
+                if (kind == 'i' || kind == 'u' || kind == 'f')
+                {
+                    return py::array_t<double, py::array::forcecast>::ensure(array).data()[0];
+                }
+            }
+        }
+        return std::nullopt;
+    }
+
+    double toScalar(py::handle value, const char *argument)
+    {
+        if (const auto scalar = asScalar(value))
+        {
+            return *scalar;
+        }
+        throw py::value_error(std::string(argument) + ": expected a number, got " + describe(value));
+    }
+
+    Eigen::VectorXd toVectorX(py::handle value, Eigen::Index size, const char *argument)
+    {
+        const auto array = toArray(value, argument);
+        requireShape(array, { static_cast<py::ssize_t>(size) }, argument);
+        return Eigen::Map<const Eigen::VectorXd>(array.data(), array.shape(0));
+    }
+
+    std::string number(double value)
+    {
+        if (value == 0.0)
+        {
+            value = 0.0;  // no "-0"
+        }
+        std::ostringstream s;
+        s << value;
+        return s.str();
+    }
+
+    std::string tuple(const Eigen::Vector3d &v)
+    {
+        return "(" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + ")";
+    }
+
+    std::string bladesOutside(const Full &f, gafro::BladeMask mask)
+    {
+        const double tolerance = gafro::Tolerance<double>::roundoff() * f.maxAbsCoefficient();
+        std::string list;
+        for (int b = 0; b < gafro::blades::count; ++b)
+        {
+            if (!((mask >> b) & 1u) && !(std::abs(f.vector()(b)) <= tolerance))
+            {
+                list += (list.empty() ? "" : ", ") + gafro::bladeName(b);
+            }
+        }
+        return list;
+    }
+
+    namespace
+    {
+        std::unordered_map<PyTypeObject *, const AlgebraType *> &algebraTypes()
+        {
+            static std::unordered_map<PyTypeObject *, const AlgebraType *> types;
+            return types;
+        }
+    }  // namespace
+
+    void registerAlgebraType(py::handle cls, const AlgebraType *type)
+    {
+        algebraTypes()[reinterpret_cast<PyTypeObject *>(cls.ptr())] = type;
+    }
+
+    const AlgebraType *algebraType(py::handle value)
+    {
+        const auto &types = algebraTypes();
+        if (const auto found = types.find(Py_TYPE(value.ptr())); found != types.end())
+        {
+            return found->second;
+        }
+        // Python subclasses of the bound types.
+        for (const auto &[cls, type] : types)
+        {
+            if (PyObject_TypeCheck(value.ptr(), cls))
+            {
+                return type;
+            }
+        }
+        return nullptr;
+    }
+
+    std::optional<Full> asFull(py::handle value)
+    {
+        const AlgebraType *type = algebraType(value);
+        if (!type)
+        {
+            return std::nullopt;
+        }
+        const double *data = type->data(value);
+        Full f;
+        for (int k = 0; k < type->size; ++k)
+        {
+            f.vector()(type->blades[k]) = data[k];
+        }
+        return f;
+    }
+
+    int toBlade(py::handle value, const char *argument)
+    {
+        if (py::isinstance<py::str>(value))
+        {
+            const std::string name = value.cast<std::string>();
+            for (int b = 0; b < gafro::blades::count; ++b)
+            {
+                if (gafro::bladeName(b) == name || (b == 0 && name == "1"))
+                {
+                    return b;
+                }
+            }
+            throw py::value_error(std::string(argument) + ": '" + name + "' is no blade name (scalar, e0, e1, e2, e3, ei, e12, ..., e0123i)");
+        }
+        if (PyLong_Check(value.ptr()) && !PyBool_Check(value.ptr()))
+        {
+            const long b = PyLong_AsLong(value.ptr());
+            if (b >= 0 && b < gafro::blades::count)
+            {
+                return static_cast<int>(b);
+            }
+            throw py::value_error(std::string(argument) + ": blade " + std::to_string(b) + " is not in [0, 31]");
+        }
+        throw py::value_error(std::string(argument) + ": expected a blade bitmask (0 to 31) or name ('e12'), got " + describe(value));
+    }
+
+    void bindBenchmark(py::module_ &m)
+    {
+        auto b = m.def_submodule("_benchmark", "C++ timings for the bindings' benchmark, compiled with the module's flags.");
+        b.attr("flags") = GAFRO_PYTHON_FLAGS;
+        const auto rows = [](py::handle value, const char *argument) {
+            auto array = toArray(value, argument);
+            requireShape(array, { -1, 7 }, argument);
+            return array;
+        };
+        b.def(
+          "motorProduct",
+          [](int count, int repeats) {
+              py::gil_scoped_release release;
+              return benchmarkMotorProduct(count, repeats);
+          },
+          py::arg("count") = 100000, py::arg("repeats") = 5, "ns per motor * motor (a chain of products).");
+        b.def(
+          "frankaForwardKinematics",
+          [rows](py::handle q, int repeats, bool matrices) {
+              const auto Q = rows(q, "Q");
+              py::gil_scoped_release release;
+              return benchmarkFrankaForwardKinematics(Q.data(), Q.shape(0), repeats, matrices);
+          },
+          py::arg("Q"), py::arg("repeats") = 5, py::arg("matrices") = false,
+          "ns per getEEMotor of the Panda over the rows of Q (matrices: and toTransformationMatrix).");
+        b.def(
+          "frankaInverseDynamics",
+          [rows](py::handle q, py::handle dq, py::handle ddq, int repeats) {
+              const auto Q = rows(q, "Q"), DQ = rows(dq, "DQ"), DDQ = rows(ddq, "DDQ");
+              if (DQ.shape(0) != Q.shape(0) || DDQ.shape(0) != Q.shape(0))
+              {
+                  throw py::value_error("frankaInverseDynamics: Q, DQ and DDQ must have the same number of rows");
+              }
+              py::gil_scoped_release release;
+              return benchmarkFrankaInverseDynamics(Q.data(), DQ.data(), DDQ.data(), Q.shape(0), repeats);
+          },
+          py::arg("Q"), py::arg("DQ"), py::arg("DDQ"), py::arg("repeats") = 5, "ns per computeJointTorques (RNEA) of the Panda over the rows.");
+    }
+
+}  // namespace gafro_python
+
+PYBIND11_MODULE(_gafro, m)
+{
+    namespace py = pybind11;
+    m.doc() = "gafro: conformal geometric algebra for robotics. The C++ library's names, with numpy arrays in and out.";
+
+    // Invalid arguments (std::invalid_argument, std::domain_error, std::out_of_range) are ValueErrors; every other C++
+    // exception a RuntimeError (pybind11's default). The message is C++'s.
+    py::register_exception_translator([](std::exception_ptr error) {
+        try
+        {
+            if (error)
+            {
+                std::rethrow_exception(error);
+            }
+        }
+        catch (const std::invalid_argument &e)
+        {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+        catch (const std::domain_error &e)
+        {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+        catch (const std::out_of_range &e)
+        {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+    });
+    // Registered after the translator above, so tried before it: the robot errors have Python classes of their own.
+    py::register_exception<gafro::SystemError>(m, "SystemError", PyExc_ValueError);
+    py::register_exception<gafro::RobotFileError>(m, "RobotFileError", PyExc_RuntimeError);
+
+    gafro_python::bindAlgebra(m);
+    gafro_python::bindPrimitives(m);
+    gafro_python::bindVersors(m);
+    gafro_python::bindIncidence(m);
+    gafro_python::bindRobot(m);
+    gafro_python::bindManipulator(m);
+    gafro_python::bindOptimization(m);
+    gafro_python::bindBenchmark(m);
+}

@@ -1,0 +1,127 @@
+// The read-only interface of a System, shared by the Python classes System and Manipulator (a Manipulator is a
+// System in C++; in Python it offers the same calls).
+#pragma once
+
+#include "common.hpp"
+#include "manipulator.hpp"
+
+namespace gafro_python
+{
+    /// Defines the System calls on `cls`; `get(self)` gives the System.
+    template <class Cls, class Get>
+    void defineSystemInterface(Cls &cls, Get get)
+    {
+        using Self = typename Cls::type;
+        cls.def(
+          "getName", [get](const Self &s) { return get(s).getName(); });
+        cls.def(
+          "getDoF", [get](const Self &s) { return get(s).getDoF(); }, "The number of moving joints.");
+        cls.def(
+          "getJointNames", [get](const Self &s) { return get(s).getJointNames(); }, "The moving joints, in the order of joint vectors.");
+        cls.def(
+          "getLinks", [get](const Self &s) { return get(s).getLinks(); }, "Copies of the links, in the system's order.");
+        cls.def(
+          "getJoints", [get](const Self &s) { return get(s).getJoints(); }, "Copies of the joints, in the system's order.");
+        cls.def(
+          "getLink", [get](const Self &s, const std::string &name) { return get(s).getLink(name); }, py::arg("name"));
+        cls.def(
+          "getJoint", [get](const Self &s, const std::string &name) { return get(s).getJoint(name); }, py::arg("name"));
+        cls.def(
+          "hasLink", [get](const Self &s, const std::string &name) { return get(s).hasLink(name); }, py::arg("name"));
+        cls.def(
+          "hasJoint", [get](const Self &s, const std::string &name) { return get(s).hasJoint(name); }, py::arg("name"));
+        cls.def(
+          "getRootLink", [get](const Self &s) { return get(s).getRootLink(); });
+        cls.def(
+          "isFinalized", [get](const Self &s) { return get(s).isFinalized(); });
+        cls.def(
+          "getKinematicChain", [get](const Self &s, const std::string &name) { return get(s).getKinematicChain(name); }, py::arg("name"));
+        cls.def(
+          "computeLinkMotor",
+          [get](const Self &s, const std::string &link, py::handle q) {
+              const auto &system = get(s);
+              return system.computeLinkMotor(link, toVectorX(q, system.getDoF(), "q"));
+          },
+          py::arg("link"), py::arg("q"), "The pose of a link frame in the root frame.");
+        cls.def(
+          "computeLinkMotors",
+          [get](const Self &s, py::handle q) {
+              const auto &system = get(s);
+              return system.computeLinkMotors(toVectorX(q, system.getDoF(), "q"));
+          },
+          py::arg("q"), "The poses of all links, in the order of getLinks().");
+        cls.def(
+          "getLinkPlacement",
+          [get](const Self &s, const std::string &link) {
+              const auto [body, motor] = get(s).getLinkPlacement(link);
+              return py::make_tuple(body, motor);
+          },
+          py::arg("link"), "(body, pose): the moving body a link belongs to (-1: the fixed base) and its pose in that body's frame.");
+    }
+
+    /// A System, or the System of a Manipulator; a TypeError naming `argument` otherwise.
+    inline const gafro::System<double> &toSystem(py::handle value, const char *argument)
+    {
+        if (py::isinstance<gafro::System<double>>(value))
+        {
+            return py::cast<const gafro::System<double> &>(value);
+        }
+        if (py::isinstance<PyManipulator>(value))
+        {
+            return py::cast<const PyManipulator &>(value).impl->system();
+        }
+        throw py::type_error(std::string(argument) + ": expected a System or a Manipulator, got " + describe(value));
+    }
+
+    /// n x `columns` rows of joint values (n any), as a C-contiguous float64 array.
+    inline py::array_t<double, py::array::c_style> toBatch(py::handle value, py::ssize_t columns, const char *argument)
+    {
+        auto array = toArray(value, argument);
+        requireShape(array, { -1, columns }, argument);
+        return array;
+    }
+
+    /// Throws a ValueError unless the batches have the same number of rows.
+    inline void requireSameRows(const py::array &a, const char *a_name, const py::array &b, const char *b_name)
+    {
+        if (a.shape(0) != b.shape(0))
+        {
+            throw py::value_error(std::string(b_name) + ": expected " + std::to_string(a.shape(0)) + " rows, as " + a_name + " has, got " +
+                                  std::to_string(b.shape(0)));
+        }
+    }
+
+    /// The named link wrenches argument: None, or a dict {link name: Wrench}.
+    inline std::map<std::string, gafro::Wrench<double>> toWrenches(py::handle wrenches)
+    {
+        if (wrenches.is_none())
+        {
+            return {};
+        }
+        if (!py::isinstance<py::dict>(wrenches))
+        {
+            throw py::type_error("wrenches: expected a dict {link name: Wrench}, got " + describe(wrenches));
+        }
+        std::map<std::string, gafro::Wrench<double>> out;
+        for (const auto &[link, wrench] : py::reinterpret_borrow<py::dict>(wrenches))
+        {
+            if (!py::isinstance<py::str>(link) || !py::isinstance<gafro::Wrench<double>>(wrench))
+            {
+                throw py::type_error("wrenches: expected a dict {link name: Wrench}, got an entry " + describe(link) + ": " + describe(wrench));
+            }
+            out[link.cast<std::string>()] = wrench.cast<gafro::Wrench<double>>();
+        }
+        return out;
+    }
+
+    /// The gravity argument: None for the default (0, 0, -9.81), else a 3-vector.
+    inline Eigen::Vector3d toGravity(py::handle gravity)
+    {
+        if (gravity.is_none())
+        {
+            return Eigen::Vector3d(0, 0, -9.81);
+        }
+        return toEigen<3>(gravity, "gravity");
+    }
+
+}  // namespace gafro_python
