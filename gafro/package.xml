@@ -11,9 +11,14 @@
   <depend>yaml-cpp</depend>
   <depend>urdfdom</depend>
   <depend>tinyxml2</depend>
+  <!-- the Python module gafro (built when pybind11 is found) -->
+  <build_depend>pybind11-dev</build_depend>
+  <build_depend>python3-dev</build_depend>
+  <exec_depend>python3-numpy</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>orocos_kdl</test_depend>
   <test_depend>kdl_parser</test_depend>
+  <test_depend>python3-pytest</test_depend>
 
   <export>
     <build_type>catkin</build_type>
