@@ -99,11 +99,15 @@ if(GAFRO_BUILD_TESTS AND (NOT GAFRO_CATKIN OR CATKIN_ENABLE_TESTING))
   set(GAFRO_PYTHON_TEST_ENVIRONMENT
     "PYTHONPATH=${GAFRO_PYTHON_PATH}" "PYTHONDONTWRITEBYTECODE=1" "GAFRO_PYTHON_MODULE_DIRECTORY=${GAFRO_PYTHON_PACKAGE_DIR}")
   # A module built with AddressSanitizer (scripts/run_sanitizers.sh) loads into the uninstrumented interpreter only
-  # with the sanitizer's runtime preloaded; the interpreter's own allocations at exit are no leaks of the module.
+  # with the sanitizer's runtime preloaded, and libstdc++ with it (the runtime finds the C++ exceptions' entry points
+  # there); the interpreter's own allocations at exit are no leaks of the module.
   if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
     execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so OUTPUT_VARIABLE GAFRO_PYTHON_ASAN_RUNTIME
       OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND GAFRO_PYTHON_TEST_ENVIRONMENT "LD_PRELOAD=${GAFRO_PYTHON_ASAN_RUNTIME}" "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1")
+    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libstdc++.so OUTPUT_VARIABLE GAFRO_PYTHON_CXX_RUNTIME
+      OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND GAFRO_PYTHON_TEST_ENVIRONMENT "LD_PRELOAD=${GAFRO_PYTHON_ASAN_RUNTIME}:${GAFRO_PYTHON_CXX_RUNTIME}"
+      "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1")
   endif()
   add_test(NAME gafro_python_tests
     COMMAND "${PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/tests")
