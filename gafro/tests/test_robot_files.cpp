@@ -129,7 +129,7 @@ TEST(RobotFileCorpus, InertiaForInertialIsAnUnknownKey)
 TEST(RobotFileCorpus, OrignOnAJointIsAnUnknownKey)
 {
     expectError(armWith("    origin: {xyz: [0, 0, 0.2], rpy: [0, 0, 0]}\n", "    orign: {xyz: [0, 0, 0.2], rpy: [0, 0, 0]}  # <-\n"), "orign.yaml",
-                { "unknown key 'orign' in joint 'shoulder'", "did you mean 'origin'?", "(valid keys: name, type, parent, child, origin, axis, limits)" });
+                { "unknown key 'orign' in joint 'shoulder'", "did you mean 'origin'?", "(valid keys: name, type, parent, child, origin, axis, limits, mimic)" });
 }
 
 TEST(RobotFileCorpus, LowrOnAPrismaticJointIsAnUnknownKey)
@@ -281,6 +281,9 @@ TEST(RobotFileCorpus, AFileNamesItsPath)
     std::filesystem::remove_all(folder);
     // A second document would be ignored by a plain load.
     expectError(arm + "---\nname: other  # <-\n", "two_documents.yaml", { "a robot file is one YAML document; this is a second one" });
+    expectError(arm + "...\n# a comment\n\nname: other  # <-\n", "after_end.yaml", { "a robot file is one YAML document; this is a second one" });
+    // Found by fuzzing: yaml-cpp 0.7's LoadAll never returns on the one-byte file "," (its memory grows without bound).
+    expectError(",  # <-\n", "comma.yaml", { "expected a map" });
 }
 
 TEST(UnknownNames, CallsListTheNearestNames)

@@ -24,7 +24,8 @@ namespace
 
 TEST(UrdfAgainstKdl, FrankaEmikaPanda)
 {
-    const System<double> system = loadSystemFromUrdf<double>(robotDirectory() + "/panda.urdf");
+    // The fingers (prismatic, the second following the first) held closed, as FrankaEmikaRobot holds them.
+    const System<double> system = holdingJointsOffChain(loadSystemFromUrdf<double>(robotDirectory() + "/panda.urdf"), "panda_hand_tcp_joint");
     compareWithKdl<7>(Manipulator<double, 7>(system, "panda_hand_tcp_joint"), robotDirectory() + "/panda.urdf", "panda_link0", "panda_hand_tcp");
     compareWithKdl<7>(Manipulator<double, 7>(throughRobotFile(system), "panda_hand_tcp_joint"), robotDirectory() + "/panda.urdf", "panda_link0",
                       "panda_hand_tcp");
@@ -130,8 +131,15 @@ namespace
               "4: joint 'j': floating joints are not supported" },
             { "planar joint", arm_head + "  <joint name=\"j\" type=\"planar\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>",
               "4: joint 'j': planar joints are not supported" },
-            { "mimic joint", arm_head + "  <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\n    <mimic joint=\"k\"/></joint>\n</robot>",
-              "5: joint 'j': mimic joints are not supported" },
+            { "mimic of an unknown joint", arm_head + "  <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/>\n    <mimic joint=\"k\"/></joint>\n</robot>",
+              "4: joint 'j': it mimics joint 'k', which does not exist" },
+            { "mimic cycle", "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n  <link name=\"c\"/>\n"
+                             "  <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/><mimic joint=\"k\"/></joint>\n"
+                             "  <joint name=\"k\" type=\"continuous\"><parent link=\"b\"/><child link=\"c\"/><mimic joint=\"j\" multiplier=\"2\"/></joint>\n</robot>",
+              "5: joint 'j': its mimic joints form a cycle ('j' -> 'k' -> 'j')" },
+            { "absurd mimic multiplier", arm_head + "  <link name=\"c\"/>\n  <joint name=\"j\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+                                         "  <joint name=\"k\" type=\"continuous\"><parent link=\"b\"/><child link=\"c\"/>\n    <mimic joint=\"j\" multiplier=\"1e9\"/></joint>\n</robot>",
+              "7: joint 'k': mimic multiplier must be in [-1000, 1000], got 1e9" },
             { "revolute without limits", arm_head + "  <joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>",
               "4: not a valid URDF robot" },
             { "missing child link", arm_head + "  <joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>\n</robot>",
@@ -164,6 +172,9 @@ namespace
               "4: link 'a': mass must be in [0, 1e6] kg, got 2e7" },
             { "negative visual radius", "<robot name=\"r\">\n  <link name=\"a\">\n    <visual>\n      <geometry><sphere radius=\"-1\"/></geometry></visual>\n  </link>\n</robot>",
               "4: link 'a': visual radius must be in [0, 1e6] m, got -1" },
+            // Found by fuzzing: tinyxml2 keeps a bare '&' in a name, urdfdom's reading drops it (was a segmentation fault).
+            { "bare ampersand in a joint name", arm_head + "  <joint name=\"j&\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>",
+              "4: joint 'j&': urdfdom reads this name differently" },
             { "joint without a name", arm_head + "  <joint type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>", "4: <joint> without a name" },
         };
     }

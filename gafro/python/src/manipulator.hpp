@@ -16,8 +16,8 @@
 // System<double> and the robot-file loaders are compiled once (in manipulator_dof_1_2_3.cpp), not in every unit that
 // uses them.
 extern template class gafro::System<double>;
-extern template gafro::System<double> gafro::loadSystem<double>(const std::string &);
-extern template gafro::System<double> gafro::loadSystemFromString<double>(const std::string &, const std::string &);
+extern template gafro::System<double> gafro::loadSystem<double>(const std::string &, const gafro::RobotFileOptions &);
+extern template gafro::System<double> gafro::loadSystemFromString<double>(const std::string &, const std::string &, const gafro::RobotFileOptions &);
 
 namespace gafro_python
 {

@@ -2,8 +2,8 @@
 #include "manipulator.hxx"
 
 template class gafro::System<double>;
-template gafro::System<double> gafro::loadSystem<double>(const std::string &);
-template gafro::System<double> gafro::loadSystemFromString<double>(const std::string &, const std::string &);
+template gafro::System<double> gafro::loadSystem<double>(const std::string &, const gafro::RobotFileOptions &);
+template gafro::System<double> gafro::loadSystemFromString<double>(const std::string &, const std::string &, const gafro::RobotFileOptions &);
 
 GAFRO_PYTHON_INSTANTIATE_MANIPULATOR(1)
 GAFRO_PYTHON_INSTANTIATE_MANIPULATOR(2)

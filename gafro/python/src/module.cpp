@@ -309,6 +309,7 @@ PYBIND11_MODULE(_gafro, m)
     // Registered after the translator above, so tried before it: the robot errors have Python classes of their own.
     py::register_exception<gafro::SystemError>(m, "SystemError", PyExc_ValueError);
     py::register_exception<gafro::RobotFileError>(m, "RobotFileError", PyExc_RuntimeError);
+    py::register_exception<gafro::SingularMassMatrixError>(m, "SingularMassMatrixError", PyExc_ValueError);
 
     gafro_python::bindAlgebra(m);
     gafro_python::bindPrimitives(m);

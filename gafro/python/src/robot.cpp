@@ -88,7 +88,19 @@ namespace gafro_python
         inertia.def("transformed", &Inertia::transformed, py::arg("pose"), "The same body described in the frame in which `pose` is this body frame's pose.");
         inertia.def(
           "spatialMatrix", [](const Inertia &i) { return toNumpy(i.spatialMatrix()); }, "The 6x6 spatial inertia about the frame origin, (angular, linear).");
-        inertia.def("validate", &Inertia::validate, py::arg("owner"), "ValueError naming `owner` when the inertia is not physical.");
+        inertia.def("validate", &Inertia::validate, py::arg("owner"), py::arg("accept_slight") = false,
+                    "ValueError naming `owner` when the inertia is not physical (with accept_slight, a slight violation passes).");
+        inertia.def(
+          "diagnose",
+          [](const Inertia &i) {
+              const gafro::InertiaDiagnosis d = i.diagnose();
+              const char *severity = d.severity == gafro::InertiaDiagnosis::Severity::valid ? "valid"
+                                     : d.severity == gafro::InertiaDiagnosis::Severity::slight ? "slight"
+                                                                                                : "invalid";
+              return py::make_tuple(severity, d.problem);
+          },
+          "('valid' | 'slight' | 'invalid', the problem): a slight violation of positive semi-definiteness or the triangle inequality.");
+        inertia.def("balanced", &Inertia::balanced, "The principal moments replaced by their mean where they are invalid (MuJoCo's balanceinertia).");
         inertia.def(
           "__add__", [](const Inertia &a, const Inertia &b) { return a + b; }, py::is_operator());
         inertia.def("__repr__", [](const Inertia &i) {
@@ -124,6 +136,23 @@ namespace gafro_python
           "getAxis", [](const Joint &j) { return toNumpy(j.getAxis()); });
         joint.def("setLimits", &Joint::setLimits, py::arg("limits"));
         joint.def("getLimits", &Joint::getLimits);
+        joint.def(
+          "setMimic",
+          [](Joint &j, const std::string &master, double multiplier, double offset) { j.setMimic(gafro::JointMimic<double>{ master, multiplier, offset }); },
+          py::arg("joint"), py::arg("multiplier") = 1.0, py::arg("offset") = 0.0,
+          "Makes this joint follow `joint`: its position is multiplier * q_joint + offset (URDF's mimic).");
+        joint.def("clearMimic", &Joint::clearMimic);
+        joint.def(
+          "getMimic",
+          [](const Joint &j) -> py::object {
+              if (!j.getMimic())
+              {
+                  return py::none();
+              }
+              return py::make_tuple(j.getMimic()->joint, j.getMimic()->multiplier, j.getMimic()->offset);
+          },
+          "(joint, multiplier, offset) of the joint this one follows, or None.");
+        joint.def("isFollower", &Joint::isFollower, "A moving joint with a mimic.");
         joint.def("setParentLink", &Joint::setParentLink, py::arg("link"));
         joint.def("setChildLink", &Joint::setChildLink, py::arg("link"));
         joint.def("getParentLink", &Joint::getParentLink);
@@ -172,6 +201,21 @@ namespace gafro_python
         system.def("setJointChild", &System::setJointChild, py::arg("joint"), py::arg("link"));
         system.def("addKinematicChain", &System::addKinematicChain, py::arg("name"), py::arg("tip_joint"));
         system.def("finalize", &System::finalize, "Validates the system; SystemError (a ValueError) naming the problem.");
+        system.def(
+          "withJointsFixed",
+          [](const System &s, const std::vector<std::string> &joints, py::handle q) { return s.withJointsFixed(joints, toVectorX(q, s.getDoF(), "q")); },
+          py::arg("joints"), py::arg("q"),
+          "A finalized copy with the named moving joints fixed at their positions for q (followers of a fixed joint fixed with it).");
+        m.def(
+          "holdingJointsOffChain",
+          [](py::handle s, const std::string &end_effector_joint) {
+              std::vector<std::pair<std::string, double>> held;
+              gafro::System<double> out = gafro::holdingJointsOffChain(toSystem(s, "system"), end_effector_joint, &held);
+              return py::make_tuple(std::move(out), held);
+          },
+          py::arg("system"), py::arg("end_effector_joint"),
+          "(system, held): the system with every moving joint off the chain to end_effector_joint fixed at 0 clamped into its limits "
+          "(a follower at its coupled value), and the [(joint, position)] made fixed; a Manipulator can be made of the result.");
         system.def(
           "computeJointTorques",
           [](const System &s, py::handle q, py::handle dq, py::handle ddq, py::handle gravity, py::handle wrenches) {
@@ -233,10 +277,27 @@ namespace gafro_python
         });
 
         // Robot files
+        py::enum_<gafro::InertiaPolicy>(m, "InertiaPolicy", "What the loaders do with a slightly invalid inertia tensor.")
+          .value("warn", gafro::InertiaPolicy::warn)
+          .value("strict", gafro::InertiaPolicy::strict)
+          .value("balance", gafro::InertiaPolicy::balance)
+          .value("ignore", gafro::InertiaPolicy::ignore);
+        const auto options = [](gafro::InertiaPolicy inertia) {
+            gafro::RobotFileOptions o;
+            o.inertia = inertia;
+            return o;
+        };
         m.def(
-          "loadSystem", [](py::handle path) { return gafro::loadSystem<double>(toPath(path, "path")); }, py::arg("path"),
+          "loadSystem",
+          [options](py::handle path, gafro::InertiaPolicy inertia) { return gafro::loadSystem<double>(toPath(path, "path"), options(inertia)); },
+          py::arg("path"), py::arg("inertia") = gafro::InertiaPolicy::warn,
           "Reads and finalizes a YAML robot file; RobotFileError (a RuntimeError) with file and line for every problem.");
-        m.def("loadSystemFromString", &gafro::loadSystemFromString<double>, py::arg("yaml"), py::arg("source") = "<string>");
+        m.def(
+          "loadSystemFromString",
+          [options](const std::string &yaml, const std::string &source, gafro::InertiaPolicy inertia) {
+              return gafro::loadSystemFromString<double>(yaml, source, options(inertia));
+          },
+          py::arg("yaml"), py::arg("source") = "<string>", py::arg("inertia") = gafro::InertiaPolicy::warn);
         m.def("robotDirectory", &gafro::robotDirectory, "The directory of the shipped robot files (panda.yaml, ur5.yaml).");
         m.def(
           "toRobotFile", [](py::handle s, const std::string &comment) { return gafro::toRobotFile(toSystem(s, "system"), comment); }, py::arg("system"),
@@ -247,9 +308,16 @@ namespace gafro_python
           py::arg("system"), py::arg("path"), py::arg("comment") = "");
 #if defined(GAFRO_PYTHON_HAS_URDF)
         m.def(
-          "loadSystemFromUrdf", [](py::handle path) { return gafro::loadSystemFromUrdf<double>(toPath(path, "path")); }, py::arg("path"),
-          "A finalized System from a URDF file; RobotFileError with file and line for every problem.");
-        m.def("loadSystemFromUrdfString", &gafro::loadSystemFromUrdfString<double>, py::arg("xml"), py::arg("source") = "<string>");
+          "loadSystemFromUrdf",
+          [options](py::handle path, gafro::InertiaPolicy inertia) { return gafro::loadSystemFromUrdf<double>(toPath(path, "path"), options(inertia)); },
+          py::arg("path"), py::arg("inertia") = gafro::InertiaPolicy::warn,
+          "A finalized System from a URDF file (mimic joints as followers); RobotFileError with file and line for every problem.");
+        m.def(
+          "loadSystemFromUrdfString",
+          [options](const std::string &xml, const std::string &source, gafro::InertiaPolicy inertia) {
+              return gafro::loadSystemFromUrdfString<double>(xml, source, options(inertia));
+          },
+          py::arg("xml"), py::arg("source") = "<string>", py::arg("inertia") = gafro::InertiaPolicy::warn);
         m.attr("has_urdf") = true;
 #else
         m.attr("has_urdf") = false;

@@ -15,9 +15,27 @@ namespace gafro_python
         cls.def(
           "getName", [get](const Self &s) { return get(s).getName(); });
         cls.def(
-          "getDoF", [get](const Self &s) { return get(s).getDoF(); }, "The number of moving joints.");
+          "getDoF", [get](const Self &s) { return get(s).getDoF(); }, "The number of independent moving joints (followers excluded).");
         cls.def(
           "getJointNames", [get](const Self &s) { return get(s).getJointNames(); }, "The moving joints, in the order of joint vectors.");
+        cls.def(
+          "getMovingJointNames", [get](const Self &s) { return get(s).getMovingJointNames(); },
+          "Every moving joint, followers (mimic joints) included: the order of getMovingJointPositions.");
+        cls.def(
+          "getMovingJointPositions",
+          [get](const Self &s, py::handle q) {
+              const auto &system = get(s);
+              return toNumpy(system.getMovingJointPositions(toVectorX(q, system.getDoF(), "q")));
+          },
+          py::arg("q"), "The positions of every moving joint (followers at multiplier * q_master + offset) for the independent q.");
+        cls.def(
+          "getCouplingMatrix", [get](const Self &s) { return toNumpy(get(s).getCouplingMatrix()); },
+          "G (moving joints x independent joints): the velocities of all moving joints are G dq.");
+        cls.def(
+          "hasFollowers", [get](const Self &s) { return get(s).hasFollowers(); }, "Whether some moving joint follows another (mimic).");
+        cls.def(
+          "getWarnings", [get](const Self &s) { return get(s).getWarnings(); },
+          "What the loader accepted with a warning (slightly invalid inertias), each naming file, line and link.");
         cls.def(
           "getLinks", [get](const Self &s) { return get(s).getLinks(); }, "Copies of the links, in the system's order.");
         cls.def(

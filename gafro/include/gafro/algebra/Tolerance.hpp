@@ -92,6 +92,14 @@ namespace gafro
             return 1e-9;
         }
 
+        /// The largest violation of an inertia tensor's positive semi-definiteness or triangle inequality, relative
+        /// to its principal moments, that counts as slight (measured tensors, placeholder frames): the robot-file
+        /// loaders accept such a tensor with a warning (InertiaPolicy::warn) or balance it; a larger one is invalid.
+        static constexpr double slightInertiaViolation()
+        {
+            return 0.1;
+        }
+
         /// epsilon^(3/4) (about 2e-12 in double precision): the absolute regularisation of small damped systems
         /// (a floor on Levenberg-Marquardt damping and diagonals) and the distance within which a joint counts
         /// as resting on its limit.

@@ -76,11 +76,27 @@ namespace gafro
         return s;
     }
 
-    template <class T>
-    void Inertia<T>::validate(const std::string &owner) const
+    inline const char *toString(InertiaPolicy policy)
     {
-        using std::abs;
+        switch (policy)
+        {
+            case InertiaPolicy::warn:
+                return "warn";
+            case InertiaPolicy::strict:
+                return "strict";
+            case InertiaPolicy::balance:
+                return "balance";
+            case InertiaPolicy::ignore:
+                return "ignore";
+        }
+        return "unknown";
+    }
+
+    template <class T>
+    InertiaDiagnosis Inertia<T>::diagnose() const
+    {
         using std::isfinite;
+        using Severity = InertiaDiagnosis::Severity;
         const auto m = valueOf(mass_);
         std::ostringstream problem;
         Eigen::Matrix3d t;
@@ -93,34 +109,68 @@ namespace gafro
         }
         const double scale = t.cwiseAbs().maxCoeff();
         const double tolerance = Tolerance<double>::modelData() * scale;
+        InertiaDiagnosis d;
         if (!isfinite(m) || m < 0)
         {
             problem << "mass must be a finite number >= 0, got " << m;
+            d.severity = Severity::invalid;
         }
         else if (!t.allFinite())
         {
             problem << "the inertia tensor has a non-finite entry";
+            d.severity = Severity::invalid;
         }
         else if ((t - t.transpose()).cwiseAbs().maxCoeff() > tolerance)
         {
             problem << "the inertia tensor is not symmetric";
+            d.severity = Severity::invalid;
         }
         else
         {
             const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(t).eigenvalues();
+            const double size = e.cwiseAbs().sum();
+            const auto severity = [&](double violation) {
+                return violation <= Tolerance<double>::slightInertiaViolation() * size ? Severity::slight : Severity::invalid;
+            };
             if (e.minCoeff() < -tolerance)
             {
                 problem << "the inertia tensor is not positive semi-definite (principal moments " << e.transpose() << ")";
+                d.severity = severity(-e.minCoeff());
             }
             else if (e(0) + e(1) < e(2) - tolerance)
             {
                 problem << "the principal moments " << e.transpose() << " break the triangle inequality I1 + I2 >= I3";
+                d.severity = severity(e(2) - e(0) - e(1));
+            }
+            if (d.severity == Severity::slight)
+            {
+                problem << " by " << 100 * (e.minCoeff() < -tolerance ? -e.minCoeff() : e(2) - e(0) - e(1)) / size << " % of their sum";
             }
         }
-        if (!problem.str().empty())
+        d.problem = problem.str();
+        return d;
+    }
+
+    template <class T>
+    void Inertia<T>::validate(const std::string &owner, bool accept_slight) const
+    {
+        const InertiaDiagnosis d = diagnose();
+        if (d.severity == InertiaDiagnosis::Severity::invalid || (d.severity == InertiaDiagnosis::Severity::slight && !accept_slight))
         {
-            throw std::invalid_argument(owner + ": " + problem.str());
+            throw std::invalid_argument(owner + ": " + d.problem);
         }
+    }
+
+    template <class T>
+    Inertia<T> Inertia<T>::balanced() const
+    {
+        if (diagnose().severity == InertiaDiagnosis::Severity::valid)
+        {
+            return *this;
+        }
+        // The mean of the principal moments is a third of the trace, whatever the axes.
+        const T mean = tensor_.trace() / T(3);
+        return Inertia(mass_, center_, Matrix3(Matrix3::Identity() * mean));
     }
 
 }  // namespace gafro

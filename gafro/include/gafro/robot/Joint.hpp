@@ -3,6 +3,7 @@
 
 #include <gafro/algebra/cga/Motor.hpp>
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace gafro
@@ -24,6 +25,16 @@ namespace gafro
         T upper = std::numeric_limits<T>::infinity();
         T velocity = std::numeric_limits<T>::infinity();
         T effort = std::numeric_limits<T>::infinity();
+    };
+
+    /// A joint that follows another (URDF's <mimic>): its position is multiplier * q_master + offset. Joint
+    /// vectors hold the independent joints only; a follower moves with its master.
+    template <class T>
+    struct JointMimic
+    {
+        std::string joint;
+        T multiplier = T(1);
+        T offset = T(0);
     };
 
     /// A joint between a parent and a child link. Its frame is the pose of the joint (and of the child
@@ -52,6 +63,15 @@ namespace gafro
         void setLimits(const JointLimits<T> &limits);
         [[nodiscard]] const JointLimits<T> &getLimits() const;
 
+        /// Makes this moving joint a follower of `mimic.joint` (checked by System::finalize: the master must
+        /// exist, chains of followers are resolved, a cycle is an error naming both joints). On a fixed joint
+        /// a mimic has nothing to couple and is ignored, as URDF parsers do.
+        void setMimic(const JointMimic<T> &mimic);
+        void clearMimic();
+        [[nodiscard]] const std::optional<JointMimic<T>> &getMimic() const;
+        /// A moving joint with a mimic.
+        [[nodiscard]] bool isFollower() const;
+
         void setParentLink(std::string link);
         void setChildLink(std::string link);
         [[nodiscard]] const std::string &getParentLink() const;
@@ -66,6 +86,7 @@ namespace gafro
         Motor<T> frame_;
         Vector3 axis_ = Vector3::UnitX();
         JointLimits<T> limits_;
+        std::optional<JointMimic<T>> mimic_;
         std::string parent_;
         std::string child_;
     };

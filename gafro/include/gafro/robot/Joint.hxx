@@ -92,6 +92,30 @@ namespace gafro
     }
 
     template <class T>
+    void Joint<T>::setMimic(const JointMimic<T> &mimic)
+    {
+        mimic_ = mimic;
+    }
+
+    template <class T>
+    void Joint<T>::clearMimic()
+    {
+        mimic_.reset();
+    }
+
+    template <class T>
+    const std::optional<JointMimic<T>> &Joint<T>::getMimic() const
+    {
+        return mimic_;
+    }
+
+    template <class T>
+    bool Joint<T>::isFollower() const
+    {
+        return isMoving() && mimic_.has_value();
+    }
+
+    template <class T>
     void Joint<T>::setParentLink(std::string link)
     {
         parent_ = std::move(link);

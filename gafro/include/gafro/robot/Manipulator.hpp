@@ -8,19 +8,13 @@
 
 namespace gafro
 {
-    /// The frame a Jacobian's twists are expressed in (the names of Pinocchio's ReferenceFrame).
-    enum class ReferenceFrame
-    {
-        /// The root frame: the angular velocity in root axes, and the velocity of the point of the end effector
-        /// that is passing through the root's origin (the spatial Jacobian).
-        world,
-        /// The end-effector frame: angular velocity and velocity of the end-effector origin, in end-effector axes
-        /// (the body Jacobian).
-        local,
-        /// The end-effector origin with the root's axes: the velocity of the end-effector origin and the angular
-        /// velocity in root axes (KDL's ChainJntToJacSolver, with its rows (v, w) reordered to the Twist layout).
-        local_world_aligned,
-    };
+    /// `system` with every moving joint off the chain from the root to `end_effector_joint` (a gripper's
+    /// fingers, another arm) fixed at 0 clamped into its limits (a follower at its coupled value), so that a
+    /// Manipulator can be made of the chain. `held`, when given, receives each joint made fixed with its
+    /// position. Throws std::invalid_argument for a joint off the chain that follows a joint on it.
+    template <class T>
+    [[nodiscard]] System<T> holdingJointsOffChain(const System<T> &system, const std::string &end_effector_joint,
+                                                  std::vector<std::pair<std::string, T>> *held = nullptr);
 
     /// A System whose moving joints form one chain from the root to an end-effector joint. Joint vectors,
     /// Jacobians and matrices are fixed-size; no call allocates, and the workspace of every algorithm lives

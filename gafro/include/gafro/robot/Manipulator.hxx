@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <gafro/algebra/cga/Motor.hxx>
 #include <gafro/robot/Manipulator.hpp>
@@ -31,6 +32,55 @@ namespace gafro
         }
     }  // namespace detail
 
+    template <class T>
+    System<T> holdingJointsOffChain(const System<T> &system, const std::string &end_effector_joint, std::vector<std::pair<std::string, T>> *held)
+    {
+        System<T> copy = system;
+        if (!copy.isFinalized())
+        {
+            copy.finalize();
+        }
+        copy.addKinematicChain(end_effector_joint, end_effector_joint);
+        const std::vector<std::string> &chain = copy.getKinematicChain(end_effector_joint).getMovingJoints();
+        const auto onChain = [&chain](const std::string &name) { return std::find(chain.begin(), chain.end(), name) != chain.end(); };
+        typename System<T>::Vector q = System<T>::Vector::Zero(copy.getDoF());
+        std::vector<std::string> off;
+        for (int i = 0; i < copy.getDoF(); ++i)
+        {
+            const Joint<T> &j = copy.getJoint(copy.getJointNames()[static_cast<std::size_t>(i)]);
+            if (!onChain(j.getName()))
+            {
+                using std::clamp;
+                q(i) = clamp(T(0), j.getLimits().lower, j.getLimits().upper);
+                off.push_back(j.getName());
+            }
+        }
+        const typename System<T>::Vector all = copy.getMovingJointPositions(q);
+        const typename System<T>::Matrix g = copy.getCouplingMatrix();
+        const std::vector<std::string> &moving = copy.getMovingJointNames();
+        for (std::size_t k = 0; k < moving.size(); ++k)
+        {
+            if (onChain(moving[k]))
+            {
+                continue;
+            }
+            for (int i = 0; i < copy.getDoF(); ++i)
+            {
+                const std::string &master = copy.getJointNames()[static_cast<std::size_t>(i)];
+                if (valueOf(g(static_cast<Eigen::Index>(k), i)) != 0 && onChain(master))
+                {
+                    throw std::invalid_argument("joint '" + moving[k] + "' is off the chain to '" + end_effector_joint + "' but follows joint '" + master +
+                                                "' on it: a follower moved by the chain cannot be held fixed");
+                }
+            }
+            if (held != nullptr)
+            {
+                held->emplace_back(moving[k], all(static_cast<Eigen::Index>(k)));
+            }
+        }
+        return off.empty() ? copy : copy.withJointsFixed(off, q);
+    }
+
     template <class T, int N>
     Manipulator<T, N>::Manipulator(System<T> system, const std::string &end_effector_joint)
       : System<T>(std::move(system)), ee_joint_(end_effector_joint)
@@ -38,6 +88,18 @@ namespace gafro
         if (!this->isFinalized())
         {
             this->finalize();
+        }
+        if (this->hasFollowers())
+        {
+            for (const std::string &j : this->getMovingJointNames())
+            {
+                if (this->getJoint(j).isFollower())
+                {
+                    throw std::invalid_argument("Manipulator: joint '" + j + "' follows joint '" + this->getJoint(j).getMimic()->joint +
+                                                "' (a mimic joint); a manipulator's chain has independent joints only: hold the joints off the chain fixed "
+                                                "(gafro::holdingJointsOffChain) or use System");
+                }
+            }
         }
         this->addKinematicChain(end_effector_joint, end_effector_joint);
         const KinematicChain<T> &chain = this->getKinematicChain(end_effector_joint);
@@ -58,6 +120,7 @@ namespace gafro
             }
         }
         const auto &model = this->getModel();
+        chain_.singular_pivot = model.singular_pivot;
         for (int i = 0; i < N; ++i)
         {
             chain_.bodies[i] = model.bodies[i];

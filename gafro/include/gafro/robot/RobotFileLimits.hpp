@@ -42,6 +42,12 @@ namespace gafro
             return 1e12;
         }
 
+        /// Largest |multiplier| of a mimic joint (a follower moving a thousand times its master is a typo).
+        static constexpr double mimicMultiplier()
+        {
+            return 1e3;
+        }
+
         /// Largest |factor| of a mesh's scale.
         static constexpr double scale()
         {

@@ -40,6 +40,20 @@ namespace gafro
         std::string element_name_;
     };
 
+    /// The frame a Jacobian's twists are expressed in (the names of Pinocchio's ReferenceFrame).
+    enum class ReferenceFrame
+    {
+        /// The root frame: the angular velocity in root axes, and the velocity of the point of the end effector
+        /// that is passing through the root's origin (the spatial Jacobian).
+        world,
+        /// The end-effector frame: angular velocity and velocity of the end-effector origin, in end-effector axes
+        /// (the body Jacobian).
+        local,
+        /// The end-effector origin with the root's axes: the velocity of the end-effector origin and the angular
+        /// velocity in root axes (KDL's ChainJntToJacSolver, with its rows (v, w) reordered to the Twist layout).
+        local_world_aligned,
+    };
+
     /// A tree of links connected by joints. Links and joints are added by value; each joint names its
     /// parent and child link. finalize() validates the tree and prepares the algorithms, which then take
     /// joint vectors ordered as getJointNames() (moving joints, parents before children).
@@ -74,6 +88,12 @@ namespace gafro
         void finalize();
         [[nodiscard]] bool isFinalized() const;
 
+        /// How finalize() treats an inertia tensor that breaks positive semi-definiteness or the triangle
+        /// inequality slightly: strict (the default for a system built in code) refuses it, any other policy
+        /// accepts it (the loaders set their option here, having warned or balanced at the file's line).
+        void setInertiaPolicy(InertiaPolicy policy);
+        [[nodiscard]] InertiaPolicy getInertiaPolicy() const;
+
         [[nodiscard]] const std::vector<Link<T>> &getLinks() const;
         [[nodiscard]] const std::vector<Joint<T>> &getJoints() const;
         [[nodiscard]] const Link<T> &getLink(const std::string &name) const;
@@ -82,22 +102,53 @@ namespace gafro
         [[nodiscard]] bool hasJoint(const std::string &name) const;
         [[nodiscard]] const std::string &getRootLink() const;
 
-        /// Number of moving joints.
+        /// Number of independent moving joints (followers, URDF's mimic joints, are not counted: they move
+        /// with their master).
         [[nodiscard]] int getDoF() const;
-        /// The moving joints in the order of the joint vectors.
+        /// The independent moving joints in the order of the joint vectors.
         [[nodiscard]] const std::vector<std::string> &getJointNames() const;
+
+        /// Every moving joint, followers included (for a sensor_msgs/JointState): the order of
+        /// getMovingJointPositions.
+        [[nodiscard]] const std::vector<std::string> &getMovingJointNames() const;
+        /// The positions of every moving joint for the independent positions q: a follower's is
+        /// multiplier * q_master + offset (its master resolved through chains of followers; a follower of a
+        /// fixed joint stays at its offset).
+        [[nodiscard]] Vector getMovingJointPositions(const Vector &q) const;
+        /// G, the map from independent to all moving joint velocities (getMovingJointNames() x getJointNames()):
+        /// dq_all = G dq. The dynamics are in the independent coordinates: tau = G^T tau_all, M = G^T M_all G.
+        [[nodiscard]] Matrix getCouplingMatrix() const;
+        /// Whether some moving joint follows another.
+        [[nodiscard]] bool hasFollowers() const;
+
+        /// What a loader accepted with a warning (an inertia that breaks the triangle inequality slightly),
+        /// each message naming the file, line and element; empty for a system built in code.
+        [[nodiscard]] const std::vector<std::string> &getWarnings() const;
+        void addWarning(std::string warning);
+
+        /// A finalized copy in which the named moving joints are fixed joints at their positions for the
+        /// independent positions q (a follower at multiplier * q_master + offset); followers of a joint that is
+        /// fixed are fixed with it. Throws SystemError naming a joint that does not exist or does not move.
+        [[nodiscard]] System withJointsFixed(const std::vector<std::string> &joints, const Vector &q) const;
 
         /// Pose of a link frame in the root link frame.
         [[nodiscard]] Motor<T> computeLinkMotor(const std::string &link, const Vector &q) const;
         /// Poses of all links, in the order of getLinks().
         [[nodiscard]] std::vector<Motor<T>> computeLinkMotors(const Vector &q) const;
 
+        /// The geometric Jacobian of a link frame (6 x getDoF(), rows in the Twist layout of ScrewLayout, as
+        /// Manipulator::getJacobian), in the independent coordinates (followers' columns added through G),
+        /// expressed in `frame`. Columns of joints that do not move the link are zero.
+        [[nodiscard]] Matrix computeLinkJacobian(const std::string &link, const Vector &q, ReferenceFrame frame = ReferenceFrame::local_world_aligned) const;
+
         /// Inverse dynamics (RNEA). `wrenches` are applied by the environment to the named links, each in
         /// its link frame about the link origin.
         [[nodiscard]] Vector computeJointTorques(const Vector &q, const Vector &dq, const Vector &ddq, const Vector3 &gravity = Vector3(0, 0, -9.81),
                                    const std::map<std::string, Wrench<T>> &wrenches = {}) const;
 
-        /// Forward dynamics (articulated-body algorithm, O(n)).
+        /// Forward dynamics (articulated-body algorithm, O(n); with followers, the independent coordinates'
+        /// mass matrix G^T M G is factorised). Throws SingularMassMatrixError, naming the joint and its link,
+        /// when a joint moves a body without inertia along its axis (the mass matrix is singular).
         [[nodiscard]] Vector computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity = Vector3(0, 0, -9.81),
                                          const std::map<std::string, Wrench<T>> &wrenches = {}) const;
 
@@ -113,6 +164,21 @@ namespace gafro
         [[nodiscard]] const detail::RigidBodyModel<T, Eigen::Dynamic> &getModel() const;
 
       private:
+        /// How body b's coordinate follows the independent ones: multiplier * q(index) + offset (index -1: constant).
+        struct Coupling
+        {
+            int index = -1;
+            T multiplier = T(1);
+            T offset = T(0);
+        };
+
+        void validateJoints(std::map<std::string, std::string> &parent_joint) const;
+        void findRoot(const std::map<std::string, std::string> &parent_joint);
+        void buildBodies();
+        void resolveFollowers();
+        [[nodiscard]] Coupling resolveFollower(const Joint<T> &joint, const std::map<std::string, int> &independent) const;
+        [[nodiscard]] Vector expandRates(const Vector &dq) const;
+        [[nodiscard]] Vector reduceForces(const Vector &tau_all) const;
         void requireFinalized(const char *what) const;
         void checkSize(const Vector &v, const char *what, const char *argument) const;
         [[nodiscard]] detail::BodyArray<detail::Vector6<T>, Eigen::Dynamic> externalForces(const std::map<std::string, Wrench<T>> &wrenches) const;
@@ -127,6 +193,11 @@ namespace gafro
         bool finalized_ = false;
         std::string root_;
         std::vector<std::string> joint_names_;
+        std::vector<std::string> moving_joint_names_;
+        std::vector<Coupling> coupling_;  // per body
+        bool has_followers_ = false;
+        std::vector<std::string> warnings_;
+        InertiaPolicy inertia_policy_ = InertiaPolicy::strict;
         detail::RigidBodyModel<T, Eigen::Dynamic> model_;
         std::vector<int> link_body_;
         std::vector<Motor<T>> link_offset_;

@@ -6,6 +6,7 @@
 #include <gafro/physics/Twist.hxx>
 #include <gafro/robot/Joint.hxx>
 #include <gafro/robot/Link.hxx>
+#include <gafro/algebra/cga/ScrewLayout.hpp>
 #include <gafro/robot/NearestNames.hxx>
 #include <gafro/robot/System.hpp>
 #include <gafro/robot/algorithm/RigidBodyModel.hxx>
@@ -102,18 +103,40 @@ namespace gafro
     void System<T>::finalize()
     {
         finalized_ = false;
+        if (links_.empty())
+        {
+            throw SystemError("System '" + name_ + "': it has no links");
+        }
+        std::map<std::string, std::string> parent_joint;  // child link -> joint
+        validateJoints(parent_joint);
+        for (const Link<T> &l : links_)
+        {
+            try
+            {
+                l.getInertia().validate("link '" + l.getName() + "'", inertia_policy_ != InertiaPolicy::strict);
+            }
+            catch (const std::invalid_argument &e)
+            {
+                throw SystemError(e.what(), SystemError::Element::link, l.getName());
+            }
+        }
+        findRoot(parent_joint);
+        buildBodies();
+        resolveFollowers();
+        model_.prepare();
+        finalized_ = true;
+    }
+
+    template <class T>
+    void System<T>::validateJoints(std::map<std::string, std::string> &parent_joint) const
+    {
         // For a link name that does not exist: the nearest ones, as "; nearest: a, b", or nothing.
         const auto nearestLinks = [this](const std::string &name) {
             const std::vector<std::string> nearest = nearestNames(name, detail::namesOf(links_));
             return nearest.empty() ? std::string() : "; nearest: " + joinNames(nearest);
         };
-        if (links_.empty())
-        {
-            throw SystemError("System '" + name_ + "': it has no links");
-        }
         // Joints: existing parent and child, moving joints with non-zero finite axes (setAxis normalised
         // them) and ordered limits.
-        std::map<std::string, std::string> parent_joint;  // child link -> joint
         for (const Joint<T> &j : joints_)
         {
             const std::string where = "joint '" + j.getName() + "'";
@@ -139,46 +162,60 @@ namespace gafro
                 fail("link '" + j.getChildLink() + "' is already the child of joint '" + parent_joint[j.getChildLink()] + "' (a link has one parent joint)");
             }
             parent_joint[j.getChildLink()] = j.getName();
-            if (j.isMoving())
+            if (!j.isMoving())
             {
-                const auto &a = j.getAxis();
-                using std::isfinite;
-                const auto x = valueOf(a.x()), y = valueOf(a.y()), z = valueOf(a.z());
-                if (!isfinite(x) || !isfinite(y) || !isfinite(z) || (x == 0 && y == 0 && z == 0))
+                continue;
+            }
+            const auto &a = j.getAxis();
+            using std::isfinite;
+            const auto x = valueOf(a.x()), y = valueOf(a.y()), z = valueOf(a.z());
+            if (!isfinite(x) || !isfinite(y) || !isfinite(z) || (x == 0 && y == 0 && z == 0))
+            {
+                std::ostringstream s;
+                s << "the axis must be a non-zero finite vector, got (" << x << ", " << y << ", " << z << ")";
+                fail(s.str());
+            }
+            const JointLimits<T> &l = j.getLimits();
+            if (!(valueOf(l.lower) <= valueOf(l.upper)))
+            {
+                std::ostringstream s;
+                s << "lower limit " << valueOf(l.lower) << " is above upper limit " << valueOf(l.upper);
+                fail(s.str());
+            }
+            for (const auto &[name, value] : { std::pair<const char *, T>{ "velocity", l.velocity }, std::pair<const char *, T>{ "effort", l.effort } })
+            {
+                if (!(valueOf(value) >= 0))
                 {
                     std::ostringstream s;
-                    s << "the axis must be a non-zero finite vector, got (" << x << ", " << y << ", " << z << ")";
+                    s << name << " limit must be >= 0 (infinite when there is none), got " << valueOf(value);
                     fail(s.str());
                 }
-                const JointLimits<T> &l = j.getLimits();
-                if (!(valueOf(l.lower) <= valueOf(l.upper)))
+            }
+            if (j.isFollower())
+            {
+                const JointMimic<T> &m = *j.getMimic();
+                if (!isfinite(valueOf(m.multiplier)) || !isfinite(valueOf(m.offset)))
                 {
                     std::ostringstream s;
-                    s << "lower limit " << valueOf(l.lower) << " is above upper limit " << valueOf(l.upper);
+                    s << "its mimic of joint '" << m.joint << "' needs a finite multiplier and offset, got " << valueOf(m.multiplier) << " and "
+                      << valueOf(m.offset);
                     fail(s.str());
                 }
-                for (const auto &[name, value] : { std::pair<const char *, T>{ "velocity", l.velocity }, std::pair<const char *, T>{ "effort", l.effort } })
+                if (!joint_index_.count(m.joint))
                 {
-                    if (!(valueOf(value) >= 0))
-                    {
-                        std::ostringstream s;
-                        s << name << " limit must be >= 0 (infinite when there is none), got " << valueOf(value);
-                        fail(s.str());
-                    }
+                    fail("it mimics joint '" + m.joint + "', which does not exist" +
+                         [&] {
+                             const std::vector<std::string> nearest = nearestNames(m.joint, detail::namesOf(joints_));
+                             return nearest.empty() ? std::string() : "; nearest: " + joinNames(nearest);
+                         }());
                 }
             }
         }
-        for (const Link<T> &l : links_)
-        {
-            try
-            {
-                l.getInertia().validate("link '" + l.getName() + "'");
-            }
-            catch (const std::invalid_argument &e)
-            {
-                throw SystemError(e.what(), SystemError::Element::link, l.getName());
-            }
-        }
+    }
+
+    template <class T>
+    void System<T>::findRoot(const std::map<std::string, std::string> &parent_joint)
+    {
         // One root; every link reachable from it (otherwise a cycle, since each link has one parent).
         std::vector<std::string> roots;
         for (const Link<T> &l : links_)
@@ -202,7 +239,13 @@ namespace gafro
             throw SystemError("System '" + name_ + "': several root links (" + list + "); a system is one tree", SystemError::Element::link, roots[1]);
         }
         root_ = roots.front();
+    }
 
+    template <class T>
+    void System<T>::buildBodies()
+    {
+        // Breadth first from the root: a body per moving joint, parents before children; links attached by
+        // fixed joints join their parent's body.
         std::map<std::string, std::vector<int>> children;  // link -> joints
         for (int k = 0; k < static_cast<int>(joints_.size()); ++k)
         {
@@ -211,7 +254,7 @@ namespace gafro
         link_body_.assign(links_.size(), -1);
         link_offset_.assign(links_.size(), Motor<T>());
         model_.bodies.clear();
-        joint_names_.clear();
+        moving_joint_names_.clear();
         std::vector<bool> visited(links_.size(), false);
         std::deque<std::string> queue{ root_ };
         visited[link_index_.at(root_)] = true;
@@ -237,10 +280,12 @@ namespace gafro
                     body.type = j.getType();
                     body.axis = j.getAxis();
                     body.origin = frame;
+                    body.joint = j.getName();
+                    body.link = j.getChildLink();
                     link_body_[ci] = static_cast<int>(model_.bodies.size());
                     link_offset_[ci] = Motor<T>();
                     model_.bodies.push_back(body);
-                    joint_names_.push_back(j.getName());
+                    moving_joint_names_.push_back(j.getName());
                 }
                 else
                 {
@@ -263,8 +308,84 @@ namespace gafro
                 body.inertia = body.inertia + links_[li].getInertia().transformed(link_offset_[li]);
             }
         }
-        model_.prepare();
-        finalized_ = true;
+    }
+
+    template <class T>
+    void System<T>::resolveFollowers()
+    {
+        // The independent joints are the moving joints that follow none, in body order.
+        joint_names_.clear();
+        std::map<std::string, int> independent;
+        for (const std::string &name : moving_joint_names_)
+        {
+            if (!joints_[joint_index_.at(name)].isFollower())
+            {
+                independent[name] = static_cast<int>(joint_names_.size());
+                joint_names_.push_back(name);
+            }
+        }
+        coupling_.clear();
+        has_followers_ = joint_names_.size() != moving_joint_names_.size();
+        for (const std::string &name : moving_joint_names_)
+        {
+            coupling_.push_back(resolveFollower(joints_[joint_index_.at(name)], independent));
+        }
+    }
+
+    template <class T>
+    auto System<T>::resolveFollower(const Joint<T> &joint, const std::map<std::string, int> &independent) const -> Coupling
+    {
+        Coupling c;
+        if (!joint.isFollower())
+        {
+            c.index = independent.at(joint.getName());
+            return c;
+        }
+        // q_joint = multiplier * q_current + offset while walking up the mimics to a joint that follows none.
+        std::vector<std::string> path = { joint.getName() };
+        const Joint<T> *current = &joint;
+        while (current->isFollower())
+        {
+            const JointMimic<T> &m = *current->getMimic();
+            if (std::find(path.begin(), path.end(), m.joint) != path.end())
+            {
+                std::string cycle;
+                for (const std::string &p : path)
+                {
+                    cycle += "'" + p + "' -> ";
+                }
+                throw SystemError("joint '" + joint.getName() + "': its mimic joints form a cycle (" + cycle + "'" + m.joint +
+                                    "'); a follower needs a master that follows none",
+                                  SystemError::Element::joint, joint.getName());
+            }
+            c.offset = c.offset + c.multiplier * m.offset;
+            c.multiplier = c.multiplier * m.multiplier;
+            path.push_back(m.joint);
+            current = &joints_[joint_index_.at(m.joint)];
+        }
+        if (current->isMoving())
+        {
+            c.index = independent.at(current->getName());
+        }
+        else
+        {
+            c.index = -1;  // the master is fixed at 0: the follower stays at its offset
+            c.multiplier = T(0);
+        }
+        return c;
+    }
+
+    template <class T>
+    void System<T>::setInertiaPolicy(InertiaPolicy policy)
+    {
+        inertia_policy_ = policy;
+        finalized_ = false;
+    }
+
+    template <class T>
+    InertiaPolicy System<T>::getInertiaPolicy() const
+    {
+        return inertia_policy_;
     }
 
     template <class T>
@@ -387,6 +508,91 @@ namespace gafro
     }
 
     template <class T>
+    const std::vector<std::string> &System<T>::getMovingJointNames() const
+    {
+        requireFinalized("System::getMovingJointNames");
+        return moving_joint_names_;
+    }
+
+    template <class T>
+    auto System<T>::getMovingJointPositions(const Vector &q) const -> Vector
+    {
+        checkSize(q, "System::getMovingJointPositions", "q");
+        if (!has_followers_)
+        {
+            return q;
+        }
+        Vector all(static_cast<Eigen::Index>(coupling_.size()));
+        for (std::size_t b = 0; b < coupling_.size(); ++b)
+        {
+            const Coupling &c = coupling_[b];
+            all(static_cast<Eigen::Index>(b)) = (c.index >= 0 ? T(c.multiplier * q(c.index)) : T(0)) + c.offset;
+        }
+        return all;
+    }
+
+    template <class T>
+    auto System<T>::getCouplingMatrix() const -> Matrix
+    {
+        requireFinalized("System::getCouplingMatrix");
+        Matrix g = Matrix::Zero(static_cast<Eigen::Index>(coupling_.size()), getDoF());
+        for (std::size_t b = 0; b < coupling_.size(); ++b)
+        {
+            if (coupling_[b].index >= 0)
+            {
+                g(static_cast<Eigen::Index>(b), coupling_[b].index) = coupling_[b].multiplier;
+            }
+        }
+        return g;
+    }
+
+    template <class T>
+    bool System<T>::hasFollowers() const
+    {
+        requireFinalized("System::hasFollowers");
+        return has_followers_;
+    }
+
+    template <class T>
+    const std::vector<std::string> &System<T>::getWarnings() const
+    {
+        return warnings_;
+    }
+
+    template <class T>
+    void System<T>::addWarning(std::string warning)
+    {
+        warnings_.push_back(std::move(warning));
+    }
+
+    template <class T>
+    auto System<T>::expandRates(const Vector &dq) const -> Vector
+    {
+        Vector all(static_cast<Eigen::Index>(coupling_.size()));
+        for (std::size_t b = 0; b < coupling_.size(); ++b)
+        {
+            const Coupling &c = coupling_[b];
+            all(static_cast<Eigen::Index>(b)) = c.index >= 0 ? T(c.multiplier * dq(c.index)) : T(0);
+        }
+        return all;
+    }
+
+    template <class T>
+    auto System<T>::reduceForces(const Vector &tau_all) const -> Vector
+    {
+        Vector tau = Vector::Zero(getDoF());
+        for (std::size_t b = 0; b < coupling_.size(); ++b)
+        {
+            const Coupling &c = coupling_[b];
+            if (c.index >= 0)
+            {
+                tau(c.index) += c.multiplier * tau_all(static_cast<Eigen::Index>(b));
+            }
+        }
+        return tau;
+    }
+
+    template <class T>
     void System<T>::requireFinalized(const char *what) const
     {
         if (!finalized_)
@@ -414,6 +620,62 @@ namespace gafro
     }
 
     template <class T>
+    System<T> System<T>::withJointsFixed(const std::vector<std::string> &joints, const Vector &q) const
+    {
+        checkSize(q, "System::withJointsFixed", "q");
+        std::set<std::string> fixed;
+        for (const std::string &name : joints)
+        {
+            if (!getJoint(name).isMoving())
+            {
+                throw SystemError("System::withJointsFixed: joint '" + name + "' is " + toString(getJoint(name).getType()) + ", not a moving joint",
+                                  SystemError::Element::joint, name);
+            }
+            fixed.insert(name);
+        }
+        // A follower moves with its master: once the master is fixed, so is the follower (and its followers).
+        for (bool changed = true; changed;)
+        {
+            changed = false;
+            for (const std::string &name : moving_joint_names_)
+            {
+                const Joint<T> &j = getJoint(name);
+                if (j.isFollower() && !fixed.count(name) && fixed.count(j.getMimic()->joint))
+                {
+                    changed = fixed.insert(name).second || changed;
+                }
+            }
+        }
+        const Vector all = getMovingJointPositions(q);
+        System out(name_);
+        out.setInertiaPolicy(inertia_policy_);
+        for (const Link<T> &link : links_)
+        {
+            out.addLink(link);
+        }
+        for (const Joint<T> &j : joints_)
+        {
+            if (!fixed.count(j.getName()))
+            {
+                out.addJoint(j);
+                continue;
+            }
+            const auto at = std::find(moving_joint_names_.begin(), moving_joint_names_.end(), j.getName()) - moving_joint_names_.begin();
+            Joint<T> rigid(j.getName(), JointType::fixed);
+            rigid.setFrame(j.getMotor(all(at)));
+            rigid.setParentLink(j.getParentLink());
+            rigid.setChildLink(j.getChildLink());
+            out.addJoint(rigid);
+        }
+        for (const std::string &w : warnings_)
+        {
+            out.addWarning(w);
+        }
+        out.finalize();
+        return out;
+    }
+
+    template <class T>
     Motor<T> System<T>::computeLinkMotor(const std::string &link, const Vector &q) const
     {
         checkSize(q, "System::computeLinkMotor", "q");
@@ -422,20 +684,65 @@ namespace gafro
         {
             return offset;
         }
-        return Motor<T>(model_.bodyMotors(q)[body] * offset);
+        return Motor<T>(model_.bodyMotors(getMovingJointPositions(q))[body] * offset);
     }
 
     template <class T>
     std::vector<Motor<T>> System<T>::computeLinkMotors(const Vector &q) const
     {
         checkSize(q, "System::computeLinkMotors", "q");
-        const auto bodies = model_.bodyMotors(q);
+        const auto bodies = model_.bodyMotors(getMovingJointPositions(q));
         std::vector<Motor<T>> out;
         for (std::size_t li = 0; li < links_.size(); ++li)
         {
             out.push_back(link_body_[li] < 0 ? link_offset_[li] : Motor<T>(bodies[link_body_[li]] * link_offset_[li]));
         }
         return out;
+    }
+
+    template <class T>
+    auto System<T>::computeLinkJacobian(const std::string &link, const Vector &q, ReferenceFrame frame) const -> Matrix
+    {
+        checkSize(q, "System::computeLinkJacobian", "q");
+        const auto [body, offset] = getLinkPlacement(link);
+        Matrix j = Matrix::Zero(6, getDoF());
+        if (body < 0)
+        {
+            return j;
+        }
+        const auto frames = model_.bodyMotors(getMovingJointPositions(q));
+        const Motor<T> pose(frames[body] * offset);
+        const Vector3 p = pose.getTranslation();
+        const Eigen::Matrix<T, 3, 3> to_link = pose.getRotor().toRotationMatrix().transpose();
+        // Each joint above the link: a revolute axis a (in the root's axes, through the joint origin o) moves
+        // the point at the root origin with o x a, the link origin with a x (p - o); a prismatic one with a.
+        for (int b = body; b >= 0; b = model_.bodies[b].parent)
+        {
+            const Coupling &c = coupling_[static_cast<std::size_t>(b)];
+            if (c.index < 0)
+            {
+                continue;
+            }
+            const detail::Body<T> &bb = model_.bodies[b];
+            const Vector3 axis = frames[b].getRotor().quaternion() * bb.axis;
+            Vector3 w = Vector3::Zero(), v = axis;
+            if (bb.type != JointType::prismatic)
+            {
+                w = axis;
+                v = frames[b].getTranslation().cross(axis);
+            }
+            if (frame != ReferenceFrame::world)
+            {
+                v += w.cross(p);
+            }
+            if (frame == ReferenceFrame::local)
+            {
+                w = to_link * w;
+                v = to_link * v;
+            }
+            j.col(c.index) += c.multiplier * ScrewLayout<T>::coefficients(w, v);
+        }
+        return j;
     }
 
     template <class T>
@@ -464,12 +771,13 @@ namespace gafro
         checkSize(q, "System::computeJointTorques", "q");
         checkSize(dq, "System::computeJointTorques", "dq");
         checkSize(ddq, "System::computeJointTorques", "ddq");
-        if (wrenches.empty())
+        const auto forces = wrenches.empty() ? detail::BodyArray<detail::Vector6<T>, Eigen::Dynamic>() : externalForces(wrenches);
+        const auto *external = wrenches.empty() ? nullptr : &forces;
+        if (!has_followers_)
         {
-            return model_.inverseDynamics(q, dq, ddq, gravity, nullptr);
+            return model_.inverseDynamics(q, dq, ddq, gravity, external);
         }
-        const auto forces = externalForces(wrenches);
-        return model_.inverseDynamics(q, dq, ddq, gravity, &forces);
+        return reduceForces(model_.inverseDynamics(getMovingJointPositions(q), expandRates(dq), expandRates(ddq), gravity, external));
     }
 
     template <class T>
@@ -479,19 +787,28 @@ namespace gafro
         checkSize(q, "System::computeJointAccelerations", "q");
         checkSize(dq, "System::computeJointAccelerations", "dq");
         checkSize(tau, "System::computeJointAccelerations", "tau");
-        if (wrenches.empty())
+        const auto forces = wrenches.empty() ? detail::BodyArray<detail::Vector6<T>, Eigen::Dynamic>() : externalForces(wrenches);
+        const auto *external = wrenches.empty() ? nullptr : &forces;
+        if (!has_followers_)
         {
-            return model_.forwardDynamics(q, dq, tau, gravity, nullptr);
+            return model_.forwardDynamics(q, dq, tau, gravity, external);
         }
-        const auto forces = externalForces(wrenches);
-        return model_.forwardDynamics(q, dq, tau, gravity, &forces);
+        // In the independent coordinates: M ddq = tau - b with M = G^T M_all G and b = G^T ID_all(q, G dq, 0).
+        const Vector all = getMovingJointPositions(q);
+        const Vector bias = reduceForces(model_.inverseDynamics(all, expandRates(dq), Vector::Zero(all.size()), gravity, external));
+        return detail::solveMassMatrix(getMassMatrix(q), Vector(tau - bias), joint_names_);
     }
 
     template <class T>
     auto System<T>::getMassMatrix(const Vector &q) const -> Matrix
     {
         checkSize(q, "System::getMassMatrix", "q");
-        return model_.massMatrix(q);
+        if (!has_followers_)
+        {
+            return model_.massMatrix(q);
+        }
+        const Matrix g = getCouplingMatrix();
+        return g.transpose() * model_.massMatrix(getMovingJointPositions(q)) * g;
     }
 
     template <class T>

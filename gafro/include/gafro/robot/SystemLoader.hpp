@@ -16,15 +16,23 @@ namespace gafro
         using std::runtime_error::runtime_error;
     };
 
+    /// Options of the robot-file loaders (YAML and URDF).
+    struct RobotFileOptions
+    {
+        /// Inertia tensors that break positive semi-definiteness or the triangle inequality slightly load with
+        /// a warning (System::getWarnings, naming file, line, link and the violation) by default.
+        InertiaPolicy inertia = InertiaPolicy::warn;
+    };
+
     /// Reads and finalizes the system described by a YAML robot file (schema: gafro/robots/README.md): unknown
     /// and repeated keys, numbers that are not whole numbers and values outside RobotFileLimits are errors.
     /// Throws RobotFileError, for every problem.
     template <class T>
-    System<T> loadSystem(const std::string &path);
+    System<T> loadSystem(const std::string &path, const RobotFileOptions &options = {});
 
     /// The same from YAML text; `source` names it in error messages.
     template <class T>
-    System<T> loadSystemFromString(const std::string &yaml, const std::string &source = "<string>");
+    System<T> loadSystemFromString(const std::string &yaml, const std::string &source = "<string>", const RobotFileOptions &options = {});
 
     /// The directory of the shipped robot files: $GAFRO_ROBOT_DIRECTORY when set (an error when it does not
     /// hold them), else the one the CMake target names, else the one beside the headers

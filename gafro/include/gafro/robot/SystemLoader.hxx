@@ -109,6 +109,10 @@ namespace gafro
         {
             return { -RobotFileLimits::scale(), RobotFileLimits::scale(), "" };
         }
+        inline NumberRange mimicMultiplierRange()
+        {
+            return { -RobotFileLimits::mimicMultiplier(), RobotFileLimits::mimicMultiplier(), "" };
+        }
         /// Velocity and effort limits: any finite value >= 0 (infinite: no limit, written by leaving it out).
         inline NumberRange rateRange()
         {
@@ -506,9 +510,54 @@ namespace gafro
             return v;
         }
 
-        /// A link's inertial block: mass, tensor about the centre of mass and the frame of both, validated.
+        /// The inertia a loader keeps for `element` under `policy` (see InertiaPolicy): as given, balanced or
+        /// dropped, with a warning `location: element: problem; what was done` appended to `warnings`; throws
+        /// RobotFileError (`location: element: problem`) where the policy refuses it.
         template <class T>
-        Inertia<T> readInertial(const Field &field, const RobotFileReader &r, const std::string &link)
+        Inertia<T> applyInertiaPolicy(const Inertia<T> &inertia, InertiaPolicy policy, const std::string &location, const std::string &element,
+                                      std::vector<std::string> &warnings)
+        {
+            using Severity = InertiaDiagnosis::Severity;
+            const InertiaDiagnosis d = inertia.diagnose();
+            if (d.severity == Severity::valid)
+            {
+                return inertia;
+            }
+            const std::string problem = location + ": " + element + ": " + d.problem;
+            if (d.severity == Severity::invalid)
+            {
+                if (policy != InertiaPolicy::ignore)
+                {
+                    throw RobotFileError(problem);
+                }
+                warnings.push_back(problem + "; the link is loaded without inertia (inertia policy 'ignore': kinematics only)");
+                return Inertia<T>();
+            }
+            switch (policy)
+            {
+                case InertiaPolicy::strict:
+                    throw RobotFileError(problem + " (inertia policy 'strict'; the default 'warn' loads it with a warning, 'balance' balances it)");
+                case InertiaPolicy::balance: {
+                    const Inertia<T> balanced = inertia.balanced();
+                    std::ostringstream s;
+                    s << problem << "; balanced: each principal moment set to their mean " << valueOf(balanced.tensorAboutCenterOfMass()(0, 0))
+                      << " (inertia policy 'balance')";
+                    warnings.push_back(s.str());
+                    return balanced;
+                }
+                case InertiaPolicy::warn:
+                case InertiaPolicy::ignore:
+                    break;
+            }
+            warnings.push_back(problem + "; loaded as written (inertia policy '" + toString(policy) + "'; 'strict' refuses it, 'balance' balances it)");
+            return inertia;
+        }
+
+        /// A link's inertial block: mass, tensor about the centre of mass and the frame of both, under the
+        /// inertia policy of `options`.
+        template <class T>
+        Inertia<T> readInertial(const Field &field, const RobotFileReader &r, const std::string &link, const RobotFileOptions &options,
+                                std::vector<std::string> &warnings)
         {
             const std::string where = "the inertial of " + link;
             const Fields f = r.map(field.value, field.line, link + ": key 'inertial'", "a map with 'mass', 'inertia' and 'origin'");
@@ -520,20 +569,78 @@ namespace gafro
             tensor << T(i(0)), T(i(1)), T(i(2)), T(i(1)), T(i(3)), T(i(4)), T(i(2)), T(i(4)), T(i(5));
             const Inertia<T> local(T(mass), Eigen::Matrix<T, 3, 1>::Zero(), tensor);
             const Inertia<T> inertia = local.transformed(r.origin<T>(f, where));
-            try
+            return applyInertiaPolicy(inertia, options.inertia, r.source() + ":" + std::to_string(field.line), link, warnings);
+        }
+
+        /// The line of the first content of a second YAML document in `text` ("---" or "..." after content, then
+        /// more content), 0 when it holds one document. Comments, blank lines and directives are no content.
+        inline int secondDocumentLine(const std::string &text)
+        {
+            const auto marker = [](const std::string &line, const char *m) {
+                return line.rfind(m, 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+            };
+            const auto contentFrom = [](const std::string &line, std::size_t from) {
+                const std::size_t at = line.find_first_not_of(" \t\r", from);
+                return at != std::string::npos && line[at] != '#';
+            };
+            bool content = false, separated = false;
+            int number = 0;
+            std::istringstream in(text);
+            std::string line;
+            while (std::getline(in, line))
             {
-                inertia.validate(link);
+                ++number;
+                if (marker(line, "---") || marker(line, "..."))
+                {
+                    separated = separated || content;
+                    if (marker(line, "---") && contentFrom(line, 3))
+                    {
+                        if (separated)
+                        {
+                            return number;
+                        }
+                        content = true;
+                    }
+                    continue;
+                }
+                if (!contentFrom(line, 0) || (!content && line[0] == '%'))
+                {
+                    continue;
+                }
+                if (separated)
+                {
+                    return number;
+                }
+                content = true;
             }
-            catch (const std::invalid_argument &e)
+            return 0;
+        }
+
+        /// A joint's mimic block: {joint: master, multiplier: 1, offset: 0} (multiplier and offset optional).
+        template <class T>
+        JointMimic<T> readMimic(const Field &field, const RobotFileReader &r, const std::string &joint)
+        {
+            const std::string where = "the mimic of " + joint;
+            const Fields f = r.map(field.value, field.line, joint + ": key 'mimic'", "a map with 'joint' and optional 'multiplier' and 'offset'");
+            r.checkKeys(f, { "joint", "multiplier", "offset" }, where);
+            JointMimic<T> mimic;
+            mimic.joint = r.text(r.require(f, "joint", where), where);
+            const NumberRange multiplier = mimicMultiplierRange(), offset = positionRange("rad or m");
+            if (const Field *m = f.find("multiplier"))
             {
-                r.fail(field.line, e.what());
+                mimic.multiplier = T(r.number(*m, where, "multiplier", &multiplier));
             }
-            return inertia;
+            if (const Field *o = f.find("offset"))
+            {
+                mimic.offset = T(r.number(*o, where, "offset", &offset));
+            }
+            return mimic;
         }
 
         template <class T>
-        System<T> readSystem(const YAML::Node &root, const RobotFileReader &r)
+        System<T> readSystem(const YAML::Node &root, const RobotFileReader &r, const RobotFileOptions &options)
         {
+            std::vector<std::string> warnings;
             const std::string file = "the robot file";
             const Fields top = r.map(root, 1, file, "a map with the keys 'links' and 'joints'");
             r.checkKeys(top, { "name", "links", "joints" }, file);
@@ -563,7 +670,7 @@ namespace gafro
                 Link<T> link(name);
                 if (const Field *inertial = f.find("inertial"))
                 {
-                    link.setInertia(readInertial<T>(*inertial, r, where));
+                    link.setInertia(readInertial<T>(*inertial, r, where, options, warnings));
                 }
                 if (const Field *visual = f.find("visual"))
                 {
@@ -597,7 +704,7 @@ namespace gafro
                 const Fields f = r.map(j, line, entry, "a map with the keys 'name', 'type', 'parent' and 'child'");
                 const std::string name = r.text(r.require(f, "name", entry), entry);
                 const std::string where = "joint '" + name + "'";
-                r.checkKeys(f, { "name", "type", "parent", "child", "origin", "axis", "limits" }, where, "origin", originKeys());
+                r.checkKeys(f, { "name", "type", "parent", "child", "origin", "axis", "limits", "mimic" }, where, "origin", originKeys());
                 if (joint_lines.count(name))
                 {
                     r.fail(line, where + " is defined twice (first at line " + std::to_string(joint_lines[name]) + ")");
@@ -689,12 +796,17 @@ namespace gafro
                     }
                 }
                 joint.setLimits(limits);
+                if (const Field *mimic = f.find("mimic"))
+                {
+                    joint.setMimic(readMimic<T>(*mimic, r, where));
+                }
                 joint_lines[name] = line;
                 system.addJoint(joint);
             }
 
             // What finalize() finds (a missing link, a cycle, lower above upper) is about a link or a joint:
             // the line is the one that defines it; about the system as a whole, the line of 'joints'.
+            system.setInertiaPolicy(options.inertia);
             try
             {
                 system.finalize();
@@ -709,30 +821,36 @@ namespace gafro
                 }
                 r.fail(line, e.what());
             }
+            for (std::string &w : warnings)
+            {
+                system.addWarning(std::move(w));
+            }
             return system;
         }
     }  // namespace detail
 
     template <class T>
-    System<T> loadSystemFromString(const std::string &yaml, const std::string &source)
+    System<T> loadSystemFromString(const std::string &yaml, const std::string &source, const RobotFileOptions &options)
     {
         const detail::RobotFileReader reader(source);
-        std::vector<YAML::Node> documents;
+        // YAML::Load reads the first document only; YAML::LoadAll, which would find the others, never returns on
+        // some inputs in yaml-cpp 0.7 (the one-byte file ","), so a second document is found in the text.
+        YAML::Node document;
         try
         {
-            documents = YAML::LoadAll(yaml);
+            document = YAML::Load(yaml);
         }
         catch (const YAML::Exception &e)
         {
             reader.fail(e.mark.line + 1, "not valid YAML: " + e.msg);
         }
-        if (documents.size() > 1)
+        if (const int second = detail::secondDocumentLine(yaml); second > 0)
         {
-            reader.fail(detail::RobotFileReader::lineOf(documents[1], 1), "a robot file is one YAML document; this is a second one");
+            reader.fail(second, "a robot file is one YAML document; this is a second one");
         }
         try
         {
-            return detail::readSystem<T>(documents.empty() ? YAML::Node() : documents.front(), reader);
+            return detail::readSystem<T>(document, reader, options);
         }
         catch (const YAML::Exception &e)
         {
@@ -742,7 +860,7 @@ namespace gafro
     }
 
     template <class T>
-    System<T> loadSystem(const std::string &path)
+    System<T> loadSystem(const std::string &path, const RobotFileOptions &options)
     {
         std::ifstream file(path);
         if (!file)
@@ -751,7 +869,7 @@ namespace gafro
         }
         std::stringstream content;
         content << file.rdbuf();
-        return loadSystemFromString<T>(content.str(), path);
+        return loadSystemFromString<T>(content.str(), path, options);
     }
 
 }  // namespace gafro

@@ -223,6 +223,11 @@ namespace gafro
                 {
                     out << "    limits: {" << limits << "}\n";
                 }
+                if (const auto &mimic = joint.getMimic())
+                {
+                    out << "    mimic: {joint: " << detail::quoted(mimic->joint) << ", multiplier: " << detail::readableNumber(double(valueOf(mimic->multiplier)))
+                        << ", offset: " << detail::readableNumber(double(valueOf(mimic->offset))) << "}\n";
+                }
             }
         }
         return out.str();

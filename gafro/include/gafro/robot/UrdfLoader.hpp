@@ -9,8 +9,10 @@ namespace gafro
     /// A finalized System from a URDF file. Fixed, revolute, continuous and prismatic joints are modelled,
     /// with their limits; joint axes are normalised (as URDF parsers and KDL do; a zero axis is an error);
     /// each link's inertial block (with a rotated origin) becomes its inertia in the link frame; visual
-    /// shapes (box, cylinder, sphere, mesh file name and scale) are kept in order. Floating, planar and
-    /// mimic joints are not modelled: they are an error naming the joint.
+    /// shapes (box, cylinder, sphere, mesh file name and scale) are kept in order. A moving joint with a
+    /// <mimic> (multiplier and offset default to 1 and 0) follows its master (Joint::setMimic); on a fixed
+    /// joint a mimic is ignored. Floating and planar joints are not modelled: they are an error naming the
+    /// joint. Inertias follow options.inertia (InertiaPolicy).
     ///
     /// Every problem throws RobotFileError whose message starts with `file:line:`, the line of the element
     /// (or of its part: <limit>, <mass>) it is about, and names the element: XML that is not well formed, a
@@ -18,10 +20,10 @@ namespace gafro
     /// the link or joint), values outside RobotFileLimits (a coordinate beyond 1e6 m, a negative velocity
     /// limit), invalid inertias, and what System::finalize finds (lower above upper), at its element's line.
     template <class T>
-    System<T> loadSystemFromUrdf(const std::string &path);
+    System<T> loadSystemFromUrdf(const std::string &path, const RobotFileOptions &options = {});
 
     /// The same from the XML text; `source` names it in messages (a file name, "robot_description").
     template <class T>
-    System<T> loadSystemFromUrdfString(const std::string &xml, const std::string &source = "<string>");
+    System<T> loadSystemFromUrdfString(const std::string &xml, const std::string &source = "<string>", const RobotFileOptions &options = {});
 
 }  // namespace gafro

@@ -160,12 +160,6 @@ namespace gafro
                         failUrdf(source, e->GetLineNum(),
                                  key + ": " + t + " joints are not supported (gafro models fixed, revolute, continuous and prismatic joints)");
                     }
-                    // A mimic element on a fixed joint (the Panda's second finger in its URDF) has nothing to couple.
-                    const tinyxml2::XMLElement *mimic = e->FirstChildElement("mimic");
-                    if (mimic != nullptr && t != "fixed")
-                    {
-                        failUrdf(source, mimic->GetLineNum(), key + ": mimic joints are not supported (model the joint as independent or fixed)");
-                    }
                 }
             }
             return outline;
@@ -222,8 +216,9 @@ namespace gafro
     }  // namespace detail
 
     template <class T>
-    System<T> loadSystemFromUrdfString(const std::string &xml, const std::string &source)
+    System<T> loadSystemFromUrdfString(const std::string &xml, const std::string &source, const RobotFileOptions &options)
     {
+        std::vector<std::string> warnings;
         const detail::UrdfOutline outline = detail::outlineUrdf(xml, source);
         urdf::ModelInterfaceSharedPtr model;
         std::string errors;
@@ -283,6 +278,11 @@ namespace gafro
         {
             const urdf::LinkConstSharedPtr l = model->getLink(name);
             const std::string element = "link '" + name + "'";
+            if (!l)
+            {
+                detail::failUrdf(source, line, element + ": urdfdom reads this name differently (an unescaped '&' or '<' in it?): write the name with "
+                                                          "XML escapes (&amp;) or without such characters");
+            }
             Link<T> link(name);
             if (l->inertial)
             {
@@ -297,15 +297,8 @@ namespace gafro
                 tensor << T(i.ixx), T(i.ixy), T(i.ixz), T(i.ixy), T(i.iyy), T(i.iyz), T(i.ixz), T(i.iyz), T(i.izz);
                 const Inertia<T> local(T(i.mass), Eigen::Matrix<T, 3, 1>::Zero(), tensor);
                 const Inertia<T> inertia = local.transformed(detail::motorFromUrdf<T>(i.origin));
-                try
-                {
-                    inertia.validate(element);
-                }
-                catch (const std::invalid_argument &e)
-                {
-                    detail::failUrdf(source, outline.lineOf(element, "inertial"), e.what());
-                }
-                link.setInertia(inertia);
+                link.setInertia(detail::applyInertiaPolicy(inertia, options.inertia, source + ":" + std::to_string(outline.lineOf(element, "inertial")),
+                                                           element, warnings));
             }
             int index = 0;
             for (const urdf::VisualSharedPtr &visual : l->visual_array)
@@ -332,6 +325,11 @@ namespace gafro
         {
             const urdf::JointConstSharedPtr j = model->getJoint(name);
             const std::string where = "joint '" + name + "'";
+            if (!j)
+            {
+                detail::failUrdf(source, line, where + ": urdfdom reads this name differently (an unescaped '&' or '<' in it?): write the name with "
+                                                        "XML escapes (&amp;) or without such characters");
+            }
             JointType type = JointType::fixed;
             switch (j->type)
             {
@@ -383,10 +381,19 @@ namespace gafro
                     limits.effort = T(j->limits->effort);
                 }
                 joint.setLimits(limits);
+                if (j->mimic)
+                {
+                    // A follower: multiplier * q_master + offset (URDF's defaults 1 and 0). On a fixed joint a
+                    // mimic has nothing to couple and is ignored, as urdfdom and KDL do.
+                    check(j->mimic->multiplier, detail::mimicMultiplierRange(), where, "mimic", "mimic multiplier");
+                    check(j->mimic->offset, detail::positionRange(type == JointType::prismatic ? "m" : "rad"), where, "mimic", "mimic offset");
+                    joint.setMimic(JointMimic<T>{ j->mimic->joint_name, T(j->mimic->multiplier), T(j->mimic->offset) });
+                }
             }
             system.addJoint(joint);
         }
         // What finalize() finds is about a link, a joint or the whole system: the line of its element.
+        system.setInertiaPolicy(options.inertia);
         try
         {
             system.finalize();
@@ -396,11 +403,15 @@ namespace gafro
             const char *kind = e.element() == SystemError::Element::joint ? "joint '" : "link '";
             detail::failUrdf(source, e.element() == SystemError::Element::system ? outline.robot_line : outline.lineOf(kind + e.elementName() + "'"), e.what());
         }
+        for (std::string &w : warnings)
+        {
+            system.addWarning(std::move(w));
+        }
         return system;
     }
 
     template <class T>
-    System<T> loadSystemFromUrdf(const std::string &path)
+    System<T> loadSystemFromUrdf(const std::string &path, const RobotFileOptions &options)
     {
         std::ifstream file(path);
         if (!file)
@@ -409,7 +420,7 @@ namespace gafro
         }
         std::stringstream content;
         content << file.rdbuf();
-        return loadSystemFromUrdfString<T>(content.str(), path);
+        return loadSystemFromUrdfString<T>(content.str(), path, options);
     }
 
 }  // namespace gafro

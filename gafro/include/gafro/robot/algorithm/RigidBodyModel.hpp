@@ -18,7 +18,34 @@
 #include <gafro/physics/Inertia.hpp>
 #include <gafro/physics/Twist.hpp>
 #include <gafro/robot/Joint.hpp>
+#include <stdexcept>
+#include <string>
 #include <vector>
+
+namespace gafro
+{
+    /// Thrown by forward dynamics when the mass matrix is singular: a joint moves a body that has no inertia
+    /// along the joint's axis (a URDF link without <inertial>, a frame link with zero mass). The message names
+    /// the joint and its link; joint() and link() say which.
+    class SingularMassMatrixError : public std::domain_error
+    {
+      public:
+        SingularMassMatrixError(const std::string &message, std::string joint, std::string link)
+          : std::domain_error(message), joint_(std::move(joint)), link_(std::move(link))
+        {}
+        [[nodiscard]] const std::string &joint() const
+        {
+            return joint_;
+        }
+        [[nodiscard]] const std::string &link() const
+        {
+            return link_;
+        }
+
+      private:
+        std::string joint_, link_;
+    };
+}  // namespace gafro
 
 namespace gafro::detail
 {
@@ -55,7 +82,18 @@ namespace gafro::detail
         Eigen::Matrix<T, 3, 3> rotational = Eigen::Matrix<T, 3, 3>::Zero();
         // 0, 1, 2 when the axis is +x, +y, +z (closed-form joint rotations), -1 otherwise.
         int axis_index = -1;
+        std::string joint, link;  // the moving joint and its child link, for messages
     };
+
+    /// Throws SingularMassMatrixError for body `body` of `bodies` (cold path of forward dynamics).
+    template <class Bodies>
+    [[noreturn, gnu::noinline, gnu::cold]] void throwSingularBody(const Bodies &bodies, int body);
+
+    /// ddq = M^-1 rhs for a symmetric mass matrix, by Cholesky; throws SingularMassMatrixError naming the
+    /// first joint (of `joints`, in the matrix's order) whose pivot vanishes.
+    template <class T>
+    Eigen::Matrix<T, Eigen::Dynamic, 1> solveMassMatrix(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> &m,
+                                                        const Eigen::Matrix<T, Eigen::Dynamic, 1> &rhs, const std::vector<std::string> &joints);
 
     /// A rigid-body inertia (m, h, I about the origin) and its spatial products.
     template <class T>
@@ -77,6 +115,9 @@ namespace gafro::detail
         using Matrix = Eigen::Matrix<T, N, N>;
 
         BodyArray<Body<T>, N> bodies;
+        /// Articulated inertias along a joint axis at or below this are singular (set by prepare(): a
+        /// regularisation-size fraction of the largest body inertia).
+        T singular_pivot = T(0);
 
         int size() const
         {

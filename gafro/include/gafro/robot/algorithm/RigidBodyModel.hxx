@@ -50,9 +50,79 @@ namespace gafro::detail
         return i;
     }
 
+    template <class Bodies>
+    void throwSingularBody(const Bodies &bodies, int body)
+    {
+        const auto &b = bodies[static_cast<std::size_t>(body)];
+        throw SingularMassMatrixError("forward dynamics: joint '" + b.joint + "' moves link '" + b.link +
+                                        "' and what it carries, which have no inertia along the joint's " +
+                                        (b.type == JointType::prismatic ? "axis (no mass)" : "axis (no moment of inertia about it)") +
+                                        ": the mass matrix is singular; give the link an inertial or make the joint fixed",
+                                      b.joint, b.link);
+    }
+
+    template <class T>
+    Eigen::Matrix<T, Eigen::Dynamic, 1> solveMassMatrix(const Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> &m,
+                                                        const Eigen::Matrix<T, Eigen::Dynamic, 1> &rhs, const std::vector<std::string> &joints)
+    {
+        using std::sqrt;
+        const Eigen::Index n = m.rows();
+        typename ScalarTraits<T>::Real scale = 0;
+        for (Eigen::Index i = 0; i < n; ++i)
+        {
+            scale = std::max(scale, valueOf(m(i, i)));
+        }
+        const auto threshold = Tolerance<T>::regularisation() * scale;
+        Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> l = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(n, n);
+        for (Eigen::Index j = 0; j < n; ++j)
+        {
+            T pivot = m(j, j);
+            for (Eigen::Index k = 0; k < j; ++k)
+            {
+                pivot -= l(j, k) * l(j, k);
+            }
+            if (!(valueOf(pivot) > threshold))
+            {
+                const std::string joint = j < static_cast<Eigen::Index>(joints.size()) ? joints[static_cast<std::size_t>(j)] : std::to_string(j);
+                throw SingularMassMatrixError("forward dynamics: the mass matrix is singular at joint '" + joint +
+                                                "' (its motion, given those before it, moves no inertia); give the links it moves an inertial or make it fixed",
+                                              joint, "");
+            }
+            l(j, j) = sqrt(pivot);
+            for (Eigen::Index i = j + 1; i < n; ++i)
+            {
+                T sum = m(i, j);
+                for (Eigen::Index k = 0; k < j; ++k)
+                {
+                    sum -= l(i, k) * l(j, k);
+                }
+                l(i, j) = sum / l(j, j);
+            }
+        }
+        Eigen::Matrix<T, Eigen::Dynamic, 1> x = rhs;
+        for (Eigen::Index i = 0; i < n; ++i)
+        {
+            for (Eigen::Index k = 0; k < i; ++k)
+            {
+                x(i) -= l(i, k) * x(k);
+            }
+            x(i) /= l(i, i);
+        }
+        for (Eigen::Index i = n - 1; i >= 0; --i)
+        {
+            for (Eigen::Index k = i + 1; k < n; ++k)
+            {
+                x(i) -= l(k, i) * x(k);
+            }
+            x(i) /= l(i, i);
+        }
+        return x;
+    }
+
     template <class T, int N>
     void RigidBodyModel<T, N>::prepare()
     {
+        typename ScalarTraits<T>::Real scale = 0;
         for (Body<T> &b : bodies)
         {
             b.origin_rotation = b.origin.getRotor().toRotationMatrix();
@@ -76,7 +146,10 @@ namespace gafro::detail
                                                                                                            -generator.vector()(1),
                                                                                                            -generator.vector()(2))));
             b.rotation_generator = Motor<T>(b.origin * minus_b);
+            scale = std::max(scale, valueOf(b.inertia.mass()));
+            scale = std::max(scale, valueOf(b.inertia.tensorAboutOrigin().trace()));
         }
+        singular_pivot = T(Tolerance<T>::regularisation() * scale);
     }
 
     template <class T, int N>
@@ -417,6 +490,10 @@ namespace gafro::detail
             // U = IA S, D = S^T U, u = tau - S^T pA.
             ua[i] = ia[i] * s[i];
             d[i] = dot(s[i], ua[i]);
+            if (!(valueOf(d[i]) > valueOf(singular_pivot))) [[unlikely]]
+            {
+                throwSingularBody(bodies, i);
+            }
             u[i] = tau(i) - dot(s[i], pa[i]);
             if (b.parent >= 0)
             {
