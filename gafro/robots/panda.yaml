@@ -249,17 +249,22 @@ joints:
     child: panda_hand_tcp
     origin: {xyz: [0, 0, 0.1034], rpy: [0, 0, 0]}
   - name: panda_finger_joint1
-    type: fixed
+    type: prismatic
     parent: panda_hand
     child: panda_leftfinger
     origin: {xyz: [0, 0, 0.0584], rpy: [0, 0, 0]}
+    axis: [0, 1, 0]
+    limits: {lower: 0, upper: 0.04, velocity: 0.2, effort: 100}
   - name: panda_finger_joint2
-    type: fixed
+    type: prismatic
     parent: panda_hand
     child: panda_rightfinger
     origin: {xyz: [0, 0, 0.0584], rpy: [0, 0, 0]}
-  - name: flange_joint
+    axis: [0, -1, 0]
+    limits: {lower: 0, upper: 0.04, velocity: 0.2, effort: 100}
+    mimic: {joint: panda_finger_joint1, multiplier: 1, offset: 0}
+  - name: panda_hand_joint
     type: fixed
     parent: panda_link8
     child: panda_hand
-    origin: {xyz: [0, 0, 0], rpy: [0, 0, 0]}
+    origin: {xyz: [0, 0, 0], rpy: [0, 0, -0.785398163397448]}

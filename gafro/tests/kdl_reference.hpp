@@ -18,9 +18,9 @@ namespace gafro_test
 {
     using namespace gafro;
 
-    /// The KDL chain from `root` to `tip`, with the inertias of links rigidly attached off the chain
-    /// (the Panda's fingers) added to the segment they hang from, so that both models describe the same
-    /// bodies. The addition uses KDL's own frame and inertia arithmetic.
+    /// The KDL chain from `root` to `tip`, with the inertias of links attached off the chain (the Panda's
+    /// fingers) added to the segment they hang from, a moving joint at 0 (as gafro::holdingJointsOffChain holds
+    /// it), so that both models describe the same bodies. The addition uses KDL's own frame and inertia arithmetic.
     inline KDL::Chain chainWithRigidAttachments(const KDL::Tree &tree, const std::string &root, const std::string &tip)
     {
         KDL::Chain chain;
@@ -35,9 +35,9 @@ namespace gafro_test
             {
                 const KDL::Segment &c = GetTreeElementSegment(child->second);
                 const bool on_chain = k + 1 < chain.getNrOfSegments() && chain.getSegment(k + 1).getName() == c.getName();
-                if (!on_chain && c.getJoint().getType() == KDL::Joint::None)
+                if (!on_chain)
                 {
-                    inertia = inertia + c.getFrameToTip() * c.getInertia();
+                    inertia = inertia + c.pose(0.0) * c.getInertia();
                 }
             }
             out.addSegment(KDL::Segment(segment.getName(), segment.getJoint(), segment.getFrameToTip(), inertia));

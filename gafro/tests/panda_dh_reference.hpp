@@ -8,7 +8,8 @@
 namespace gafro_test
 {
     /// The pose of the Panda's tool centre point: the DH chain (Craig's convention, T_i = Rx(alpha_i) Tx(a_i)
-    /// Rz(q_i) Tz(d_i)), then the flange (0.107 m) and the TCP (0.1034 m) along z.
+    /// Rz(q_i) Tz(d_i)), then the flange (0.107 m), the hand turned by -45 degrees about z
+    /// (franka_description's panda_hand_joint) and the TCP (0.1034 m) along z.
     inline Eigen::Isometry3d pandaDhPose(const Eigen::Matrix<double, 7, 1> &q)
     {
         constexpr double h = 0.5 * std::numbers::pi;
@@ -23,7 +24,9 @@ namespace gafro_test
             t.rotate(Eigen::AngleAxisd(q(i), Eigen::Vector3d::UnitZ()));
             t.translate(Eigen::Vector3d(0.0, 0.0, d[i]));
         }
-        t.translate(Eigen::Vector3d(0.0, 0.0, 0.107 + 0.1034));
+        t.translate(Eigen::Vector3d(0.0, 0.0, 0.107));
+        t.rotate(Eigen::AngleAxisd(-0.25 * std::numbers::pi, Eigen::Vector3d::UnitZ()));  // franka_description's hand mount
+        t.translate(Eigen::Vector3d(0.0, 0.0, 0.1034));
         return t;
     }
 }  // namespace gafro_test

@@ -369,7 +369,11 @@ TEST(RobotFiles, MalformedFilesAreRejectedWithFileLineAndKey)
 TEST(RobotFiles, ShippedRobotsLoad)
 {
     const System<double> panda = loadSystem<double>(robotDirectory() + "/panda.yaml");
-    EXPECT_EQ(panda.getDoF(), 7);
+    // franka_description's Panda: 7 arm joints and the first finger; the second finger follows it.
+    EXPECT_EQ(panda.getDoF(), 8);
+    EXPECT_EQ(panda.getMovingJointNames().size(), 9u);
+    EXPECT_EQ(panda.getJoint("panda_finger_joint2").getMimic()->joint, "panda_finger_joint1");
+    EXPECT_EQ(FrankaEmikaRobot<double>().getDoF(), 7) << "FrankaEmikaRobot holds the fingers";
     EXPECT_EQ(panda.getRootLink(), "panda_link0");
     const System<double> ur5 = loadSystem<double>(robotDirectory() + "/ur5.yaml");
     EXPECT_EQ(ur5.getDoF(), 6);

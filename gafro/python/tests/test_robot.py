@@ -132,16 +132,23 @@ def test_batches_agree_with_single_calls(panda, rng):
 
 def test_system_and_manipulator_from_the_shipped_file(panda):
     system = gafro.loadSystem(os.path.join(gafro.robotDirectory(), "panda.yaml"))
-    assert system.isFinalized() and system.getDoF() == 7 and system.getRootLink() == "panda_link0"
-    arm = gafro.Manipulator(system, "panda_hand_tcp_joint")
+    # franka_description's Panda: 7 arm joints and the first finger (the second follows it).
+    assert system.isFinalized() and system.getDoF() == 8 and system.getRootLink() == "panda_link0"
+    assert system.getMovingJointNames()[-1] == "panda_finger_joint2" and system.getJoint("panda_finger_joint2").isFollower()
+    with pytest.raises(ValueError, match=r"joint 'panda_finger_joint1' moves but is not on the chain"):
+        gafro.Manipulator(system, "panda_hand_tcp_joint")
+    arm_system, held = gafro.holdingJointsOffChain(system, "panda_hand_tcp_joint")
+    assert held == [("panda_finger_joint1", 0.0), ("panda_finger_joint2", 0.0)] and arm_system.getDoF() == 7
+    arm = gafro.Manipulator(arm_system, "panda_hand_tcp_joint")
     assert type(arm) is gafro.Manipulator and isinstance(panda, gafro.Manipulator)
     q = panda.getRandomConfiguration(2)
+    closed = np.append(q, 0.0)  # the fingers closed, as FrankaEmikaRobot holds them
     np.testing.assert_array_equal(arm.getEEMotor(q).vector(), panda.getEEMotor(q).vector())
-    np.testing.assert_allclose(system.computeLinkMotor("panda_hand_tcp", q).vector(), panda.getEEMotor(q).vector(), atol=1e-12)
-    np.testing.assert_allclose(system.computeJointTorques(q, q, q), panda.computeJointTorques(q, q, q), atol=1e-10)
-    np.testing.assert_allclose(system.getMassMatrix(q), panda.getMassMatrix(q), atol=1e-12)
+    np.testing.assert_allclose(system.computeLinkMotor("panda_hand_tcp", closed).vector(), panda.getEEMotor(q).vector(), atol=1e-12)
+    np.testing.assert_allclose(system.computeJointTorques(closed, np.append(q, 0.0), np.append(q, 0.0))[:7], panda.computeJointTorques(q, q, q), atol=1e-10)
+    np.testing.assert_allclose(system.getMassMatrix(closed)[:7, :7], panda.getMassMatrix(q), atol=1e-12)
     # A shorter chain: the Manipulator takes the size of its chain (here the flange, still 7 joints).
-    assert gafro.Manipulator(system, "panda_joint8").getDoF() == 7
+    assert gafro.Manipulator(arm_system, "panda_joint8").getDoF() == 7
     # The robot file round trip.
     again = gafro.loadSystemFromString(gafro.toRobotFile(panda), "panda (written)")
     np.testing.assert_allclose(gafro.Manipulator(again, "panda_hand_tcp_joint").getEEMotor(q).vector(), panda.getEEMotor(q).vector(), atol=1e-12)
@@ -150,7 +157,7 @@ def test_system_and_manipulator_from_the_shipped_file(panda):
 @pytest.mark.skipif(not gafro.has_urdf, reason="gafro::urdf is not built (liburdfdom-dev)")
 def test_urdf_loader_gives_the_same_robot(panda):
     system = gafro.loadSystemFromUrdf(os.path.join(gafro.robotDirectory(), "panda.urdf"))
-    arm = gafro.Manipulator(system, "panda_hand_tcp_joint")
+    arm = gafro.Manipulator(gafro.holdingJointsOffChain(system, "panda_hand_tcp_joint")[0], "panda_hand_tcp_joint")
     q = panda.getRandomConfiguration(4)
     np.testing.assert_allclose(arm.getEEMotor(q).toTransformationMatrix(), reference.panda_dh_pose(q), atol=1e-9)
     np.testing.assert_allclose(arm.computeJointTorques(q, q, q), panda.computeJointTorques(q, q, q), atol=1e-8)

@@ -43,8 +43,8 @@
 namespace
 {
     /// The Panda's tool centre point from its published modified DH parameters (Craig's convention,
-    /// T_i = Rx(alpha_i) Tx(a_i) Rz(q_i) Tz(d_i)), followed by the flange (0.107 m) and the TCP (0.1034 m)
-    /// along z: the Eigen-only reference of --check.
+    /// T_i = Rx(alpha_i) Tx(a_i) Rz(q_i) Tz(d_i)), followed by the flange (0.107 m), the hand turned by
+    /// -45 degrees about z (franka_description's panda_hand_joint) and the TCP (0.1034 m) along z: the Eigen-only reference of --check.
     Eigen::Isometry3d dhPose(const Eigen::Matrix<double, 7, 1> &q)
     {
         constexpr double h = 0.5 * std::numbers::pi;
@@ -59,7 +59,9 @@ namespace
             t.rotate(Eigen::AngleAxisd(q(i), Eigen::Vector3d::UnitZ()));
             t.translate(Eigen::Vector3d(0.0, 0.0, d[i]));
         }
-        t.translate(Eigen::Vector3d(0.0, 0.0, 0.107 + 0.1034));
+        t.translate(Eigen::Vector3d(0.0, 0.0, 0.107));
+        t.rotate(Eigen::AngleAxisd(-0.25 * std::numbers::pi, Eigen::Vector3d::UnitZ()));  // franka_description's hand mount
+        t.translate(Eigen::Vector3d(0.0, 0.0, 0.1034));
         return t;
     }
 
