@@ -168,7 +168,14 @@ namespace gafro_ros
     {
         std::vector<std::string> unresolved;
         const std::string description = private_node_.param<std::string>("robot_description_parameter", "robot_description");
-        const gafro::System<double> system = loadSystemFromParameter(node_, description, &unresolved);
+        // Kinematics only: no inertia, however invalid, keeps the node from serving (each one is warned about once).
+        gafro::RobotFileOptions load_options;
+        load_options.inertia = gafro::InertiaPolicy::ignore;
+        const gafro::System<double> system = loadSystemFromParameter(node_, description, &unresolved, load_options);
+        for (const std::string &warning : system.getWarnings())
+        {
+            ROS_WARN("inverse kinematics: %s", warning.c_str());
+        }
         for (const std::string &uri : unresolved)
         {
             ROS_DEBUG("inverse kinematics: mesh '%s' not found (only visuals use it)", uri.c_str());

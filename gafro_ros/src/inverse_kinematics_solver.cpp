@@ -3,6 +3,7 @@
 #include <gafro/optimization/SingleManipulatorTarget.hpp>
 #include <optional>
 #include <gafro/robot/KinematicChain.hpp>
+#include <gafro/robot/Manipulator.hxx>
 #include <gafro/robot/System.hxx>
 #include <gafro/algebra/cga/Motor.hxx>
 #include <gafro_ros/inverse_kinematics_solver.hpp>
@@ -67,46 +68,18 @@ namespace gafro_ros
             return static_cast<int>(copy.getKinematicChain(joint).getMovingJoints().size());
         }
 
-        /// The system with every moving joint off the chain to `joint` turned into a fixed joint at its held
-        /// position (0 clamped into its limits); their names and positions are appended to `held`.
+        /// The system with every moving joint off the chain to `joint` fixed (gafro::holdingJointsOffChain); their
+        /// names and positions are appended to `held`.
         gafro::System<double> holdingOffChainJoints(const gafro::System<double> &system, const std::string &joint, std::vector<std::string> &held,
                                                     std::vector<double> &positions)
         {
-            gafro::System<double> copy = system;
-            copy.addKinematicChain(joint, joint);
-            const std::vector<std::string> &chain = copy.getKinematicChain(joint).getMovingJoints();
-            for (const auto &j : system.getJoints())
+            std::vector<std::pair<std::string, double>> fixed;
+            gafro::System<double> out = gafro::holdingJointsOffChain(system, joint, &fixed);
+            for (const auto &[name, position] : fixed)
             {
-                if (j.isMoving() && std::find(chain.begin(), chain.end(), j.getName()) == chain.end())
-                {
-                    held.push_back(j.getName());
-                    positions.push_back(std::clamp(0.0, j.getLimits().lower, j.getLimits().upper));
-                }
+                held.push_back(name);
+                positions.push_back(position);
             }
-            if (held.empty())
-            {
-                return system;
-            }
-            gafro::System<double> out(system.getName());
-            for (const auto &link : system.getLinks())
-            {
-                out.addLink(link);
-            }
-            for (const auto &j : system.getJoints())
-            {
-                const auto at = std::find(held.begin(), held.end(), j.getName());
-                if (at == held.end())
-                {
-                    out.addJoint(j);
-                    continue;
-                }
-                gafro::Joint<double> fixed(j.getName(), gafro::JointType::fixed);
-                fixed.setFrame(j.getMotor(positions[static_cast<std::size_t>(at - held.begin())]));
-                fixed.setParentLink(j.getParentLink());
-                fixed.setChildLink(j.getChildLink());
-                out.addJoint(fixed);
-            }
-            out.finalize();
             return out;
         }
 

@@ -96,7 +96,8 @@ namespace gafro_ros
         return out;
     }
 
-    gafro::System<double> loadSystemFromParameter(const ros::NodeHandle &node, const std::string &parameter, std::vector<std::string> *unresolved)
+    gafro::System<double> loadSystemFromParameter(const ros::NodeHandle &node, const std::string &parameter, std::vector<std::string> *unresolved,
+                                                  const gafro::RobotFileOptions &options)
     {
         const std::string name = node.resolveName(parameter);
         std::string urdf;
@@ -108,7 +109,7 @@ namespace gafro_ros
         {
             throw gafro::RobotFileError("parameter " + name + ": not a string (expected the robot's URDF text)");
         }
-        return gafro::loadSystemFromUrdfString<double>(resolvePackageUris(urdf, unresolved), "parameter " + name);
+        return gafro::loadSystemFromUrdfString<double>(resolvePackageUris(urdf, unresolved), "parameter " + name, options);
     }
 
 }  // namespace gafro_ros

@@ -19,6 +19,8 @@ namespace
 {
     const std::string robots = GAFRO_ROBOT_DIRECTORY;
     const std::string test_directory = GAFRO_ROS_TEST_DIRECTORY;
+    /// The real vendors' URDF files of gafro's tests (see SOURCES.md there).
+    const std::string real_robots = test_directory + "/../../gafro/tests/robots/real";
 
     std::string read(const std::string &path)
     {
@@ -96,7 +98,50 @@ TEST(UrdfToYaml, FailsCleanlyWithoutWritingAnything)
 
     std::tie(status, printed) = run(std::string(URDF_TO_YAML));
     EXPECT_EQ(status, 2);
-    EXPECT_NE(printed.find("usage: urdf_to_yaml INPUT.urdf OUTPUT.yaml"), std::string::npos) << printed;
+    EXPECT_NE(printed.find("usage: urdf_to_yaml [--inertia warn|strict|balance|ignore] INPUT.urdf OUTPUT.yaml"), std::string::npos) << printed;
+    std::tie(status, printed) = run(std::string(URDF_TO_YAML) + " --inertia sometimes " + bad + " " + out);
+    EXPECT_EQ(status, 2);
+    EXPECT_NE(printed.find("--inertia takes warn, strict, balance or ignore"), std::string::npos) << printed;
+    std::tie(status, printed) = run(std::string(URDF_TO_YAML) + " --help");
+    EXPECT_EQ(status, 0) << printed;
+    EXPECT_NE(printed.find("usage: urdf_to_yaml"), std::string::npos) << printed;
+    std::filesystem::remove_all(folder);
+}
+
+// Each real vendor file converts, and the YAML loader reads the output back into the same system (the
+// Panda's mimic fingers included).
+TEST(UrdfToYaml, ConvertsTheRealRobots)
+{
+    const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("gafro_ros_urdf_to_yaml_real_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(folder);
+    for (const std::string robot : { "franka_panda", "ur10", "kuka_iiwa7", "solo12", "nao" })
+    {
+        const std::string urdf = real_robots + "/" + robot + ".urdf", yaml = (folder / (robot + ".yaml")).string();
+        const auto [status, printed] = run(std::string(URDF_TO_YAML) + " " + urdf + " " + yaml);
+        ASSERT_EQ(status, 0) << printed;
+        const gafro::System<double> original = gafro::loadSystemFromUrdf<double>(urdf), back = gafro::loadSystem<double>(yaml);
+        ASSERT_EQ(back.getJointNames(), original.getJointNames()) << robot;
+        ASSERT_EQ(back.getMovingJointNames(), original.getMovingJointNames()) << robot;
+        EXPECT_EQ(back.getCouplingMatrix(), original.getCouplingMatrix()) << robot;
+        std::mt19937 rng(5);
+        for (int sample = 0; sample < 20; ++sample)
+        {
+            Eigen::VectorXd q(original.getDoF());
+            for (int i = 0; i < q.size(); ++i)
+            {
+                const auto &l = original.getJoint(original.getJointNames()[static_cast<std::size_t>(i)]).getLimits();
+                q(i) = std::uniform_real_distribution<double>(std::max(l.lower, -3.0), std::min(l.upper, 3.0))(rng);
+            }
+            const auto a = original.computeLinkMotors(q), b = back.computeLinkMotors(q);
+            for (std::size_t l = 0; l < a.size(); ++l)
+            {
+                ASSERT_LT((a[l].toTransformationMatrix() - b[l].toTransformationMatrix()).cwiseAbs().maxCoeff(), 1e-12)
+                  << robot << ", link " << original.getLinks()[l].getName();
+            }
+            const Eigen::VectorXd dq = Eigen::VectorXd::Constant(q.size(), 0.3);
+            EXPECT_LT((original.computeJointTorques(q, dq, dq) - back.computeJointTorques(q, dq, dq)).cwiseAbs().maxCoeff(), 1e-9) << robot;
+        }
+    }
     std::filesystem::remove_all(folder);
 }
 
@@ -119,19 +164,21 @@ TEST(RobotDescription, PackageUrisResolveThroughRosPackages)
 
 TEST(ManipulatorSolver, HoldsMovingJointsOffTheChain)
 {
-    // The Panda with a moving finger (prismatic, limits [0.01, 0.04]): the arm is solved, the finger held
-    // at the limit nearest to 0, and the pose checked by KDL on the original file (the finger is off the chain).
+    // The shipped Panda with the first finger's limits [0.01, 0.04]: the arm is solved, the finger held at the
+    // limit nearest to 0 and its follower at the same opening, and the pose checked by KDL on the original file
+    // (the fingers are off the chain).
     std::string text = read(robots + "/panda.urdf");
-    const std::string fixed_finger = "<joint name=\"panda_finger_joint1\" type=\"fixed\">";
-    ASSERT_NE(text.find(fixed_finger), std::string::npos);
-    text.replace(text.find(fixed_finger), fixed_finger.size(), "<joint name=\"panda_finger_joint1\" type=\"prismatic\">");
-    text.replace(text.find("lower=\"0.0\" upper=\"0.04\""), std::string("lower=\"0.0\"").size(), "lower=\"0.01\"");
-    const gafro::System<double> gripper = gafro::loadSystemFromUrdfString<double>(text, "panda with a moving finger");
+    const std::string first_finger = "<joint name=\"panda_finger_joint1\" type=\"prismatic\">";
+    ASSERT_NE(text.find(first_finger), std::string::npos);
+    const std::size_t limits = text.find("lower=\"0.0\" upper=\"0.04\"", text.find(first_finger));
+    ASSERT_NE(limits, std::string::npos);
+    text.replace(limits, std::string("lower=\"0.0\"").size(), "lower=\"0.01\"");
+    const gafro::System<double> gripper = gafro::loadSystemFromUrdfString<double>(text, "panda with a narrower finger");
     EXPECT_EQ(gripper.getDoF(), 8);
     const gafro_ros::ManipulatorSolver solver(gripper, "panda_hand_tcp_joint");
     EXPECT_EQ(solver.getDoF(), 7);
-    EXPECT_EQ(solver.getHeldJoints(), (std::vector<std::string>{ "panda_finger_joint1" }));
-    EXPECT_EQ(solver.getHeldPositions(), (std::vector<double>{ 0.01 }));
+    EXPECT_EQ(solver.getHeldJoints(), (std::vector<std::string>{ "panda_finger_joint1", "panda_finger_joint2" }));
+    EXPECT_EQ(solver.getHeldPositions(), (std::vector<double>{ 0.01, 0.01 }));
     Eigen::VectorXd q(7);
     q << 0.3, -0.4, 0.2, -2.0, 0.1, 1.8, 0.5;
     const Eigen::Isometry3d target = kdlPose(robots + "/panda.urdf", "panda_hand_tcp", q);
@@ -139,6 +186,33 @@ TEST(ManipulatorSolver, HoldsMovingJointsOffTheChain)
     const gafro_ros::InverseKinematicsSolution s = solver.solve(gafro::Motor<double>(target), solver.getNeutralConfiguration(), options);
     ASSERT_TRUE(s.success()) << s.status;
     EXPECT_LT((kdlPose(robots + "/panda.urdf", "panda_hand_tcp", s.q).matrix() - target.matrix()).cwiseAbs().maxCoeff(), 1e-8);
+}
+
+// franka_description's Panda: the second finger mimics the first. Both are held off the chain, the follower at
+// its coupled value; the arm is solved and checked by KDL on the same file.
+TEST(ManipulatorSolver, ServesTheRealPandaWithItsMimicFingers)
+{
+    const std::string urdf = real_robots + "/franka_panda.urdf";
+    const gafro::System<double> panda = gafro::loadSystemFromUrdf<double>(urdf);
+    EXPECT_EQ(panda.getDoF(), 8);
+    const gafro_ros::ManipulatorSolver solver(panda, "panda_hand_tcp_joint");
+    EXPECT_EQ(solver.getDoF(), 7);
+    EXPECT_EQ(solver.getHeldJoints(), (std::vector<std::string>{ "panda_finger_joint1", "panda_finger_joint2" }));
+    EXPECT_EQ(solver.getHeldPositions(), (std::vector<double>{ 0.0, 0.0 }));
+    const gafro::InverseKinematicsOptions<double> options;
+    std::mt19937 rng(11);
+    for (int k = 0; k < 20; ++k)
+    {
+        Eigen::VectorXd q(7);
+        for (int i = 0; i < 7; ++i)
+        {
+            q(i) = std::uniform_real_distribution<double>(solver.getJointLimitsMin()(i), solver.getJointLimitsMax()(i))(rng);
+        }
+        const Eigen::Isometry3d target = kdlPose(urdf, "panda_hand_tcp", q);
+        const gafro_ros::InverseKinematicsSolution s = solver.solve(gafro::Motor<double>(target), solver.getNeutralConfiguration(), options);
+        ASSERT_TRUE(s.success()) << s.status;
+        EXPECT_LT((kdlPose(urdf, "panda_hand_tcp", s.q).matrix() - target.matrix()).cwiseAbs().maxCoeff(), 1e-8);
+    }
 }
 
 TEST(ManipulatorSolver, SolvesThePandaFromItsUrdfCheckedByKdl)

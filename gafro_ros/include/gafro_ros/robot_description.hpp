@@ -1,7 +1,7 @@
 // Systems from the robot_description parameter, and package:// resolution.
 #pragma once
 
-#include <gafro/robot/System.hpp>
+#include <gafro/robot/SystemLoader.hpp>
 #include <ros/node_handle.h>
 #include <optional>
 #include <string>
@@ -19,8 +19,9 @@ namespace gafro_ros
 
     /// A finalized System from the URDF in a parameter (default: robot_description), package:// mesh
     /// URIs resolved where they can be. Throws gafro::RobotFileError naming the parameter when it is
-    /// missing, not a string, or not a valid robot (with the loader's message and line).
+    /// missing, not a string, or not a valid robot (with the loader's message and line). The loader's warnings
+    /// (inertias accepted under options.inertia) are on the system (getWarnings).
     gafro::System<double> loadSystemFromParameter(const ros::NodeHandle &node, const std::string &parameter = "robot_description",
-                                                  std::vector<std::string> *unresolved = nullptr);
+                                                  std::vector<std::string> *unresolved = nullptr, const gafro::RobotFileOptions &options = {});
 
 }  // namespace gafro_ros
