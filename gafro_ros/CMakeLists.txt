@@ -16,24 +16,12 @@ catkin_package(
   LIBRARIES gafro_ros
   CATKIN_DEPENDS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs tf2 tf2_ros)
 
-# The inverse-kinematics solver's chain sizes, GAFRO_ROS_SOLVER_DOFS in inverse_kinematics_solver.hpp:
-# one translation unit each (about 50 s and 1 GB to compile), so that they compile in parallel.
-set(GAFRO_ROS_SOLVER_DOFS 6 7)
-set(GAFRO_ROS_SOLVER_SOURCES)
-foreach(dof IN LISTS GAFRO_ROS_SOLVER_DOFS)
-  set(source ${CMAKE_CURRENT_BINARY_DIR}/fixed_size_solver_${dof}.cpp)
-  file(WRITE ${source}.in "#include \"fixed_size_solver.hxx\"\ntemplate class gafro_ros::FixedSizeSolver<${dof}>;\n")
-  configure_file(${source}.in ${source} COPYONLY)
-  list(APPEND GAFRO_ROS_SOLVER_SOURCES ${source})
-endforeach()
-
 add_library(gafro_ros
   src/conversions.cpp
   src/tf2.cpp
   src/joint_state.cpp
   src/robot_description.cpp
   src/inverse_kinematics_solver.cpp
-  ${GAFRO_ROS_SOLVER_SOURCES}
   src/inverse_kinematics_node.cpp
   src/primitive_publisher.cpp)
 target_include_directories(gafro_ros PUBLIC include ${catkin_INCLUDE_DIRS} PRIVATE src)

@@ -61,4 +61,11 @@ if(GAFRO_HAS_YAML AND orocos_kdl_FOUND AND kdl_parser_FOUND)
   target_compile_features(gafro_benchmark_ik_peers PRIVATE cxx_std_20)
   gafro_add_benchmark(gafro_benchmark_inverse_kinematics SOURCES ik_benchmark.cpp OBJECTS gafro_benchmark_ik_peers
     LIBRARIES ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
+  # The run-time-size rows on the vendors' files of gafro/tests/robots/real.
+  if(TARGET gafro::urdf)
+    foreach(target gafro_benchmark_inverse_kinematics gafro_benchmark_inverse_kinematics_native)
+      target_link_libraries(${target} PRIVATE gafro::urdf)
+      target_compile_definitions(${target} PRIVATE GAFRO_BENCHMARK_HAS_URDF GAFRO_TEST_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/../tests")
+    endforeach()
+  endif()
 endif()

@@ -9,6 +9,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <gafro/optimization.hpp>
+#if defined(GAFRO_BENCHMARK_HAS_URDF)
+#include "../tests/tree_robots.hpp"
+#include <gafro/urdf.hpp>
+#endif
 #include <iomanip>
 #include <iostream>
 #include <vector>
@@ -63,6 +67,55 @@ namespace
     }
 }  // namespace
 
+#if defined(GAFRO_BENCHMARK_HAS_URDF)
+namespace
+{
+    /// The run-time-size manipulator on vendors' URDF files and a 9-joint chain inside a tree, with the call
+    /// without options: TRAC-IK's published protocol (random reachable configurations, the seed at the middle of
+    /// the limits, a pose within 1e-5 counted as reached) and ours (random seeds).
+    void robotRows(int samples)
+    {
+        using Dynamic = gafro::Manipulator<double, Eigen::Dynamic>;
+        const std::string real = std::string(GAFRO_TEST_DIRECTORY) + "/robots/real/";
+        const gafro::System<double> panda = gafro::loadSystemFromUrdf<double>(real + "franka_panda.urdf");
+        const std::vector<std::pair<std::string, Dynamic>> robots = {
+            { "Panda (7)", Dynamic(gafro::holdingJointsOffChain(panda, "panda_hand_tcp_joint"), "panda_hand_tcp_joint") },
+            { "UR10 (6)", Dynamic(gafro::holdingJointsOffChain(gafro::loadSystemFromUrdf<double>(real + "ur10.urdf"), "ee_fixed_joint"), "ee_fixed_joint") },
+            { "KUKA iiwa 7 (7)",
+              Dynamic(gafro::holdingJointsOffChain(gafro::loadSystemFromUrdf<double>(real + "kuka_iiwa7.urdf"), "iiwa_joint_ee"), "iiwa_joint_ee") },
+            { "NAO arm from torso (5)", Dynamic(gafro::holdingJointsOffChain(gafro::loadSystemFromUrdf<double>(real + "nao.urdf"), "LWristYaw"), "LWristYaw") },
+            { "lift+torso+Panda (9)", Dynamic(gafro::holdingJointsOffChain(gafro_test::liftTorsoPanda(panda), "panda_hand_tcp_joint"), "panda_hand_tcp_joint") },
+        };
+        std::cout << "\nrun-time-size manipulator, " << samples << " random reachable poses per robot, default options; success: converged and "
+                     "the pose within 1e-5\n";
+        std::cout << std::left << std::setw(26) << "robot, seed" << std::right << std::setw(11) << "success" << std::setw(11) << "median us" << std::setw(11)
+                  << "p95 us" << std::setw(9) << "it med" << std::setw(9) << "it p95\n";
+        for (const auto &[name, robot] : robots)
+        {
+            std::mt19937_64 rng(7);
+            const Eigen::VectorXd middle = 0.5 * (robot.getJointLimitsMin() + robot.getJointLimitsMax());
+            Stats trac_ik, random;
+            for (int k = 0; k < samples; ++k)
+            {
+                const gafro::Motor<double> target = robot.getEEMotor(robot.getRandomConfiguration(rng));
+                const Eigen::VectorXd start = robot.getRandomConfiguration(rng);
+                for (auto [stats, seed] : { std::pair<Stats *, const Eigen::VectorXd *>{ &trac_ik, &middle }, { &random, &start } })
+                {
+                    const auto begin = std::chrono::steady_clock::now();
+                    const auto r = gafro::solveInverseKinematics(robot, target, *seed);
+                    stats->times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
+                    stats->iterations.push_back(r.iterations);
+                    const Eigen::Matrix4d e = robot.getEEMotor(r.q).toTransformationMatrix() - target.toTransformationMatrix();
+                    stats->successes += r.converged() && e.cwiseAbs().maxCoeff() <= 1e-5;
+                }
+            }
+            trac_ik.print(name + ", middle");
+            random.print(name + ", random");
+        }
+    }
+}  // namespace
+#endif
+
 int main(int argc, char **argv)
 {
     const int samples = argc > 1 ? std::atoi(argv[1]) : 10000;
@@ -76,8 +129,12 @@ int main(int argc, char **argv)
         outside += ((q - robot.getJointLimitsMin()).minCoeff() < 0 || (robot.getJointLimitsMax() - q).minCoeff() < 0) ? 1 : 0;
     };
 
+    // The same chain at run-time size (as the ROS node and any robot_description get it).
+    const gafro::Manipulator<double, Eigen::Dynamic> dynamic(gafro::holdingJointsOffChain(gafro::loadSystem<double>(gafro::robotDirectory() + "/panda.yaml"),
+                                                                                         "panda_hand_tcp_joint"),
+                                                              "panda_hand_tcp_joint");
     std::mt19937_64 rng(2024);
-    Stats gafro_stats, kdl_stats;
+    Stats gafro_stats, kdl_stats, dynamic_stats;
     for (int k = 0; k < samples; ++k)
     {
         const Vector7 qt = robot.getRandomConfiguration(rng), q0 = robot.getRandomConfiguration(rng);
@@ -93,6 +150,19 @@ int main(int argc, char **argv)
         if (result.converged() && dp <= 1e-6 && da <= 1e-6)
         {
             ++gafro_stats.successes;
+        }
+
+        {
+            const Eigen::VectorXd q0_dynamic = q0;
+            const auto begin = std::chrono::steady_clock::now();
+            const auto r = gafro::solveInverseKinematics(dynamic, target, q0_dynamic);
+            dynamic_stats.times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
+            dynamic_stats.iterations.push_back(r.iterations);
+            const auto [ep, ea] = poseError(dynamic.getEEMotor(r.q).toTransformationMatrix(), goal);
+            if (r.converged() && ep <= 1e-6 && ea <= 1e-6)
+            {
+                ++dynamic_stats.successes;
+            }
         }
 
         std::array<double, 16> g;
@@ -124,6 +194,7 @@ int main(int argc, char **argv)
     std::cout << std::left << std::setw(22) << "solver" << std::right << std::setw(11) << "success" << std::setw(11) << "median us" << std::setw(11)
               << "p95 us" << std::setw(9) << "it med" << std::setw(9) << "it p95\n";
     gafro_stats.print("gafro pose (LM)");
+    dynamic_stats.print("gafro, run-time size");
     kdl_stats.times.shrink_to_fit();
     Stats kdl_print = kdl_stats;
     kdl_print.iterations.clear();
@@ -168,5 +239,8 @@ int main(int argc, char **argv)
         stats.print(name);
     }
     std::cout << "\nsolutions with a NaN: " << non_finite << ", outside the joint limits: " << outside << "\n";
+#if defined(GAFRO_BENCHMARK_HAS_URDF)
+    robotRows(samples);
+#endif
     return non_finite == 0 && outside == 0 ? 0 : 1;
 }

@@ -106,6 +106,73 @@ namespace
         }
     }
 
+    // The same chain at run-time size (Manipulator<double, Eigen::Dynamic>: what a robot_description gets).
+    const gafro::Manipulator<double, Eigen::Dynamic> &dynamicRobot()
+    {
+        static const gafro::Manipulator<double, Eigen::Dynamic> r(
+          gafro::holdingJointsOffChain(gafro::loadSystem<double>(gafro::robotDirectory() + "/panda.yaml"), "panda_hand_tcp_joint"), "panda_hand_tcp_joint");
+        return r;
+    }
+
+    struct DynamicStates
+    {
+        std::vector<Eigen::VectorXd> q, dq, ddq, tau;
+    };
+
+    const DynamicStates &dynamicStates()
+    {
+        static const DynamicStates s = [] {
+            DynamicStates out;
+            for (int k = 0; k < count; ++k)
+            {
+                out.q.emplace_back(states().q[k]);
+                out.dq.emplace_back(states().dq[k]);
+                out.ddq.emplace_back(states().ddq[k]);
+                out.tau.emplace_back(states().tau[k]);
+            }
+            return out;
+        }();
+        return s;
+    }
+
+    template <class F>
+    void dynamicLoop(benchmark::State &state, F f)
+    {
+        const auto &s = dynamicStates();
+        int i = 0;
+        for (auto _ : state)
+        {
+            auto out = f(s, i);
+            benchmark::DoNotOptimize(out);
+            i = (i + 1) % count;
+        }
+    }
+
+    void dynamicForwardKinematics(benchmark::State &state)
+    {
+        dynamicLoop(state, [](const DynamicStates &s, int i) { return dynamicRobot().getEEMotor(s.q[i]); });
+    }
+
+    void dynamicJacobian(benchmark::State &state)
+    {
+        dynamicLoop(state, [](const DynamicStates &s, int i) { return Eigen::MatrixXd(dynamicRobot().getEEGeometricJacobian(s.q[i])); });
+    }
+
+    void dynamicInverseDynamics(benchmark::State &state)
+    {
+        dynamicLoop(state, [](const DynamicStates &s, int i) { return Eigen::VectorXd(dynamicRobot().computeJointTorques(s.q[i], s.dq[i], s.ddq[i])); });
+    }
+
+    void dynamicForwardDynamics(benchmark::State &state)
+    {
+        dynamicLoop(state, [](const DynamicStates &s, int i) { return Eigen::VectorXd(dynamicRobot().computeJointAccelerations(s.q[i], s.dq[i], s.tau[i])); });
+    }
+
+    void dynamicMassMatrix(benchmark::State &state)
+    {
+        dynamicLoop(state, [](const DynamicStates &s, int i) { return Eigen::MatrixXd(dynamicRobot().getMassMatrix(s.q[i])); });
+    }
+
     peers::Joints toArray(const Vector7 &v)
     {
         peers::Joints a;
@@ -163,6 +230,11 @@ BENCHMARK(gafroJacobian)->Name("gafro/jacobian");
 BENCHMARK(gafroInverseDynamics)->Name("gafro/inverse_dynamics");
 BENCHMARK(gafroForwardDynamics)->Name("gafro/forward_dynamics");
 BENCHMARK(gafroMassMatrix)->Name("gafro/mass_matrix");
+BENCHMARK(dynamicForwardKinematics)->Name("gafro_dynamic/forward_kinematics");
+BENCHMARK(dynamicJacobian)->Name("gafro_dynamic/jacobian");
+BENCHMARK(dynamicInverseDynamics)->Name("gafro_dynamic/inverse_dynamics");
+BENCHMARK(dynamicForwardDynamics)->Name("gafro_dynamic/forward_dynamics");
+BENCHMARK(dynamicMassMatrix)->Name("gafro_dynamic/mass_matrix");
 
 int main(int argc, char **argv)
 {
@@ -199,6 +271,18 @@ int main(int argc, char **argv)
         }
         std::cout << std::left << std::setw(26) << label << std::right << std::fixed << std::setprecision(1) << std::setw(10) << g << std::setw(10)
                   << k << std::setw(10) << m << std::setprecision(2) << std::setw(12) << g / k << std::setw(13) << g / m << "\n";
+    }
+    std::cout << "\nthe same chain at run-time size (Manipulator<double, Eigen::Dynamic>), ns per call\n";
+    std::cout << std::left << std::setw(26) << "algorithm" << std::right << std::setw(10) << "fixed" << std::setw(12) << "run-time" << std::setw(12)
+              << "ratio\n";
+    for (const auto &[label, key] : rows)
+    {
+        const double f = collector.nanoseconds["gafro/" + key], d = collector.nanoseconds["gafro_dynamic/" + key];
+        if (f > 0 && d > 0)
+        {
+            std::cout << std::left << std::setw(26) << label << std::right << std::fixed << std::setprecision(1) << std::setw(10) << f << std::setw(12) << d
+                      << std::setprecision(2) << std::setw(11) << d / f << "\n";
+        }
     }
     std::cout << std::flush;
     benchmark::Shutdown();

@@ -35,7 +35,7 @@ namespace peers
         }
 
     // ---------------------------------------------------------------------------------------------
-    // KDL: the chain from the URDF, with the fingers' inertias added to the hand (as gafro lumps them).
+    // KDL: the chain from the URDF, with the fingers' inertias added to the hand (held closed, as gafro holds them).
     struct Kdl
     {
         KDL::Chain chain;
@@ -62,9 +62,9 @@ namespace peers
                 {
                     const KDL::Segment &c = GetTreeElementSegment(child->second);
                     const bool on_chain = k + 1 < raw.getNrOfSegments() && raw.getSegment(k + 1).getName() == c.getName();
-                    if (!on_chain && c.getJoint().getType() == KDL::Joint::None)
+                    if (!on_chain)
                     {
-                        inertia = inertia + c.getFrameToTip() * c.getInertia();
+                        inertia = inertia + c.pose(0.0) * c.getInertia();  // the fingers, held closed as FrankaEmikaRobot holds them
                     }
                 }
                 chain.addSegment(KDL::Segment(s.getName(), s.getJoint(), s.getFrameToTip(), inertia));
@@ -109,6 +109,8 @@ namespace peers
             text << in.rdbuf();
             std::string urdf = std::regex_replace(text.str(), std::regex("<visual>[\\s\\S]*?</visual>|<collision>[\\s\\S]*?</collision>"), "");
             urdf = std::regex_replace(urdf, std::regex("(<robot[^>]*>)"), "$1<mujoco><compiler discardvisual=\"true\" balanceinertia=\"false\"/></mujoco>");
+            // The fingers held closed, as FrankaEmikaRobot holds them: the same 7 joints in every model.
+            urdf = std::regex_replace(urdf, std::regex("(<joint name=\"panda_finger_joint[12]\" type=)\"prismatic\""), "$1\"fixed\"");
             const std::string path = (std::filesystem::temp_directory_path() / "gafro_benchmark_panda_mujoco.urdf").string();
             std::ofstream(path) << urdf;
             char error[1000] = "";

@@ -10,6 +10,7 @@
 #include <gafro/robot/SystemWriter.hxx>
 #include <gafro/urdf.hpp>
 #include <gtest/gtest.h>
+#include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/tree.hpp>
 #include <kdl/treefksolverpos_recursive.hpp>
 #include <kdl/treeidsolver_recursive_newton_euler.hpp>
@@ -263,6 +264,29 @@ TEST(RealRobots, ThePandasFingersFollowEachOther)
     const Eigen::Vector3d right = Motor<double>(hand.inverse() * panda.computeLinkMotor("panda_rightfinger", q)).getTranslation();
     EXPECT_NEAR(left.y(), 0.03, 1e-12);
     EXPECT_NEAR(right.y(), -0.03, 1e-12);
+}
+
+// The shipped Panda is franka_description's: FrankaEmikaRobot's TCP (the shipped panda.yaml, fingers held) is
+// panda_hand_tcp of the unedited franka_description file, computed by KDL.
+TEST(RealRobots, FrankaEmikaRobotsTcpIsFrankaDescriptions)
+{
+    const FrankaEmikaRobot<double> robot;
+    KDL::Tree tree;
+    ASSERT_TRUE(kdl_parser::treeFromFile(real_directory + "franka_panda.urdf", tree));
+    KDL::Chain chain;
+    ASSERT_TRUE(tree.getChain("panda_link0", "panda_hand_tcp", chain));
+    ASSERT_EQ(chain.getNrOfJoints(), 7u);
+    KDL::ChainFkSolverPos_recursive fk(chain);
+    std::mt19937 rng(31);
+    for (int sample = 0; sample < 1000; ++sample)
+    {
+        const Eigen::Matrix<double, 7, 1> q = robot.getRandomConfiguration(rng);
+        KDL::JntArray kq(7);
+        kq.data = q;
+        KDL::Frame frame;
+        ASSERT_GE(fk.JntToCart(kq, frame), 0);
+        ASSERT_LT((robot.getEEMotor(q).toTransformationMatrix() - toMatrix(frame)).cwiseAbs().maxCoeff(), 1e-12) << "sample " << sample;
+    }
 }
 
 namespace

@@ -1,6 +1,6 @@
 #include <algorithm>
 #include <cmath>
-#include <gafro/optimization/SingleManipulatorTarget.hpp>
+#include <gafro/optimization.hpp>
 #include <optional>
 #include <gafro/robot/KinematicChain.hpp>
 #include <gafro/robot/Manipulator.hxx>
@@ -29,6 +29,16 @@ namespace gafro_ros
 
     namespace
     {
+        InverseKinematicsSolution toSolution(const gafro::InverseKinematicsResult<double, Eigen::Dynamic> &result)
+        {
+            InverseKinematicsSolution solution;
+            solution.status = statusName(result.status);
+            solution.q = result.q;
+            solution.residual = result.residual;
+            solution.iterations = result.iterations;
+            return solution;
+        }
+
         template <class Variant>
         const char *kindName(const Variant &v)
         {
@@ -51,8 +61,8 @@ namespace gafro_ros
               v);
         }
 
-        /// The number of moving joints on the chain from the root to `joint`.
-        int chainDoF(const gafro::System<double> &system, const std::string &joint)
+        /// Throws std::invalid_argument listing the joints when the system has no joint `joint`.
+        void requireJoint(const gafro::System<double> &system, const std::string &joint)
         {
             if (!system.hasJoint(joint))
             {
@@ -63,9 +73,6 @@ namespace gafro_ros
                 }
                 throw std::invalid_argument("end-effector joint '" + joint + "': the robot has no such joint (its joints: " + names + ")");
             }
-            gafro::System<double> copy = system;
-            copy.addKinematicChain(joint, joint);
-            return static_cast<int>(copy.getKinematicChain(joint).getMovingJoints().size());
         }
 
         /// The system with every moving joint off the chain to `joint` fixed (gafro::holdingJointsOffChain); their
@@ -83,39 +90,18 @@ namespace gafro_ros
             return out;
         }
 
-        template <int... N>
-        SolverVariant<N...> makeSolver(const gafro::System<double> &system, const std::string &joint, int dof)
-        {
-            std::optional<SolverVariant<N...>> made;
-            ((dof == N ? (made.emplace(std::in_place_type<FixedSizeSolver<N>>, system, joint), true) : false) || ...);
-            if (!made)
-            {
-                std::string sizes;
-                for (int n : { N... })
-                {
-                    sizes += (sizes.empty() ? "" : ", ") + std::to_string(n);
-                }
-                throw std::invalid_argument("end-effector joint '" + joint + "': the chain to it has " + std::to_string(dof) +
-                                            " moving joints; this build of the solver handles chains of " + sizes +
-                                            " (another size is added to GAFRO_ROS_SOLVER_DOFS in gafro_ros/inverse_kinematics_solver.hpp "
-                                            "and gafro_ros/CMakeLists.txt)");
-            }
-            return std::move(*made);
-        }
     }  // namespace
 
     ManipulatorSolver::ManipulatorSolver(const gafro::System<double> &system, const std::string &end_effector_joint)
-      : solver_(makeSolver<GAFRO_ROS_SOLVER_DOFS>(holdingOffChainJoints(system, end_effector_joint, held_, held_positions_), end_effector_joint,
-                                                  chainDoF(system, end_effector_joint))),
-        root_(system.getRootLink()), ee_joint_(end_effector_joint), ee_link_(system.getJoint(end_effector_joint).getChildLink())
+      : manipulator_((requireJoint(system, end_effector_joint), holdingOffChainJoints(system, end_effector_joint, held_, held_positions_)),
+                     end_effector_joint),
+        joint_names_(manipulator_.getJointNames()), root_(system.getRootLink()), ee_joint_(end_effector_joint),
+        ee_link_(system.getJoint(end_effector_joint).getChildLink()), lower_(manipulator_.getJointLimitsMin()), upper_(manipulator_.getJointLimitsMax())
+    {}
+
+    const gafro::Manipulator<double, Eigen::Dynamic> &ManipulatorSolver::manipulator() const
     {
-        std::visit(
-          [&](const auto &s) {
-              joint_names_ = s.manipulator().getJointNames();
-              lower_ = s.manipulator().getJointLimitsMin();
-              upper_ = s.manipulator().getJointLimitsMax();
-          },
-          solver_);
+        return manipulator_;
     }
 
     int ManipulatorSolver::getDoF() const
@@ -180,14 +166,13 @@ namespace gafro_ros
 
     gafro::Motor<double> ManipulatorSolver::getEEMotor(const Eigen::VectorXd &q) const
     {
-        return std::visit([&](const auto &s) { return s.getEEMotor(q); }, solver_);
+        return manipulator_.getEEMotor(q);
     }
 
     InverseKinematicsSolution ManipulatorSolver::solve(const gafro::Motor<double> &target, const Eigen::VectorXd &seed,
                                                        const gafro::InverseKinematicsOptions<double> &options) const
     {
-        const Eigen::VectorXd q0 = clampToLimits(seed);
-        return std::visit([&](const auto &s) { return s.solve(target, q0, options); }, solver_);
+        return toSolution(gafro::solveInverseKinematics(manipulator_, target, clampToLimits(seed), options));
     }
 
     InverseKinematicsSolution ManipulatorSolver::solve(const ToolPrimitive &tool, const TargetPrimitive &target, const Eigen::VectorXd &seed,
@@ -205,7 +190,21 @@ namespace gafro_ros
                                         "sphere; a line onto a point, line or plane; a plane onto a plane)");
         }
         const Eigen::VectorXd q0 = clampToLimits(seed);
-        return std::visit([&](const auto &s) { return s.solve(tool, target, q0, options); }, solver_);
+        return std::visit(
+          [&](const auto &t, const auto &x) {
+              using Tool = std::decay_t<decltype(t)>;
+              using Target = std::decay_t<decltype(x)>;
+              if constexpr (gafro::detail::TargetResidual<double, Tool, Target>::size() > 0)
+              {
+                  const gafro::SingleManipulatorTarget<double, Eigen::Dynamic, Tool, Target> cost(manipulator_, t, x);
+                  return toSolution(gafro::solveInverseKinematics(manipulator_, cost, q0, options));
+              }
+              else
+              {
+                  return InverseKinematicsSolution{};  // unreachable: refused above
+              }
+          },
+          tool, target);
     }
 
     std::string ManipulatorSolver::onlyLeafJoint(const gafro::System<double> &system)

@@ -254,7 +254,10 @@ TEST(ManipulatorSolver, SolvesThePandaFromItsUrdfCheckedByKdl)
         EXPECT_NE(std::string(e.what()).find("a plane tool onto a sphere target is not supported"), std::string::npos) << e.what();
     }
     const gafro::System<double> panda = gafro::loadSystemFromUrdf<double>(urdf);
-    EXPECT_THROW((void)gafro_ros::ManipulatorSolver(panda, "panda_joint4"), std::invalid_argument);  // 4 joints
+    // A chain of any length: to the fourth joint, the joints beyond it held (and the fingers, the second coupled).
+    const gafro_ros::ManipulatorSolver elbow(panda, "panda_joint4");
+    EXPECT_EQ(elbow.getDoF(), 4);
+    EXPECT_EQ(elbow.getHeldJoints(), (std::vector<std::string>{ "panda_joint5", "panda_joint6", "panda_joint7", "panda_finger_joint1", "panda_finger_joint2" }));
     EXPECT_THROW((void)gafro_ros::ManipulatorSolver(panda, "no_such_joint"), std::invalid_argument);
     EXPECT_THROW((void)gafro_ros::ManipulatorSolver::onlyLeafJoint(panda), std::invalid_argument);  // hand_tcp and two fingers
     EXPECT_EQ(gafro_ros::ManipulatorSolver::onlyLeafJoint(gafro::loadSystemFromUrdf<double>(robots + "/ur5.urdf")), "wrist_3_joint");

@@ -9,7 +9,6 @@
 #include <gafro/algebra/cga/Sphere.hpp>
 #include <gafro/optimization/InverseKinematics.hpp>
 #include <gafro/robot/Manipulator.hpp>
-#include <array>
 #include <string>
 #include <variant>
 #include <vector>
@@ -34,41 +33,15 @@ namespace gafro_ros
         }
     };
 
-    /// The manipulator for one number of joints; ManipulatorSolver picks it at run time.
-    template <int N>
-    class FixedSizeSolver
-    {
-      public:
-        FixedSizeSolver(const gafro::System<double> &system, const std::string &end_effector_joint);
-        InverseKinematicsSolution solve(const gafro::Motor<double> &target, const Eigen::VectorXd &seed,
-                                        const gafro::InverseKinematicsOptions<double> &options) const;
-        InverseKinematicsSolution solve(const ToolPrimitive &tool, const TargetPrimitive &target, const Eigen::VectorXd &seed,
-                                        const gafro::InverseKinematicsOptions<double> &options) const;
-        gafro::Motor<double> getEEMotor(const Eigen::VectorXd &q) const;
-        const gafro::Manipulator<double, N> &manipulator() const;
-
-      private:
-        gafro::Manipulator<double, N> manipulator_;
-    };
-
-/// The chain sizes a ManipulatorSolver handles (the shipped arms: 6 and 7). Each costs the build a
-/// translation unit of about 50 s; to add one, add it here and to GAFRO_ROS_SOLVER_DOFS in CMakeLists.txt.
-#define GAFRO_ROS_SOLVER_DOFS 6, 7
-
-    template <int... N>
-    using SolverVariant = std::variant<FixedSizeSolver<N>...>;
-
-    /// Inverse kinematics of the chain from a system's root to an end-effector joint, for the chain sizes
-    /// of GAFRO_ROS_SOLVER_DOFS. Joint vectors are ordered as getJointNames().
+    /// Inverse kinematics of the chain from a system's root to an end-effector joint, any number of joints (a
+    /// gafro::Manipulator<double, Eigen::Dynamic>). Joint vectors are ordered as getJointNames().
     class ManipulatorSolver
     {
       public:
-        /// The numbers of moving joints a chain may have.
-        static constexpr std::array<int, std::variant_size_v<SolverVariant<GAFRO_ROS_SOLVER_DOFS>>> supported_dofs = { GAFRO_ROS_SOLVER_DOFS };
-
-        /// Moving joints off the chain (a gripper's fingers) are held at 0, or at the limit nearest to 0:
-        /// getHeldJoints() names them. Throws std::invalid_argument naming the joint when the system has
-        /// no such joint, or the chain has a number of moving joints not in supported_dofs.
+        /// Moving joints off the chain (a gripper's fingers) are held at 0, or at the limit nearest to 0, and
+        /// followers at their coupled value (gafro::holdingJointsOffChain): getHeldJoints() names them. Throws
+        /// std::invalid_argument naming the joint when the system has no such joint or the chain to it has no
+        /// moving joint.
         ManipulatorSolver(const gafro::System<double> &system, const std::string &end_effector_joint);
 
         int getDoF() const;
@@ -100,13 +73,14 @@ namespace gafro_ros
         /// child), when there is exactly one. Throws std::invalid_argument listing the leaves otherwise.
         static std::string onlyLeafJoint(const gafro::System<double> &system);
 
-      private:
-        using Variant = SolverVariant<GAFRO_ROS_SOLVER_DOFS>;
+        /// The chain's manipulator (its off-chain joints fixed at their held positions).
+        const gafro::Manipulator<double, Eigen::Dynamic> &manipulator() const;
 
-        /// Before solver_: the system it is made of has the held joints fixed.
+      private:
+        /// Before manipulator_: the system it is made of has the held joints fixed.
         std::vector<std::string> held_;
         std::vector<double> held_positions_;
-        Variant solver_;
+        gafro::Manipulator<double, Eigen::Dynamic> manipulator_;
         std::vector<std::string> joint_names_;
         std::string root_, ee_joint_, ee_link_;
         Eigen::VectorXd lower_, upper_;

@@ -55,7 +55,7 @@ namespace gafro
     struct InverseKinematicsResult
     {
         InverseKinematicsStatus status = InverseKinematicsStatus::invalid_input;
-        Eigen::Matrix<T, N, 1> q = Eigen::Matrix<T, N, 1>::Zero();
+        Eigen::Matrix<T, N, 1> q = N == Eigen::Dynamic ? Eigen::Matrix<T, N, 1>() : Eigen::Matrix<T, N, 1>::Zero(N == Eigen::Dynamic ? 0 : N);
         /// Iterations of all starts together.
         int iterations = 0;
         /// |r| at q: above the tolerance unless converged, and +infinity for invalid input (so that a check of the

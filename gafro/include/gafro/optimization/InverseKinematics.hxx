@@ -4,6 +4,8 @@
 #include <gafro/optimization/InverseKinematics.hpp>
 #include <gafro/optimization/SingleManipulatorTarget.hxx>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 namespace gafro
 {
@@ -94,6 +96,7 @@ namespace gafro
             using std::sqrt;
             using Vector = Eigen::Matrix<T, N, 1>;
             using Matrix = Eigen::Matrix<T, N, N>;
+            const int n = static_cast<int>(start.size());
             InverseKinematicsResult<T, N> result;
             result.q = start;
             typename Cost::Residual r;
@@ -132,8 +135,8 @@ namespace gafro
                 const Vector gradient = j.transpose() * r;
                 const Matrix hessian = j.transpose() * j;
                 // Joints held at a limit: their descent direction -gradient points out of the box.
-                Eigen::Matrix<bool, N, 1> free;
-                for (int i = 0; i < N; ++i)
+                Eigen::Matrix<bool, N, 1> free(n);
+                for (int i = 0; i < n; ++i)
                 {
                     const bool at_lower = valueOf(T(result.q(i) - lower(i))) <= valueOf(regularisation) && valueOf(gradient(i)) > 0;
                     const bool at_upper = valueOf(T(upper(i) - result.q(i))) <= valueOf(regularisation) && valueOf(gradient(i)) < 0;
@@ -149,18 +152,18 @@ namespace gafro
                     // steps stay short in joint space (Marquardt's diagonal scaling makes them long there).
                     Matrix damped = hessian;
                     const T largest = hessian.diagonal().maxCoeff();
-                    for (int i = 0; i < N; ++i)
+                    for (int i = 0; i < n; ++i)
                     {
                         damped(i, i) += damping * largest + regularisation;
                     }
                     Eigen::Matrix<bool, N, 1> active = free.unaryExpr([](bool f) { return !f; });
-                    Vector step = Vector::Zero();
+                    Vector step = Vector::Zero(n);
                     bool factored = true;
-                    for (int round = 0; round <= N; ++round)
+                    for (int round = 0; round <= n; ++round)
                     {
                         Matrix system = damped;
                         Vector rhs = -gradient - damped * step.cwiseProduct(active.template cast<T>());
-                        for (int i = 0; i < N; ++i)
+                        for (int i = 0; i < n; ++i)
                         {
                             if (active(i))
                             {
@@ -183,7 +186,7 @@ namespace gafro
                             step *= options.max_step / longest;
                         }
                         bool clamped = false;
-                        for (int i = 0; i < N; ++i)
+                        for (int i = 0; i < n; ++i)
                         {
                             if (!active(i) && valueOf(T(result.q(i) + step(i))) > valueOf(upper(i)))
                             {
@@ -270,10 +273,11 @@ namespace gafro
         {
             const Eigen::Matrix<T, N, 1> &lower = manipulator.getJointLimitsMin();
             const Eigen::Matrix<T, N, 1> &upper = manipulator.getJointLimitsMax();
+            const int n = static_cast<int>(lower.size());
             InverseKinematicsResult<T, N> invalid;
             invalid.status = InverseKinematicsStatus::invalid_input;
             invalid.q = q0.allFinite() ? Eigen::Matrix<T, N, 1>(q0.cwiseMax(lower).cwiseMin(upper)) : Eigen::Matrix<T, N, 1>(T(0.5) * (lower + upper));
-            for (int i = 0; i < N; ++i)
+            for (int i = 0; i < n; ++i)
             {
                 if (!std::isfinite(valueOf(invalid.q(i))))
                 {
@@ -290,8 +294,14 @@ namespace gafro
     {
         const Eigen::Matrix<T, N, 1> &lower = manipulator.getJointLimitsMin();
         const Eigen::Matrix<T, N, 1> &upper = manipulator.getJointLimitsMax();
+        const int n = manipulator.dof();
+        if (q0.size() != n)
+        {
+            throw std::invalid_argument("solveInverseKinematics: q0 has size " + std::to_string(q0.size()) + ", expected " + std::to_string(n) +
+                                        " (the joints of the chain to '" + manipulator.getEEJoint() + "')");
+        }
         InverseKinematicsResult<T, N> invalid = detail::invalidResult(manipulator, q0);
-        for (int i = 0; i < N; ++i)
+        for (int i = 0; i < n; ++i)
         {
             if (!std::isfinite(valueOf(q0(i))) || valueOf(q0(i)) < valueOf(lower(i)) || valueOf(q0(i)) > valueOf(upper(i)))
             {
@@ -302,7 +312,7 @@ namespace gafro
         InverseKinematicsResult<T, N> best = detail::solveFrom<T, N>(cost, q0, lower, upper, options, options.restarts > 0);
         std::mt19937_64 generator(options.seed);
         Eigen::Matrix<T, N, 1> middle = q0;  // a joint without finite limits keeps its start
-        for (int i = 0; i < N; ++i)
+        for (int i = 0; i < n; ++i)
         {
             if (std::isfinite(valueOf(lower(i))) && std::isfinite(valueOf(upper(i))))
             {

@@ -72,6 +72,11 @@ namespace gafro
         using std::sqrt;
         Motor<T> m;
         Eigen::Matrix<T, 6, N> g;
+        const int n = manipulator_->dof();
+        if constexpr (with_jacobian && N == Eigen::Dynamic)
+        {
+            jacobian->resize(Residual::RowsAtCompileTime, q.size());
+        }
         if constexpr (with_jacobian)
         {
             g = manipulator_->getJacobian(q, ReferenceFrame::world, &m);
@@ -105,7 +110,7 @@ namespace gafro
             r = p - nearest;
             if constexpr (with_jacobian)
             {
-                for (int i = 0; i < N; ++i)
+                for (int i = 0; i < n; ++i)
                 {
                     Vector3 dp, dd;
                     rates(i, dp, dd);
@@ -119,7 +124,7 @@ namespace gafro
             r = projector * (p - x_);
             if constexpr (with_jacobian)
             {
-                for (int i = 0; i < N; ++i)
+                for (int i = 0; i < n; ++i)
                 {
                     Vector3 dp, dd;
                     rates(i, dp, dd);
@@ -135,7 +140,7 @@ namespace gafro
             r << d_.dot(offset), radial - s_;
             if constexpr (with_jacobian)
             {
-                for (int i = 0; i < N; ++i)
+                for (int i = 0; i < n; ++i)
                 {
                     Vector3 dp, dd;
                     rates(i, dp, dd);
@@ -150,7 +155,7 @@ namespace gafro
             r(0) = d_.dot(p) - s_;
             if constexpr (with_jacobian)
             {
-                for (int i = 0; i < N; ++i)
+                for (int i = 0; i < n; ++i)
                 {
                     Vector3 dp, dd;
                     rates(i, dp, dd);
@@ -165,7 +170,7 @@ namespace gafro
             r(0) = distance - s_;
             if constexpr (with_jacobian)
             {
-                for (int i = 0; i < N; ++i)
+                for (int i = 0; i < n; ++i)
                 {
                     Vector3 dp, dd;
                     rates(i, dp, dd);
@@ -180,7 +185,7 @@ namespace gafro
             r = projector * offset;
             if constexpr (with_jacobian)
             {
-                for (int i = 0; i < N; ++i)
+                for (int i = 0; i < n; ++i)
                 {
                     Vector3 dp, dd;
                     rates(i, dp, dd);
@@ -194,7 +199,7 @@ namespace gafro
             r.template tail<3>() = p.cross(d) - x_.cross(d_);
             if constexpr (with_jacobian)
             {
-                for (int i = 0; i < N; ++i)
+                for (int i = 0; i < n; ++i)
                 {
                     Vector3 dp, dd;
                     rates(i, dp, dd);
@@ -209,7 +214,7 @@ namespace gafro
             r(3) = d.dot(p) - s_;
             if constexpr (with_jacobian)
             {
-                for (int i = 0; i < N; ++i)
+                for (int i = 0; i < n; ++i)
                 {
                     Vector3 dp, dd;
                     rates(i, dp, dd);
@@ -223,7 +228,7 @@ namespace gafro
             r << d_.dot(d), d_.dot(p) - s_;
             if constexpr (with_jacobian)
             {
-                for (int i = 0; i < N; ++i)
+                for (int i = 0; i < n; ++i)
                 {
                     Vector3 dp, dd;
                     rates(i, dp, dd);
@@ -273,6 +278,7 @@ namespace gafro
         first_.getErrorAndJacobian(q, r1, j1);
         second_.getErrorAndJacobian(q, r2, j2);
         error << sqrt(w1_) * r1, sqrt(w2_) * r2;
+        jacobian.resize(r1.size() + r2.size(), q.size());
         jacobian << sqrt(w1_) * j1, sqrt(w2_) * j2;
     }
 
@@ -297,7 +303,7 @@ namespace gafro
     void JointPostureCost<T, N>::getErrorAndJacobian(const Vector &q, Residual &error, Jacobian &jacobian) const
     {
         error = q - reference_;
-        jacobian.setIdentity();
+        jacobian.setIdentity(q.size(), q.size());
     }
 
 }  // namespace gafro

@@ -16,14 +16,17 @@ namespace gafro
     [[nodiscard]] System<T> holdingJointsOffChain(const System<T> &system, const std::string &end_effector_joint,
                                                   std::vector<std::pair<std::string, T>> *held = nullptr);
 
-    /// A System whose moving joints form one chain from the root to an end-effector joint. Joint vectors,
-    /// Jacobians and matrices are fixed-size; no call allocates, and the workspace of every algorithm lives
-    /// on the caller's stack (calls on one manipulator from several threads are safe).
+    /// A System whose moving joints form one chain from the root to an end-effector joint. With a compile-time
+    /// N, joint vectors, Jacobians and matrices are fixed-size; no call allocates, and the workspace of every
+    /// algorithm lives on the caller's stack (calls on one manipulator from several threads are safe). With
+    /// N = Eigen::Dynamic the number of joints is the chain's, decided at run time (a robot_description): the
+    /// same kinematics, Jacobians and inverse kinematics on dynamic-size vectors (which allocate), and the
+    /// dynamics of System (an end-effector wrench is given as a named link wrench there).
     template <class T, int N>
     class Manipulator : public System<T>
     {
-        static_assert(N >= 1, "Manipulator<T, N>: N is the number of moving joints, a positive compile-time constant "
-                              "(for a number known only at run time use System<T>)");
+        static_assert(N >= 1 || N == Eigen::Dynamic, "Manipulator<T, N>: N is the number of moving joints, a positive compile-time constant "
+                                                     "or Eigen::Dynamic (the chain's number, decided at run time)");
 
       public:
         using Vector = Eigen::Matrix<T, N, 1>;
@@ -39,6 +42,19 @@ namespace gafro
         Manipulator(System<T> system, const std::string &end_effector_joint);
 
         [[nodiscard]] const std::string &getEEJoint() const;
+
+        /// The number of joints of the chain: N, or the chain's for N = Eigen::Dynamic.
+        [[nodiscard]] int dof() const
+        {
+            if constexpr (N == Eigen::Dynamic)
+            {
+                return static_cast<int>(chain_.bodies.size());
+            }
+            else
+            {
+                return N;
+            }
+        }
 
         /// Pose of the end-effector frame (the child link of the end-effector joint) in the root frame.
         [[nodiscard]] Motor<T> getEEMotor(const Vector &q) const;
@@ -77,17 +93,20 @@ namespace gafro
         /// without allocation.
         [[nodiscard]] Vector computeJointTorques(const Vector &q, const Vector &dq, const Vector &ddq,
                                                  const Vector3 &gravity = Vector3(0, 0, -9.81),
-                                                 const Wrench<T> *end_effector_wrench = nullptr) const;
+                                                 const Wrench<T> *end_effector_wrench = nullptr) const
+            requires(N != Eigen::Dynamic);
         using System<T>::computeJointTorques;
 
         /// ABA, same options; the accelerations of System::computeJointAccelerations.
         [[nodiscard]] Vector computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau,
                                                        const Vector3 &gravity = Vector3(0, 0, -9.81),
-                                                       const Wrench<T> *end_effector_wrench = nullptr) const;
+                                                       const Wrench<T> *end_effector_wrench = nullptr) const
+            requires(N != Eigen::Dynamic);
         using System<T>::computeJointAccelerations;
 
         /// CRBA; the matrix of System::getMassMatrix.
-        [[nodiscard]] Matrix getMassMatrix(const Vector &q) const;
+        [[nodiscard]] Matrix getMassMatrix(const Vector &q) const
+            requires(N != Eigen::Dynamic);
         using System<T>::getMassMatrix;
 
       private:

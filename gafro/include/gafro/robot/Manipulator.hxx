@@ -89,39 +89,41 @@ namespace gafro
         {
             this->finalize();
         }
-        if (this->hasFollowers())
-        {
-            for (const std::string &j : this->getMovingJointNames())
-            {
-                if (this->getJoint(j).isFollower())
-                {
-                    throw std::invalid_argument("Manipulator: joint '" + j + "' follows joint '" + this->getJoint(j).getMimic()->joint +
-                                                "' (a mimic joint); a manipulator's chain has independent joints only: hold the joints off the chain fixed "
-                                                "(gafro::holdingJointsOffChain) or use System");
-                }
-            }
-        }
         this->addKinematicChain(end_effector_joint, end_effector_joint);
         const KinematicChain<T> &chain = this->getKinematicChain(end_effector_joint);
         const int moving = static_cast<int>(chain.getMovingJoints().size());
-        if (moving != N)
+        if constexpr (N == Eigen::Dynamic)
+        {
+            if (moving < 1)
+            {
+                throw std::invalid_argument("Manipulator: the chain from '" + this->getRootLink() + "' to joint '" + end_effector_joint +
+                                            "' has 0 moving joints, expected at least 1");
+            }
+            chain_.bodies.resize(static_cast<std::size_t>(moving));
+            lower_.resize(moving);
+            upper_.resize(moving);
+        }
+        else if (moving != N)
         {
             throw std::invalid_argument("Manipulator<" + std::to_string(N) + ">: the chain from '" + this->getRootLink() + "' to joint '" +
                                         end_effector_joint + "' has " + std::to_string(moving) + " moving joints, expected " + std::to_string(N));
         }
-        if (this->getDoF() != N)
+        // Every moving joint on the chain (gafro::holdingJointsOffChain fixes the others), and none a follower.
+        for (const std::string &j : this->getMovingJointNames())
         {
-            for (const std::string &j : this->getJointNames())
+            if (std::find(chain.getMovingJoints().begin(), chain.getMovingJoints().end(), j) == chain.getMovingJoints().end())
             {
-                if (std::find(chain.getMovingJoints().begin(), chain.getMovingJoints().end(), j) == chain.getMovingJoints().end())
-                {
-                    throw std::invalid_argument("Manipulator: joint '" + j + "' moves but is not on the chain to '" + end_effector_joint + "'");
-                }
+                throw std::invalid_argument("Manipulator: joint '" + j + "' moves but is not on the chain to '" + end_effector_joint + "'");
+            }
+            if (this->getJoint(j).isFollower())
+            {
+                throw std::invalid_argument("Manipulator: joint '" + j + "' follows joint '" + this->getJoint(j).getMimic()->joint +
+                                            "' (a mimic joint); a manipulator's chain has independent joints only (use System for coupled chains)");
             }
         }
         const auto &model = this->getModel();
         chain_.singular_pivot = model.singular_pivot;
-        for (int i = 0; i < N; ++i)
+        for (int i = 0; i < moving; ++i)
         {
             chain_.bodies[i] = model.bodies[i];
             lower_(i) = this->getJoint(this->getJointNames()[i]).getLimits().lower;
@@ -140,9 +142,9 @@ namespace gafro
     template <class T, int N>
     Motor<T> Manipulator<T, N>::getJointMotor(int i, const Vector &q) const
     {
-        if (i < 0 || i >= N)
+        if (i < 0 || i >= dof())
         {
-            throw std::out_of_range("Manipulator::getJointMotor: joint index " + std::to_string(i) + " is not in [0, " + std::to_string(N) +
+            throw std::out_of_range("Manipulator::getJointMotor: joint index " + std::to_string(i) + " is not in [0, " + std::to_string(dof()) +
                                     ")");
         }
         return chain_.bodyMotors(q)[i];
@@ -151,7 +153,7 @@ namespace gafro
     template <class T, int N>
     Motor<T> Manipulator<T, N>::getEEMotor(const Vector &q) const
     {
-        return chain_.bodyMotors(q)[N - 1] * ee_offset_;
+        return chain_.bodyMotors(q)[dof() - 1] * ee_offset_;
     }
 
     template <class T, int N>
@@ -163,9 +165,9 @@ namespace gafro
         }
         // Column i is M_i B_i ~M_i. Written out: a revolute joint's axis a turned by the joint frame's rotation is
         // w = R a, and its screw is (w; p x w) for the frame origin p; a prismatic joint's is (0; R a).
-        GeometricJacobian j;
+        GeometricJacobian j(6, dof());
         const auto frames = chain_.bodyMotors(q);
-        for (int i = 0; i < N; ++i)
+        for (int i = 0; i < dof(); ++i)
         {
             const Vector3 axis = detail::rotateAxis(frames[i], chain_.bodies[i]);
             if (chain_.bodies[i].type == JointType::prismatic)
@@ -177,12 +179,12 @@ namespace gafro
                 j.col(i) = ScrewLayout<T>::coefficients(axis, frames[i].getTranslation().cross(axis));
             }
         }
-        const Motor<T> ee = frames[N - 1] * ee_offset_;
+        const Motor<T> ee = frames[dof() - 1] * ee_offset_;
         if (frame == ReferenceFrame::local_world_aligned)
         {
             // The velocity of the end-effector origin p is that of the point at the root origin plus w x p.
             const Vector3 p = ee.getTranslation();
-            for (int i = 0; i < N; ++i)
+            for (int i = 0; i < dof(); ++i)
             {
                 j.col(i).template tail<3>() += ScrewLayout<T>::angular(j.col(i)).cross(p);
             }
@@ -211,8 +213,8 @@ namespace gafro
     {
         Motor<T> ee;
         const GeometricJacobian g = getJacobian(q, ReferenceFrame::world, &ee);
-        AnalyticJacobian j;
-        for (int i = 0; i < N; ++i)
+        AnalyticJacobian j(8, dof());
+        for (int i = 0; i < dof(); ++i)
         {
             const typename Motor<T>::Generator screw(Eigen::Matrix<T, 6, 1>(T(-0.5) * g.col(i)));
             j.col(i) = Motor<T>(screw * ee).vector();
@@ -229,10 +231,10 @@ namespace gafro
         // direction w = R^T a through the point -R^T p: its body twist is (w; R^T (a x p)). The rotations by R^T
         // are written out with the conjugate of the rotor's quaternion (vector part (e23, -e13, e12)), and the
         // last product J_0 E_0 is the end-effector motor: no forward pass is needed.
-        GeometricJacobian j;
+        GeometricJacobian j(6, dof());
         const auto joints = chain_.jointMotors(q);
         Motor<T> e = ee_offset_;
-        for (int i = N - 1; i >= 0; --i)
+        for (int i = dof() - 1; i >= 0; --i)
         {
             const auto &m = e.vector();
             T px, py, pz;
@@ -280,8 +282,8 @@ namespace gafro
     auto Manipulator<T, N>::getRandomConfiguration(Generator &generator) const -> Vector
     {
         using std::isfinite;
-        Vector q;
-        for (int i = 0; i < N; ++i)
+        Vector q(dof());
+        for (int i = 0; i < dof(); ++i)
         {
             // An infinite side is replaced by a turn from the finite one (or by -pi, pi when both are infinite).
             const bool finite_lower = isfinite(valueOf(lower_(i))), finite_upper = isfinite(valueOf(upper_(i)));
@@ -303,13 +305,14 @@ namespace gafro
     detail::BodyArray<detail::Vector6<T>, N> Manipulator<T, N>::endEffectorForces(const Wrench<T> &wrench) const
     {
         auto forces = chain_.makeForces();
-        forces[N - 1] = wrench.expressedIn(ee_offset_.reverse()).toEigen();
+        forces[dof() - 1] = wrench.expressedIn(ee_offset_.reverse()).toEigen();
         return forces;
     }
 
     template <class T, int N>
     auto Manipulator<T, N>::computeJointTorques(const Vector &q, const Vector &dq, const Vector &ddq, const Vector3 &gravity,
                                                 const Wrench<T> *wrench) const -> Vector
+        requires(N != Eigen::Dynamic)
     {
         if (!wrench)
         {
@@ -322,6 +325,7 @@ namespace gafro
     template <class T, int N>
     auto Manipulator<T, N>::computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity,
                                                       const Wrench<T> *wrench) const -> Vector
+        requires(N != Eigen::Dynamic)
     {
         if (!wrench)
         {
@@ -333,6 +337,7 @@ namespace gafro
 
     template <class T, int N>
     auto Manipulator<T, N>::getMassMatrix(const Vector &q) const -> Matrix
+        requires(N != Eigen::Dynamic)
     {
         return chain_.massMatrix(q);
     }

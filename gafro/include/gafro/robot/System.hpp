@@ -131,6 +131,10 @@ namespace gafro
         /// fixed are fixed with it. Throws SystemError naming a joint that does not exist or does not move.
         [[nodiscard]] System withJointsFixed(const std::vector<std::string> &joints, const Vector &q) const;
 
+        /// The finalized system of `link` and everything below it, `link` its root (a chain that starts inside
+        /// a tree: a humanoid's torso, a mobile base's arm mount). Throws SystemError for an unknown link.
+        [[nodiscard]] System subtree(const std::string &link) const;
+
         /// Pose of a link frame in the root link frame.
         [[nodiscard]] Motor<T> computeLinkMotor(const std::string &link, const Vector &q) const;
         /// Poses of all links, in the order of getLinks().

@@ -676,6 +676,49 @@ namespace gafro
     }
 
     template <class T>
+    System<T> System<T>::subtree(const std::string &link) const
+    {
+        (void)getLink(link);  // names the nearest links when there is none
+        System out(name_);
+        out.setInertiaPolicy(inertia_policy_);
+        std::deque<std::string> queue{ link };
+        out.addLink(getLink(link));
+        while (!queue.empty())
+        {
+            const std::string parent = queue.front();
+            queue.pop_front();
+            for (const Joint<T> &j : joints_)
+            {
+                if (j.getParentLink() == parent)
+                {
+                    out.addLink(getLink(j.getChildLink()));
+                    out.addJoint(j);
+                    queue.push_back(j.getChildLink());
+                }
+            }
+        }
+        // A follower whose master is above `link` follows a joint the subtree does not have: it stays where its
+        // coupling puts it for the master at 0, as a fixed joint.
+        for (const Joint<T> &j : joints_)
+        {
+            if (out.hasJoint(j.getName()) && j.isFollower() && !out.hasJoint(j.getMimic()->joint))
+            {
+                Joint<T> rigid(j.getName(), JointType::fixed);
+                rigid.setFrame(j.getMotor(j.getMimic()->offset));
+                rigid.setParentLink(j.getParentLink());
+                rigid.setChildLink(j.getChildLink());
+                out.joints_[out.joint_index_.at(j.getName())] = rigid;
+            }
+        }
+        for (const std::string &w : warnings_)
+        {
+            out.addWarning(w);
+        }
+        out.finalize();
+        return out;
+    }
+
+    template <class T>
     Motor<T> System<T>::computeLinkMotor(const std::string &link, const Vector &q) const
     {
         checkSize(q, "System::computeLinkMotor", "q");
