@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <gafro/gafro.hpp>
 #include <gafro/robot/SystemLoader.hpp>
@@ -176,16 +177,40 @@ namespace gafro_ros
         {
             ROS_WARN("inverse kinematics: %s", warning.c_str());
         }
-        for (const std::string &uri : unresolved)
+        if (!unresolved.empty())
         {
-            ROS_DEBUG("inverse kinematics: mesh '%s' not found (only visuals use it)", uri.c_str());
+            ROS_WARN("inverse kinematics: %zu mesh URIs name packages that are not installed (the first: '%s'); only visuals use them",
+                     unresolved.size(), unresolved.front().c_str());
         }
+        robot_ = std::make_unique<gafro::System<double>>(system);
+        // The chain may start inside the tree (a humanoid's torso, a mobile base's arm mount).
+        const std::string base_link = private_node_.param<std::string>("base_link", system.getRootLink());
+        if (!system.hasLink(base_link))
+        {
+            throw std::invalid_argument("~base_link: " + gafro::unknownNameMessage("link", "links", base_link, gafro::detail::namesOf(system.getLinks())));
+        }
+        const gafro::System<double> below = base_link == system.getRootLink() ? system : system.subtree(base_link);
         std::string end_effector;
         if (!private_node_.getParam("end_effector_joint", end_effector))
         {
-            end_effector = ManipulatorSolver::onlyLeafJoint(system);
+            end_effector = ManipulatorSolver::onlyLeafJoint(below);
         }
-        solver_ = std::make_unique<ManipulatorSolver>(system, end_effector);
+        if (!below.hasJoint(end_effector) && system.hasJoint(end_effector))
+        {
+            throw std::invalid_argument("~end_effector_joint: joint '" + end_effector + "' is not below ~base_link '" + base_link + "'");
+        }
+        solver_ = std::make_unique<ManipulatorSolver>(below, end_effector);
+        // The whole robot's joints: those of the chain come from solutions, the others from joint_states.
+        robot_state_ = Eigen::VectorXd::Zero(system.getDoF());
+        for (int i = 0; i < system.getDoF(); ++i)
+        {
+            const std::string &name = system.getJointNames()[static_cast<std::size_t>(i)];
+            const auto &chain = solver_->getJointNames();
+            const auto at = std::find(chain.begin(), chain.end(), name);
+            chain_index_.push_back(at == chain.end() ? -1 : static_cast<int>(at - chain.begin()));
+            const gafro::JointLimits<double> &l = system.getJoint(name).getLimits();
+            robot_state_(i) = std::isfinite(l.lower) && std::isfinite(l.upper) ? 0.5 * (l.lower + l.upper) : std::clamp(0.0, l.lower, l.upper);
+        }
 
         // Every parameter defaults to the library's default.
         options_.max_iterations =
@@ -258,12 +283,29 @@ namespace gafro_ros
         return message;
     }
 
+    sensor_msgs::JointState InverseKinematicsNode::robotStateMsg(const Eigen::VectorXd &q) const
+    {
+        Eigen::VectorXd independent;
+        {
+            const std::lock_guard<std::mutex> lock(state_mutex_);
+            independent = robot_state_;
+        }
+        for (std::size_t i = 0; i < chain_index_.size(); ++i)
+        {
+            if (chain_index_[i] >= 0)
+            {
+                independent(static_cast<Eigen::Index>(i)) = q(chain_index_[i]);
+            }
+        }
+        sensor_msgs::JointState message = toJointState(robot_->getMovingJointNames(), robot_->getMovingJointPositions(independent));
+        message.header.stamp = ros::Time::now();
+        return message;
+    }
+
     void InverseKinematicsNode::publish(const Eigen::VectorXd &q, const gafro_msgs::Primitives &target, const gafro_msgs::Primitives &tool)
     {
-        // With the held joints, so that robot_state_publisher places every link.
-        sensor_msgs::JointState state = jointStateMsg(q);
-        state.name.insert(state.name.end(), solver_->getHeldJoints().begin(), solver_->getHeldJoints().end());
-        state.position.insert(state.position.end(), solver_->getHeldPositions().begin(), solver_->getHeldPositions().end());
+        // Every moving joint of the robot, so that robot_state_publisher places every link.
+        const sensor_msgs::JointState state = robotStateMsg(q);
         joint_states_publisher_.publish(state);
         geometry_msgs::PoseStamped pose;
         pose.header.stamp = state.header.stamp;
@@ -337,6 +379,20 @@ namespace gafro_ros
             if (message->name.size() > max_message_entries)
             {
                 throw std::invalid_argument(std::to_string(message->name.size()) + " joints, more than " + std::to_string(max_message_entries));
+            }
+            // Joints off the chain: whichever the message names (a partial message updates those it has).
+            if (message->name.size() == message->position.size())
+            {
+                const std::lock_guard<std::mutex> lock(state_mutex_);
+                for (std::size_t k = 0; k < message->name.size(); ++k)
+                {
+                    const auto &names = robot_->getJointNames();
+                    const auto at = std::find(names.begin(), names.end(), message->name[k]);
+                    if (at != names.end() && std::isfinite(message->position[k]))
+                    {
+                        robot_state_(at - names.begin()) = message->position[k];
+                    }
+                }
             }
             const Eigen::VectorXd q = fromJointState(*message, solver_->getJointNames());
             const std::lock_guard<std::mutex> lock(state_mutex_);

@@ -1,9 +1,31 @@
 #include <gafro/urdf.hpp>
 #include <gafro_ros/robot_description.hpp>
+#include <mutex>
 #include <ros/package.h>
+#include <set>
 
 namespace gafro_ros
 {
+    namespace
+    {
+        /// Whether rospack lists `package` (the list is read once per process).
+        bool isInstalledPackage(const std::string &package)
+        {
+            static std::mutex mutex;
+            static std::set<std::string> packages;
+            static bool read = false;
+            const std::lock_guard<std::mutex> lock(mutex);
+            if (!read)
+            {
+                std::vector<std::string> all;
+                ros::package::getAll(all);
+                packages = std::set<std::string>(all.begin(), all.end());
+                read = true;
+            }
+            return packages.count(package) > 0;
+        }
+    }  // namespace
+
     std::optional<std::string> resolvePackageUri(const std::string &uri)
     {
         const std::string package_scheme = "package://", file_scheme = "file://";
@@ -18,6 +40,11 @@ namespace gafro_ros
         const std::string rest = uri.substr(package_scheme.size());
         const std::size_t slash = rest.find('/');
         const std::string package = rest.substr(0, slash);
+        // rospack prints an error line for every package it does not find: ask only for packages it lists.
+        if (package.empty() || !isInstalledPackage(package))
+        {
+            return std::nullopt;
+        }
         const std::string path = ros::package::getPath(package);
         if (package.empty() || path.empty())
         {

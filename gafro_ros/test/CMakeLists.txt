@@ -1,4 +1,4 @@
-# gafro_ros tests: two gtest programs that need no ROS master, and a rostest of the node.
+# gafro_ros tests: two gtest programs that need no ROS master, and rostests of the node.
 find_package(rostest REQUIRED)
 find_package(kdl_parser REQUIRED)
 find_package(orocos_kdl REQUIRED)
@@ -17,6 +17,12 @@ add_rostest_gtest(gafro_ros_test_inverse_kinematics_node inverse_kinematics_node
 target_link_libraries(gafro_ros_test_inverse_kinematics_node ${catkin_LIBRARIES} ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES})
 target_include_directories(gafro_ros_test_inverse_kinematics_node PRIVATE ${catkin_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
 add_dependencies(gafro_ros_test_inverse_kinematics_node ${catkin_EXPORTED_TARGETS} inverse_kinematics_node)
+
+# The node served with five vendors' URDF files (gafro/tests/robots/real), checked by KDL; urdfdom reads the limits.
+add_rostest_gtest(gafro_ros_test_node_on_real_robots node_on_real_robots.test test_node_on_real_robots.cpp)
+target_link_libraries(gafro_ros_test_node_on_real_robots gafro::urdf ${catkin_LIBRARIES} ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES})
+target_include_directories(gafro_ros_test_node_on_real_robots PRIVATE ${catkin_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
+add_dependencies(gafro_ros_test_node_on_real_robots ${catkin_EXPORTED_TARGETS} inverse_kinematics_node)
 
 # The README's gafro_ros block compiles as written (the core's blocks are compiled by gafro's tests).
 set(GAFRO_ROS_README ${CMAKE_CURRENT_SOURCE_DIR}/../../README.md)

@@ -17,8 +17,8 @@ namespace gafro_ros
 {
     /// Reads robot_description and its parameters (see the README's table), then serves
     /// `solve_inverse_kinematics` and `reach_primitive`, solves the poses published on `~target_pose`,
-    /// seeds from the latest `joint_states`, and publishes each solution on `~joint_states` (for a
-    /// robot_state_publisher), `~solution_pose`, `~target` and `~tool` (latched). A request that cannot be
+    /// seeds from the latest `joint_states`, and publishes each solution on `~joint_states` (every moving
+    /// joint of the robot, for a robot_state_publisher; the joints off the chain as joint_states last gave them), `~solution_pose`, `~target` and `~tool` (latched). A request that cannot be
     /// solved (NaN, an unknown frame, wrong joint names, an oversized message) gets a response whose
     /// status says why; a callback never throws and never waits longer than ~transform_timeout.
     class InverseKinematicsNode
@@ -46,8 +46,16 @@ namespace gafro_ros
         sensor_msgs::JointState jointStateMsg(const Eigen::VectorXd &q) const;
         void publish(const Eigen::VectorXd &q, const gafro_msgs::Primitives &target, const gafro_msgs::Primitives &tool);
 
+        /// Every moving joint of the whole robot for the chain's solution q: the joints off the chain at their latest
+        /// joint_states values (else the middle of their limits, else 0), followers coupled to their masters.
+        sensor_msgs::JointState robotStateMsg(const Eigen::VectorXd &q) const;
+
         ros::NodeHandle node_, private_node_;
+        /// The whole robot_description, and the chain's solver (from ~base_link, default the root link).
+        std::unique_ptr<gafro::System<double>> robot_;
         std::unique_ptr<ManipulatorSolver> solver_;
+        /// Per independent joint of robot_: its index in the chain's joint vector, or -1 off the chain.
+        std::vector<int> chain_index_;
         gafro::InverseKinematicsOptions<double> options_;
         ros::Duration transform_timeout_;
 
@@ -56,6 +64,8 @@ namespace gafro_ros
 
         mutable std::mutex state_mutex_;
         std::optional<Eigen::VectorXd> latest_state_;
+        /// The independent joints of robot_ at their latest known positions (see robotStateMsg).
+        Eigen::VectorXd robot_state_;
 
         ros::ServiceServer pose_service_, primitive_service_;
         ros::Subscriber joint_states_subscriber_, target_pose_subscriber_;
