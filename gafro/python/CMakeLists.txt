@@ -7,10 +7,10 @@
 # that includes it several seconds), a few sizes per unit (most of a unit's time goes to the algebra they share).
 
 set(GAFRO_PYTHON_MODEL_SOURCES
-  src/manipulator_dof_1_2_3.cpp
-  src/manipulator_dof_4_5_6_7.cpp
-  src/inverse_kinematics_dof_1_2_3_4.cpp
-  src/inverse_kinematics_dof_5_6_7.cpp)
+  src/manipulator_run_time_size.cpp
+  src/manipulator_ur5_panda.cpp
+  src/inverse_kinematics_run_time_size.cpp
+  src/inverse_kinematics_ur5_panda.cpp)
 set(GAFRO_PYTHON_BINDING_SOURCES
   src/module.cpp
   src/algebra.cpp

@@ -48,7 +48,7 @@ namespace gafro_python
     InverseKinematicsSolution ManipulatorImpl<N>::solvePose(const gafro::Motor<double> &target, const double *q0,
                                                             const InverseKinematicsOptions &options) const
     {
-        return detail::solution<N>(gafro::solveInverseKinematics(manipulator_, target, detail::joints<N>(q0), options));
+        return detail::solution<N>(gafro::solveInverseKinematics(manipulator_, target, detail::joints<N>(q0, dof()), options));
     }
 
     template <int N>
@@ -59,7 +59,7 @@ namespace gafro_python
         detail::visitPair(tool, target, [&](const auto &a, const auto &b) {
             using Cost = gafro::SingleManipulatorTarget<double, N, std::remove_cvref_t<decltype(a)>, std::remove_cvref_t<decltype(b)>>;
             const Cost cost(manipulator_, a, b);
-            s = detail::solution<N>(gafro::solveInverseKinematics(manipulator_, cost, detail::joints<N>(q0), options));
+            s = detail::solution<N>(gafro::solveInverseKinematics(manipulator_, cost, detail::joints<N>(q0, dof()), options));
         });
         return s;
     }
@@ -73,7 +73,7 @@ namespace gafro_python
             const Cost cost(manipulator_, a, b);
             typename Cost::Residual r;
             typename Cost::Jacobian j;
-            cost.getErrorAndJacobian(detail::joints<N>(q), r, j);
+            cost.getErrorAndJacobian(detail::joints<N>(q, dof()), r, j);
             error = r;
             if (jacobian)
             {
@@ -89,14 +89,14 @@ namespace gafro_python
         const auto n = static_cast<Eigen::Index>(targets.size());
         InverseKinematicsBatch batch;
         batch.status.resize(n);
-        batch.q.resize(n, N);
+        batch.q.resize(n, dof());
         batch.iterations.resize(n);
         batch.residual.resize(n);
         batch.restarts.resize(n);
         for (Eigen::Index k = 0; k < n; ++k)
         {
             const auto result =
-              gafro::solveInverseKinematics(manipulator_, targets[k], detail::joints<N>(q0 + (shared_start ? 0 : k * N)), options);
+              gafro::solveInverseKinematics(manipulator_, targets[k], detail::joints<N>(q0 + (shared_start ? 0 : k * dof()), dof()), options);
             batch.status[k] = static_cast<int>(result.status);
             batch.q.row(k) = result.q.transpose();
             batch.iterations[k] = result.iterations;

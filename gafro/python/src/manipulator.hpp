@@ -1,6 +1,7 @@
-// Manipulators whose number of joints is known at run time: gafro::Manipulator<double, N> for N = 1 to 7 behind
-// one interface. The sizes are compiled in translation units apart from the bindings (manipulator_dof_*.cpp for the
-// kinematics and dynamics, inverse_kinematics_dof_*.cpp for the solver), so that they build in parallel with them.
+// Manipulators behind one interface: gafro.Manipulator is gafro::Manipulator<double, Eigen::Dynamic> (any number of
+// joints, decided by the chain), gafro.UR5 and gafro.FrankaEmikaRobot the fixed sizes 6 and 7. They are compiled in
+// translation units apart from the bindings (manipulator_*.cpp for the kinematics and dynamics,
+// inverse_kinematics_*.cpp for the solver), so that they build in parallel with them.
 //
 // Joint vectors cross this interface as pointers to N doubles, batches as n x N row-major arrays; results are
 // written row-major. The batch functions loop in C++ and touch no Python object (they run without the GIL).
@@ -22,8 +23,6 @@ extern template gafro::System<double> gafro::loadSystemFromString<double>(const 
 namespace gafro_python
 {
     /// The largest number of moving joints a Python Manipulator can have.
-    inline constexpr int max_dof = 7;
-
     using InverseKinematicsOptions = gafro::InverseKinematicsOptions<double>;
 
     /// gafro::InverseKinematicsResult with a run-time joint vector.
@@ -164,12 +163,12 @@ namespace gafro_python
         gafro::Manipulator<double, N> manipulator_;
     };
 
-    /// The manipulator of N joints on `system` up to `end_effector_joint` (defined per N in manipulator_dof_*.cpp).
+    /// The manipulator of N joints (or Eigen::Dynamic) on `system` up to `end_effector_joint` (manipulator_*.cpp).
     template <int N>
     std::unique_ptr<AnyManipulator> makeManipulatorOf(gafro::System<double> system, const std::string &end_effector_joint);
 
     /// The manipulator on the chain to `end_effector_joint`, of the size of that chain: a ValueError when it has no
-    /// moving joint or more than max_dof, or when the system has moving joints off the chain.
+    /// moving joint, or when the system has moving joints off the chain.
     std::unique_ptr<AnyManipulator> makeManipulator(gafro::System<double> system, const std::string &end_effector_joint);
 
     /// The object of the Python class Manipulator (and of its subclasses FrankaEmikaRobot and UR5); targets of

@@ -3,6 +3,7 @@
 
 #include "manipulator.hpp"
 
+#include <map>
 #include <random>
 
 namespace gafro_python
@@ -14,7 +15,7 @@ namespace gafro_python
     template <int N>
     int ManipulatorImpl<N>::dof() const
     {
-        return N;
+        return manipulator_.dof();
     }
 
     template <int N>
@@ -43,16 +44,17 @@ namespace gafro_python
 
     namespace detail
     {
+        /// The n joint values at q (n is N for a fixed N).
         template <int N>
-        Eigen::Matrix<double, N, 1> joints(const double *q)
+        Eigen::Matrix<double, N, 1> joints(const double *q, int n)
         {
-            return Eigen::Map<const Eigen::Matrix<double, N, 1>>(q);
+            return Eigen::Map<const Eigen::Matrix<double, N, 1>>(q, n);
         }
 
         template <int N>
         void writeVector(const Eigen::Matrix<double, N, 1> &v, double *out)
         {
-            for (int i = 0; i < N; ++i)
+            for (Eigen::Index i = 0; i < v.size(); ++i)
             {
                 out[i] = v(i);
             }
@@ -74,46 +76,80 @@ namespace gafro_python
     template <int N>
     gafro::Motor<double> ManipulatorImpl<N>::eeMotor(const double *q) const
     {
-        return manipulator_.getEEMotor(detail::joints<N>(q));
+        return manipulator_.getEEMotor(detail::joints<N>(q, dof()));
     }
 
     template <int N>
     gafro::Motor<double> ManipulatorImpl<N>::jointMotor(int i, const double *q) const
     {
-        return manipulator_.getJointMotor(i, detail::joints<N>(q));
+        return manipulator_.getJointMotor(i, detail::joints<N>(q, dof()));
     }
 
     template <int N>
     void ManipulatorImpl<N>::jacobian(const double *q, gafro::ReferenceFrame frame, double *out) const
     {
-        detail::writeMatrix(manipulator_.getJacobian(detail::joints<N>(q), frame), out);
+        detail::writeMatrix(manipulator_.getJacobian(detail::joints<N>(q, dof()), frame), out);
     }
 
     template <int N>
     void ManipulatorImpl<N>::analyticJacobian(const double *q, double *out) const
     {
-        detail::writeMatrix(manipulator_.getEEAnalyticJacobian(detail::joints<N>(q)), out);
+        detail::writeMatrix(manipulator_.getEEAnalyticJacobian(detail::joints<N>(q, dof())), out);
     }
+
+    namespace detail
+    {
+        /// The end effector's wrench as System takes it: by the end-effector link's name (none: no wrench).
+        inline std::map<std::string, gafro::Wrench<double>> endEffectorWrenches(const gafro::System<double> &system, const std::string &joint,
+                                                                                 const gafro::Wrench<double> *wrench)
+        {
+            std::map<std::string, gafro::Wrench<double>> out;
+            if (wrench != nullptr)
+            {
+                out.emplace(system.getJoint(joint).getChildLink(), *wrench);
+            }
+            return out;
+        }
+    }  // namespace detail
 
     template <int N>
     void ManipulatorImpl<N>::torques(const double *q, const double *dq, const double *ddq, const Eigen::Vector3d &gravity,
                                      const gafro::Wrench<double> *end_effector_wrench, double *out) const
     {
-        detail::writeVector<N>(manipulator_.computeJointTorques(detail::joints<N>(q), detail::joints<N>(dq), detail::joints<N>(ddq), gravity, end_effector_wrench), out);
+        const Vector a = detail::joints<N>(q, dof()), b = detail::joints<N>(dq, dof()), c = detail::joints<N>(ddq, dof());
+        if constexpr (N == Eigen::Dynamic)
+        {
+            detail::writeVector<N>(manipulator_.computeJointTorques(a, b, c, gravity,
+                                                                   detail::endEffectorWrenches(manipulator_, manipulator_.getEEJoint(), end_effector_wrench)),
+                                   out);
+        }
+        else
+        {
+            detail::writeVector<N>(manipulator_.computeJointTorques(a, b, c, gravity, end_effector_wrench), out);
+        }
     }
 
     template <int N>
     void ManipulatorImpl<N>::accelerations(const double *q, const double *dq, const double *tau, const Eigen::Vector3d &gravity,
                                            const gafro::Wrench<double> *end_effector_wrench, double *out) const
     {
-        detail::writeVector<N>(manipulator_.computeJointAccelerations(detail::joints<N>(q), detail::joints<N>(dq), detail::joints<N>(tau),
-                                                                         gravity, end_effector_wrench), out);
+        const Vector a = detail::joints<N>(q, dof()), b = detail::joints<N>(dq, dof()), c = detail::joints<N>(tau, dof());
+        if constexpr (N == Eigen::Dynamic)
+        {
+            detail::writeVector<N>(manipulator_.computeJointAccelerations(
+                                     a, b, c, gravity, detail::endEffectorWrenches(manipulator_, manipulator_.getEEJoint(), end_effector_wrench)),
+                                   out);
+        }
+        else
+        {
+            detail::writeVector<N>(manipulator_.computeJointAccelerations(a, b, c, gravity, end_effector_wrench), out);
+        }
     }
 
     template <int N>
     void ManipulatorImpl<N>::massMatrix(const double *q, double *out) const
     {
-        detail::writeMatrix(manipulator_.getMassMatrix(detail::joints<N>(q)), out);
+        detail::writeMatrix(manipulator_.getMassMatrix(detail::joints<N>(q, dof())), out);
     }
 
     template <int N>
@@ -128,7 +164,7 @@ namespace gafro_python
         std::mt19937_64 generator(seed);
         for (Eigen::Index k = 0; k < n; ++k)
         {
-            detail::writeVector<N>(manipulator_.getRandomConfiguration(generator), out + k * N);
+            detail::writeVector<N>(manipulator_.getRandomConfiguration(generator), out + k * dof());
         }
     }
 
@@ -137,7 +173,7 @@ namespace gafro_python
     {
         for (Eigen::Index k = 0; k < n; ++k)
         {
-            detail::writeMatrix(manipulator_.getEEMotor(detail::joints<N>(q + k * N)).toTransformationMatrix(), out + 16 * k);
+            detail::writeMatrix(manipulator_.getEEMotor(detail::joints<N>(q + k * dof(), dof())).toTransformationMatrix(), out + 16 * k);
         }
     }
 
@@ -146,7 +182,7 @@ namespace gafro_python
     {
         for (Eigen::Index k = 0; k < n; ++k)
         {
-            Eigen::Map<Eigen::Matrix<double, 8, 1>>(out + 8 * k) = manipulator_.getEEMotor(detail::joints<N>(q + k * N)).vector();
+            Eigen::Map<Eigen::Matrix<double, 8, 1>>(out + 8 * k) = manipulator_.getEEMotor(detail::joints<N>(q + k * dof(), dof())).vector();
         }
     }
 
@@ -155,7 +191,7 @@ namespace gafro_python
     {
         for (Eigen::Index k = 0; k < n; ++k)
         {
-            detail::writeMatrix(manipulator_.getJacobian(detail::joints<N>(q + k * N), frame), out + 6 * N * k);
+            detail::writeMatrix(manipulator_.getJacobian(detail::joints<N>(q + k * dof(), dof()), frame), out + 6 * dof() * k);
         }
     }
 
@@ -164,7 +200,7 @@ namespace gafro_python
     {
         for (Eigen::Index k = 0; k < n; ++k)
         {
-            detail::writeMatrix(manipulator_.getEEAnalyticJacobian(detail::joints<N>(q + k * N)), out + 8 * N * k);
+            detail::writeMatrix(manipulator_.getEEAnalyticJacobian(detail::joints<N>(q + k * dof(), dof())), out + 8 * dof() * k);
         }
     }
 
@@ -174,8 +210,8 @@ namespace gafro_python
     {
         for (Eigen::Index k = 0; k < n; ++k)
         {
-            detail::writeVector<N>(manipulator_.computeJointTorques(detail::joints<N>(q + k * N), detail::joints<N>(dq + k * N),
-                                                                               detail::joints<N>(ddq + k * N), gravity), out + k * N);
+            detail::writeVector<N>(manipulator_.computeJointTorques(detail::joints<N>(q + k * dof(), dof()), detail::joints<N>(dq + k * dof(), dof()),
+                                                                               detail::joints<N>(ddq + k * dof(), dof()), gravity), out + k * dof());
         }
     }
 
@@ -186,7 +222,7 @@ namespace gafro_python
         for (Eigen::Index k = 0; k < n; ++k)
         {
             detail::writeVector<N>(manipulator_.computeJointAccelerations(
-              detail::joints<N>(q + k * N), detail::joints<N>(dq + k * N), detail::joints<N>(tau + k * N), gravity), out + k * N);
+              detail::joints<N>(q + k * dof(), dof()), detail::joints<N>(dq + k * dof(), dof()), detail::joints<N>(tau + k * dof(), dof()), gravity), out + k * dof());
         }
     }
 
@@ -195,7 +231,7 @@ namespace gafro_python
     {
         for (Eigen::Index k = 0; k < n; ++k)
         {
-            detail::writeMatrix(manipulator_.getMassMatrix(detail::joints<N>(q + k * N)), out + N * N * k);
+            detail::writeMatrix(manipulator_.getMassMatrix(detail::joints<N>(q + k * dof(), dof())), out + dof() * dof() * k);
         }
     }
 

@@ -1,6 +1,6 @@
 // Systems of links and joints, inertias, robot files (YAML, and URDF where gafro::urdf is built), the dynamics of
-// systems with any number of joints; the Python class Manipulator (any number of joints from 1 to max_dof, chosen at
-// run time) and the shipped robots FrankaEmikaRobot and UR5, with their batches over (n, dof) arrays.
+// systems with any number of joints; the Python class Manipulator (any number of joints, decided at run time by the
+// chain) and the shipped robots FrankaEmikaRobot and UR5 (fixed-size), with their batches over (n, dof) arrays.
 #include "system_interface.hpp"
 
 #include <gafro/robot/SystemWriter.hxx>
@@ -330,33 +330,8 @@ namespace gafro_python
 {
     std::unique_ptr<AnyManipulator> makeManipulator(gafro::System<double> system, const std::string &end_effector_joint)
     {
-        if (!system.isFinalized())
-        {
-            system.finalize();
-        }
-        system.addKinematicChain(end_effector_joint, end_effector_joint);
-        const int dof = static_cast<int>(system.getKinematicChain(end_effector_joint).getMovingJoints().size());
-        switch (dof)
-        {
-            case 1:
-                return makeManipulatorOf<1>(std::move(system), end_effector_joint);
-            case 2:
-                return makeManipulatorOf<2>(std::move(system), end_effector_joint);
-            case 3:
-                return makeManipulatorOf<3>(std::move(system), end_effector_joint);
-            case 4:
-                return makeManipulatorOf<4>(std::move(system), end_effector_joint);
-            case 5:
-                return makeManipulatorOf<5>(std::move(system), end_effector_joint);
-            case 6:
-                return makeManipulatorOf<6>(std::move(system), end_effector_joint);
-            case 7:
-                return makeManipulatorOf<7>(std::move(system), end_effector_joint);
-            default:
-                throw std::invalid_argument("Manipulator: the chain from '" + system.getRootLink() + "' to joint '" + end_effector_joint + "' has " +
-                                            std::to_string(dof) + " moving joints; a Manipulator has 1 to " + std::to_string(max_dof) +
-                                            " (use System for other trees)");
-        }
+        // Any number of joints, decided by the chain (gafro::Manipulator<double, Eigen::Dynamic>).
+        return makeManipulatorOf<Eigen::Dynamic>(std::move(system), end_effector_joint);
     }
 
     namespace
@@ -447,14 +422,14 @@ namespace gafro_python
     {
         using Self = PyManipulator;
         py::class_<Self> cls(m, "Manipulator",
-                             "A System whose moving joints form one chain from the root to an end-effector joint (1 to 7 joints). Joint "
+                             "A System whose moving joints form one chain from the root to an end-effector joint (any number of joints). Joint "
                              "vectors are numpy arrays of shape (dof,); the batch functions take (n, dof) arrays.");
         cls.def(py::init([](py::handle system, const std::string &end_effector_joint) {
                     return Self{ makeManipulator(toSystem(system, "system"), end_effector_joint) };
                 }),
                 py::arg("system"), py::arg("end_effector_joint"),
                 "The chain of `system` (finalized if it is not) to `end_effector_joint`; SystemError for an unknown joint, ValueError when "
-                "the chain has no moving joint or more than 7, or moving joints are off it.");
+                "the chain has no moving joint, or moving joints are off it (gafro.holdingJointsOffChain fixes them).");
         defineSystemInterface(cls, [](const Self &s) -> const gafro::System<double> & { return s.impl->system(); });
         cls.def(
           "getSystem", [](const Self &s) { return s.impl->system(); }, "A copy of the System.");

@@ -237,9 +237,10 @@ def chain(dof, extra_branch=False):
     return system
 
 
-def test_manipulators_outside_the_supported_sizes():
-    with pytest.raises(ValueError, match=r"^Manipulator: the chain from 'l0' to joint 'j8' has 8 moving joints; a Manipulator has 1 to 7"):
-        gafro.Manipulator(chain(8), "j8")
+def test_manipulators_of_any_size_and_what_is_no_chain():
+    # A chain of any length: its size is decided at run time.
+    long_chain = gafro.Manipulator(chain(9), "j9")
+    assert long_chain.getDoF() == 9 and long_chain.getJacobian(np.zeros(9), gafro.ReferenceFrame.world).shape == (6, 9)
     fixed = chain(1)
     fixed.addLink(gafro.Link("tool"))
     tool = gafro.FixedJoint("tool_joint")

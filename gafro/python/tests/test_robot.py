@@ -219,10 +219,10 @@ def test_a_pendulum_built_in_code_against_its_closed_form():
     assert system.getLinkPlacement("tip")[0] == 0
 
 
-@pytest.mark.parametrize("dof", [1, 2, 3, 4, 5, 6, 7])
+@pytest.mark.parametrize("dof", [1, 2, 3, 4, 5, 6, 7, 8, 9])
 def test_manipulators_of_every_size(dof):
     """A chain of `dof` revolute joints about z, each 0.1 m along x from the previous one: the end effector turns by the
-    sum of the angles, and each size dispatches to its own compiled manipulator."""
+    sum of the angles, whatever the number of joints (decided at run time)."""
     system = gafro.System(f"chain{dof}")
     system.addLink(gafro.Link("link0"))
     for i in range(dof):

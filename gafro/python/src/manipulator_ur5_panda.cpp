@@ -1,12 +1,9 @@
-// The kinematics and dynamics of manipulators with 4 to 7 moving joints, the UR5 and the Franka Emika Panda, and the
-// C++ side of the bindings' benchmark (it times the Panda, whose code is compiled here anyway). Several sizes share
-// one unit: most of a unit's time goes to the algebra they share.
+// The kinematics and dynamics of the fixed-size UR5 and Franka Emika Panda (gafro.UR5, gafro.FrankaEmikaRobot: the
+// allocation-free path), and the C++ side of the bindings' benchmark (it times the Panda, whose code is compiled here).
 #include "manipulator.hxx"
 
 #include <chrono>
 
-GAFRO_PYTHON_INSTANTIATE_MANIPULATOR(4)
-GAFRO_PYTHON_INSTANTIATE_MANIPULATOR(5)
 GAFRO_PYTHON_INSTANTIATE_MANIPULATOR(6)
 GAFRO_PYTHON_INSTANTIATE_MANIPULATOR(7)
 

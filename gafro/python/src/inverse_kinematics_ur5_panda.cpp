@@ -1,6 +1,5 @@
-// The inverse kinematics of manipulators with 5 to 7 moving joints.
+// The inverse kinematics of the fixed-size UR5 and Franka Emika Panda.
 #include "inverse_kinematics.hxx"
 
-GAFRO_PYTHON_INSTANTIATE_INVERSE_KINEMATICS(5)
 GAFRO_PYTHON_INSTANTIATE_INVERSE_KINEMATICS(6)
 GAFRO_PYTHON_INSTANTIATE_INVERSE_KINEMATICS(7)
