@@ -306,15 +306,33 @@ namespace gafro::detail
     {
         using Vector3 = Eigen::Matrix<T, 3, 1>;
         const int n = size();
-        BodyArray<SpatialTransform<T>, N> x;
-        BodyArray<Pair3<T>, N> v, a, f;
-        if constexpr (N == Eigen::Dynamic)
+        // On the caller's stack for a fixed N; for a run-time size one workspace per thread, reused by every call.
+        struct Workspace
         {
-            x.resize(n);
-            v.resize(n);
-            a.resize(n);
-            f.resize(n);
-        }
+            BodyArray<SpatialTransform<T>, N> x;
+            BodyArray<Pair3<T>, N> v, a, f;
+        };
+        Workspace stack;
+        Workspace &w = [&]() -> Workspace & {
+            if constexpr (N == Eigen::Dynamic)
+            {
+                static thread_local Workspace shared;
+                if (static_cast<int>(shared.x.size()) < n)
+                {
+                    shared.x.resize(n);
+                    shared.v.resize(n);
+                    shared.a.resize(n);
+                    shared.f.resize(n);
+                }
+                return shared;
+            }
+            else
+            {
+                return stack;
+            }
+        }();
+        auto &x = w.x;
+        auto &v = w.v, &a = w.a, &f = w.f;
         // The joint transforms first: they are independent of each other, and out of the recursion their
         // trigonometric calls overlap instead of stalling its dependency chain.
         for (int i = 0; i < n; ++i)
@@ -410,30 +428,46 @@ namespace gafro::detail
         using Vector3 = Eigen::Matrix<T, 3, 1>;
         using Matrix3 = Eigen::Matrix<T, 3, 3>;
         const int n = size();
-        BodyArray<Matrix3, N> rotation;
-        BodyArray<Vector3, N> position;
-        BodyArray<Pair3<T>, N> s, v, c, pa, ua, a;
-        BodyArray<BlockInertia<T>, N> ia;
-        BodyArray<T, N> d, u;
-        if constexpr (N == Eigen::Dynamic)
+        // The per-body workspace: on the caller's stack for a fixed N; for a run-time size one per thread, grown to
+        // the largest model it has served, so that calls do not allocate.
+        struct Workspace
         {
-            rotation.resize(n);
-            position.resize(n);
-            s.resize(n);
-            v.resize(n);
-            c.resize(n);
-            pa.resize(n);
-            ua.resize(n);
-            a.resize(n);
-            ia.resize(n);
-            d.resize(n);
-            u.resize(n);
-        }
-        BodyArray<SpatialTransform<T>, N> transforms;
-        if constexpr (N == Eigen::Dynamic)
-        {
-            transforms.resize(n);
-        }
+            BodyArray<Matrix3, N> rotation;
+            BodyArray<Vector3, N> position;
+            BodyArray<Pair3<T>, N> s, v, c, pa, ua, a;
+            BodyArray<BlockInertia<T>, N> ia;
+            BodyArray<T, N> d, u;
+            BodyArray<SpatialTransform<T>, N> transforms;
+        };
+        Workspace stack;
+        Workspace &w = [&]() -> Workspace & {
+            if constexpr (N == Eigen::Dynamic)
+            {
+                static thread_local Workspace shared;
+                if (static_cast<int>(shared.d.size()) < n)
+                {
+                    shared.rotation.resize(n);
+                    shared.position.resize(n);
+                    for (auto *x : { &shared.s, &shared.v, &shared.c, &shared.pa, &shared.ua, &shared.a })
+                        x->resize(n);
+                    shared.ia.resize(n);
+                    shared.d.resize(n);
+                    shared.u.resize(n);
+                    shared.transforms.resize(n);
+                }
+                return shared;
+            }
+            else
+            {
+                return stack;
+            }
+        }();
+        auto &rotation = w.rotation;
+        auto &position = w.position;
+        auto &s = w.s, &v = w.v, &c = w.c, &pa = w.pa, &ua = w.ua, &a = w.a;
+        auto &ia = w.ia;
+        auto &d = w.d, &u = w.u;
+        auto &transforms = w.transforms;
         for (int i = 0; i < n; ++i)
         {
             transforms[i] = jointTransform(i, q(i));  // all first: see inverseDynamics
