@@ -57,20 +57,6 @@ namespace
         KDL::Chain chain_;
     };
 
-    geometry_msgs::Pose poseMsg(const Eigen::Isometry3d &x)
-    {
-        geometry_msgs::Pose p;
-        p.position.x = x.translation().x();
-        p.position.y = x.translation().y();
-        p.position.z = x.translation().z();
-        const Eigen::Quaterniond q(x.linear());
-        p.orientation.w = q.w();
-        p.orientation.x = q.x();
-        p.orientation.y = q.y();
-        p.orientation.z = q.z();
-        return p;
-    }
-
     double poseError(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b)
     {
         return (a.matrix() - b.matrix()).cwiseAbs().maxCoeff();
@@ -115,7 +101,7 @@ TEST_F(InverseKinematicsNode, SolvesRandomReachablePoses)
     {
         const Eigen::Isometry3d target = kdl_->pose(randomConfiguration());
         gafro_msgs::SolveInverseKinematics srv;
-        srv.request.target.pose = poseMsg(target);  // empty frame: the root link
+        srv.request.target.pose = gafro_ros_test::poseMsg(target);  // empty frame: the root link
         ASSERT_TRUE(pose_.call(srv));
         if (srv.response.success)
         {
@@ -149,7 +135,7 @@ TEST_F(InverseKinematicsNode, TakesTargetsInAnyTfFrame)
     const Eigen::Isometry3d in_root = kdl_->pose(randomConfiguration());
     gafro_msgs::SolveInverseKinematics srv;
     srv.request.target.header.frame_id = "table";
-    srv.request.target.pose = poseMsg(table.inverse() * in_root);
+    srv.request.target.pose = gafro_ros_test::poseMsg(table.inverse() * in_root);
     // The listener needs a moment to receive the static transform.
     for (int attempt = 0; attempt < 50; ++attempt)
     {
@@ -228,7 +214,7 @@ TEST_F(InverseKinematicsNode, SolvesPosesPublishedOnItsTopic)
     const Eigen::Isometry3d target = kdl_->pose(randomConfiguration());
     geometry_msgs::PoseStamped message;
     message.header.frame_id = "panda_link0";
-    message.pose = poseMsg(target);
+    message.pose = gafro_ros_test::poseMsg(target);
     pub.publish(message);
     sensor_msgs::JointState::ConstPtr solution;
     for (int k = 0; k < 100 && !((solution = latest()) && poseError(kdl_->pose(*solution), target) < 1e-6); ++k)
@@ -312,7 +298,7 @@ TEST_F(InverseKinematicsNode, StillAnswersAfterTenThousandMalformedMessages)
     // Still correct.
     const Eigen::Isometry3d target = kdl_->pose(randomConfiguration());
     gafro_msgs::SolveInverseKinematics srv;
-    srv.request.target.pose = poseMsg(target);
+    srv.request.target.pose = gafro_ros_test::poseMsg(target);
     ASSERT_TRUE(pose_.call(srv));
     ASSERT_TRUE(srv.response.success) << srv.response.status;
     EXPECT_LT(poseError(kdl_->pose(srv.response.solution), target), 1e-6);

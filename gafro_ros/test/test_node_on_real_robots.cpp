@@ -90,20 +90,6 @@ namespace
         }
     };
 
-    geometry_msgs::Pose poseMsg(const Eigen::Isometry3d &x)
-    {
-        geometry_msgs::Pose p;
-        p.position.x = x.translation().x();
-        p.position.y = x.translation().y();
-        p.position.z = x.translation().z();
-        const Eigen::Quaterniond r(x.linear());
-        p.orientation.x = r.x();
-        p.orientation.y = r.y();
-        p.orientation.z = r.z();
-        p.orientation.w = r.w();
-        return p;
-    }
-
     double poseError(const Eigen::Isometry3d &a, const Eigen::Isometry3d &b)
     {
         return std::max((a.translation() - b.translation()).norm(), Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle());
@@ -143,7 +129,7 @@ TEST(NodeOnRealRobots, SolvesEachChainCheckedByKdl)
             {
                 gafro_msgs::SolveInverseKinematics srv;
                 srv.request.target.header.frame_id = robot.base_link;
-                srv.request.target.pose = poseMsg(target);
+                srv.request.target.pose = gafro_ros_test::poseMsg(target);
                 ASSERT_TRUE(pose.call(srv));
                 if (srv.response.success)
                 {

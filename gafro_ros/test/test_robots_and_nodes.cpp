@@ -56,6 +56,29 @@ namespace
     }
 }  // namespace
 
+namespace
+{
+    /// 20 random configurations within the solver's limits: their poses (by KDL) solved from the middle of the
+    /// limits with the defaults, each solution's pose checked by KDL.
+    void expectSolvesRandomPoses(const gafro_ros::ManipulatorSolver &solver, const std::string &urdf, const std::string &tip, unsigned seed)
+    {
+        const gafro::InverseKinematicsOptions<double> options;  // the defaults
+        std::mt19937 rng(seed);
+        for (int k = 0; k < 20; ++k)
+        {
+            Eigen::VectorXd q(solver.getDoF());
+            for (int i = 0; i < solver.getDoF(); ++i)
+            {
+                q(i) = std::uniform_real_distribution<double>(solver.getJointLimitsMin()(i), solver.getJointLimitsMax()(i))(rng);
+            }
+            const Eigen::Isometry3d target = kdlPose(urdf, tip, q);
+            const gafro_ros::InverseKinematicsSolution s = solver.solve(gafro::Motor<double>(target), solver.getNeutralConfiguration(), options);
+            ASSERT_TRUE(s.success()) << s.status;
+            EXPECT_LT((kdlPose(urdf, tip, s.q).matrix() - target.matrix()).cwiseAbs().maxCoeff(), 1e-8);
+        }
+    }
+}  // namespace
+
 TEST(UrdfToYaml, RegeneratesTheShippedRobotFiles)
 {
     const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("gafro_ros_urdf_to_yaml_" + std::to_string(::getpid()));
@@ -199,20 +222,7 @@ TEST(ManipulatorSolver, ServesTheRealPandaWithItsMimicFingers)
     EXPECT_EQ(solver.getDoF(), 7);
     EXPECT_EQ(solver.getHeldJoints(), (std::vector<std::string>{ "panda_finger_joint1", "panda_finger_joint2" }));
     EXPECT_EQ(solver.getHeldPositions(), (std::vector<double>{ 0.0, 0.0 }));
-    const gafro::InverseKinematicsOptions<double> options;
-    std::mt19937 rng(11);
-    for (int k = 0; k < 20; ++k)
-    {
-        Eigen::VectorXd q(7);
-        for (int i = 0; i < 7; ++i)
-        {
-            q(i) = std::uniform_real_distribution<double>(solver.getJointLimitsMin()(i), solver.getJointLimitsMax()(i))(rng);
-        }
-        const Eigen::Isometry3d target = kdlPose(urdf, "panda_hand_tcp", q);
-        const gafro_ros::InverseKinematicsSolution s = solver.solve(gafro::Motor<double>(target), solver.getNeutralConfiguration(), options);
-        ASSERT_TRUE(s.success()) << s.status;
-        EXPECT_LT((kdlPose(urdf, "panda_hand_tcp", s.q).matrix() - target.matrix()).cwiseAbs().maxCoeff(), 1e-8);
-    }
+    expectSolvesRandomPoses(solver, urdf, "panda_hand_tcp", 11);
 }
 
 TEST(ManipulatorSolver, SolvesThePandaFromItsUrdfCheckedByKdl)
@@ -222,21 +232,8 @@ TEST(ManipulatorSolver, SolvesThePandaFromItsUrdfCheckedByKdl)
     EXPECT_EQ(solver.getDoF(), 7);
     EXPECT_EQ(solver.getRootLink(), "panda_link0");
     EXPECT_EQ(solver.getEELink(), "panda_hand_tcp");
+    expectSolvesRandomPoses(solver, urdf, "panda_hand_tcp", 3);
     const gafro::InverseKinematicsOptions<double> options;  // the defaults
-    std::mt19937 rng(3);
-    for (int k = 0; k < 20; ++k)
-    {
-        Eigen::VectorXd q(7);
-        for (int i = 0; i < 7; ++i)
-        {
-            q(i) = std::uniform_real_distribution<double>(solver.getJointLimitsMin()(i), solver.getJointLimitsMax()(i))(rng);
-        }
-        const Eigen::Isometry3d target = kdlPose(urdf, "panda_hand_tcp", q);
-        const gafro_ros::InverseKinematicsSolution s = solver.solve(gafro::Motor<double>(target), solver.getNeutralConfiguration(), options);
-        ASSERT_TRUE(s.success()) << s.status;
-        const Eigen::Isometry3d reached = kdlPose(urdf, "panda_hand_tcp", s.q);
-        EXPECT_LT((reached.matrix() - target.matrix()).cwiseAbs().maxCoeff(), 1e-8);
-    }
     // A point tool onto a plane target: the tool point reached lies on the plane (KDL's pose).
     const gafro::Plane<double> plane = gafro::Plane<double>::fromNormalAndDistance(Eigen::Vector3d(0, 0, 1), 0.3);
     const gafro_ros::InverseKinematicsSolution s =
