@@ -34,11 +34,19 @@ namespace gafro
         /// the solves multiply by: the dependency chains of these small systems, not their arithmetic, set
         /// their time.
         template <class T, int N>
-        bool choleskySolveInPlace(Eigen::Matrix<T, N, N> &a, Eigen::Matrix<T, N, 1> &b)
+        struct CholeskyWorkspace
+        {
+            explicit CholeskyWorkspace(int n) : diagonal(n), reciprocal(n), scaled(n)
+            {}
+            Eigen::Matrix<T, N, 1> diagonal, reciprocal;  // D and 1 / D
+            Eigen::Matrix<T, N, 1> scaled;                // L(j, k) D(k) of the current row j
+        };
+
+        template <class T, int N>
+        bool choleskySolveInPlace(Eigen::Matrix<T, N, N> &a, Eigen::Matrix<T, N, 1> &b, CholeskyWorkspace<T, N> &workspace)
         {
             const int n = static_cast<int>(b.size());
-            Eigen::Matrix<T, N, 1> diagonal(n), reciprocal(n);  // D and 1 / D
-            Eigen::Matrix<T, N, 1> scaled(n);                   // L(j, k) D(k) of the current row j
+            auto &diagonal = workspace.diagonal, &reciprocal = workspace.reciprocal, &scaled = workspace.scaled;
             for (int j = 0; j < n; ++j)
             {
                 // Row j of L is kept in column j of a, above the diagonal: a(k, j) = L(j, k).
@@ -114,6 +122,13 @@ namespace gafro
             const T regularisation = T(Tolerance<T>::regularisation());
             result.status = InverseKinematicsStatus::iteration_limit;
             T window_value = value;
+            // The work arrays, sized once per start (for a run-time size the iterations then allocate no more).
+            Vector gradient(n), step(n), rhs(n), candidate(n);
+            Matrix hessian(n, n), damped(n, n), system(n, n);
+            Eigen::Matrix<bool, N, 1> free(n), active(n);
+            CholeskyWorkspace<T, N> cholesky(n);
+            typename Cost::Residual rc;
+            typename Cost::Jacobian jc;
             for (result.iterations = 0; result.iterations < options.max_iterations; ++result.iterations)
             {
                 // Giving up early pays only when another start follows; the last start runs to its end.
@@ -132,10 +147,9 @@ namespace gafro
                     result.status = InverseKinematicsStatus::converged;
                     break;
                 }
-                const Vector gradient = j.transpose() * r;
-                const Matrix hessian = j.transpose() * j;
+                gradient.noalias() = j.transpose() * r;
+                hessian.noalias() = j.transpose() * j;
                 // Joints held at a limit: their descent direction -gradient points out of the box.
-                Eigen::Matrix<bool, N, 1> free(n);
                 for (int i = 0; i < n; ++i)
                 {
                     const bool at_lower = valueOf(T(result.q(i) - lower(i))) <= valueOf(regularisation) && valueOf(gradient(i)) > 0;
@@ -150,19 +164,27 @@ namespace gafro
                     // Levenberg damping, uniform over the joints and relative to the Hessian's largest diagonal entry:
                     // redundant directions, which the residual hardly sees, are damped like the others, so the
                     // steps stay short in joint space (Marquardt's diagonal scaling makes them long there).
-                    Matrix damped = hessian;
+                    damped = hessian;
                     const T largest = hessian.diagonal().maxCoeff();
                     for (int i = 0; i < n; ++i)
                     {
                         damped(i, i) += damping * largest + regularisation;
                     }
-                    Eigen::Matrix<bool, N, 1> active = free.unaryExpr([](bool f) { return !f; });
-                    Vector step = Vector::Zero(n);
+                    active = free.unaryExpr([](bool f) { return !f; });
+                    step.setZero();
                     bool factored = true;
                     for (int round = 0; round <= n; ++round)
                     {
-                        Matrix system = damped;
-                        Vector rhs = -gradient - damped * step.cwiseProduct(active.template cast<T>());
+                        system = damped;
+                        // rhs = -gradient - damped (step on the active joints), the step being zero elsewhere.
+                        rhs = -gradient;
+                        for (int i = 0; i < n; ++i)
+                        {
+                            if (active(i))
+                            {
+                                rhs.noalias() -= damped.col(i) * step(i);
+                            }
+                        }
                         for (int i = 0; i < n; ++i)
                         {
                             if (active(i))
@@ -174,7 +196,7 @@ namespace gafro
                             }
                         }
                         // Symmetric positive definite (damped, active rows unit) unless the input holds NaN.
-                        factored = choleskySolveInPlace(system, rhs);
+                        factored = choleskySolveInPlace(system, rhs, cholesky);
                         if (!factored)
                         {
                             break;
@@ -210,10 +232,8 @@ namespace gafro
                         result.residual = std::numeric_limits<T>::infinity();
                         return result;
                     }
-                    Vector candidate = (result.q + step).cwiseMax(lower).cwiseMin(upper);
+                    candidate = (result.q + step).cwiseMax(lower).cwiseMin(upper);
                     // Residual and Jacobian together: most steps are accepted, and one kinematics pass serves both.
-                    typename Cost::Residual rc;
-                    typename Cost::Jacobian jc;
                     cost.getErrorAndJacobian(candidate, rc, jc);
                     const T candidate_value = rc.squaredNorm();
                     if (rc.allFinite() && valueOf(candidate_value) < valueOf(value))
@@ -225,15 +245,20 @@ namespace gafro
                             return result;
                         }
                         // Gain ratio of the actual to the predicted decrease (Nielsen's damping update).
-                        const T predicted = -(T(2) * step.dot(gradient) + step.dot(hessian * step));
+                        T curvature = T(0);  // step^T hessian step, without a temporary
+                        for (int i = 0; i < n; ++i)
+                        {
+                            curvature += step(i) * hessian.col(i).dot(step);
+                        }
+                        const T predicted = -(T(2) * step.dot(gradient) + curvature);
                         const T rho = valueOf(predicted) > 0 ? T((value - candidate_value) / predicted) : T(1);
                         const T x = T(2) * rho - T(1);
                         damping *= std::max(1.0 / 3.0, double(valueOf(T(T(1) - x * x * x))));
                         damping = std::max(valueOf(damping), valueOf(regularisation));
                         growth = T(2);
                         result.q = candidate;
-                        r = rc;
-                        j = jc;
+                        r.swap(rc);
+                        j.swap(jc);
                         const bool flat = valueOf(T(value - candidate_value)) < valueOf(T(options.min_relative_decrease * value));
                         value = candidate_value;
                         accepted = true;
