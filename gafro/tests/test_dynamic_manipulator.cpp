@@ -108,6 +108,12 @@ TEST(RunTimeSizeManipulator, SolvesInverseKinematicsAsTheFixedSizeDoes)
     const auto r = solveInverseKinematics(dynamic, cost, Eigen::VectorXd(0.5 * (dynamic.getJointLimitsMin() + dynamic.getJointLimitsMax())), options);
     ASSERT_EQ(r.status, InverseKinematicsStatus::converged);
     EXPECT_NEAR((Eigen::Isometry3d(dynamic.getEEMotor(r.q).toTransformationMatrix()) * Eigen::Vector3d(0, 0, 0.05)).z(), 0.3, 1e-9);
+    // Joint vectors of the wrong size are errors that say so, also before the target is looked at.
+    EXPECT_THROW((void)dynamic.getEEMotor(Eigen::VectorXd::Zero(6)), std::invalid_argument);
+    EXPECT_THROW((void)dynamic.getJacobian(Eigen::VectorXd::Zero(8), ReferenceFrame::world), std::invalid_argument);
+    Motor<double> not_a_motion = fixed.getEEMotor(Eigen::Matrix<double, 7, 1>::Zero());
+    not_a_motion.vector()(7) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW((void)solveInverseKinematics(dynamic, not_a_motion, Eigen::VectorXd(Eigen::VectorXd::Zero(3)), options), std::invalid_argument);
     // A start of the wrong size is an error that says so.
     try
     {

@@ -592,3 +592,78 @@ TEST(RealRobots, ForwardDynamicsOfASingularMassMatrixIsAnError)
     EXPECT_THROW((void)coupled.computeJointAccelerations(Eigen::VectorXd::Constant(1, 0.1), Eigen::VectorXd::Zero(1), Eigen::VectorXd::Ones(1)),
                  SingularMassMatrixError);
 }
+
+namespace
+{
+    /// root -a-> l1 -b-> l2 -c-> l3, revolute about z, 0.5 m apart along x; b follows a (offset 0.3), c follows b.
+    System<double> followerChain()
+    {
+        System<double> s("followers");
+        for (const char *name : { "root", "l1", "l2", "l3" })
+        {
+            Link<double> link(name);
+            link.setInertia(Inertia<double>(1.0, Eigen::Vector3d(0.1, 0, 0), Eigen::Matrix3d::Identity() * 0.01));
+            s.addLink(link);
+        }
+        const char *links[] = { "root", "l1", "l2", "l3" };
+        const char *names[] = { "a", "b", "c" };
+        for (int k = 0; k < 3; ++k)
+        {
+            ContinuousJoint<double> j(names[k]);
+            j.setParentLink(links[k]);
+            j.setChildLink(links[k + 1]);
+            j.setFrame(Motor<double>(Translator<double>(Eigen::Vector3d(k ? 0.5 : 0.0, 0, 0))));
+            j.setAxis(Eigen::Vector3d::UnitZ());
+            if (k == 1)
+            {
+                j.setMimic({ "a", 1.0, 0.3 });
+            }
+            if (k == 2)
+            {
+                j.setMimic({ "b", 1.0, 0.0 });
+            }
+            s.addJoint(j);
+        }
+        s.finalize();
+        return s;
+    }
+}  // namespace
+
+// A subtree below a follower's master: the followers (also the follower of the follower) stay where their coupling
+// puts them for the master at 0.
+TEST(RealRobots, ASubtreeKeepsFollowersOfAMasterAboveItWhereTheyWere)
+{
+    const System<double> s = followerChain();
+    ASSERT_EQ(s.getDoF(), 1);
+    const System<double> below = s.subtree("l1");
+    EXPECT_EQ(below.getDoF(), 0);
+    const Motor<double> l1 = s.computeLinkMotor("l1", Eigen::VectorXd::Zero(1));
+    const Motor<double> expected(l1.inverse() * s.computeLinkMotor("l3", Eigen::VectorXd::Zero(1)));
+    EXPECT_LT((below.computeLinkMotor("l3", Eigen::VectorXd::Zero(0)).toTransformationMatrix() - expected.toTransformationMatrix()).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+// Off the chain: a follower of a fixed joint (it moves with nothing) is held too, so that the chain is a Manipulator.
+TEST(RealRobots, HoldingJointsOffTheChainHoldsFollowersOfFixedJoints)
+{
+    const std::string xml = "<robot name=\"r\">\n  <link name=\"a\"/>\n  <link name=\"b\"/>\n  <link name=\"c\"/>\n  <link name=\"d\"/>\n"
+                            "  <joint name=\"arm\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/><axis xyz=\"0 0 1\"/></joint>\n"
+                            "  <joint name=\"mount\" type=\"fixed\"><parent link=\"a\"/><child link=\"c\"/></joint>\n"
+                            "  <joint name=\"finger\" type=\"continuous\"><parent link=\"c\"/><child link=\"d\"/><axis xyz=\"1 0 0\"/>"
+                            "<mimic joint=\"mount\" offset=\"0.2\"/></joint>\n</robot>\n";
+    const System<double> system = loadSystemFromUrdfString<double>(xml, "fixed_master.urdf");
+    ASSERT_EQ(system.getDoF(), 1);
+    std::vector<std::pair<std::string, double>> held;
+    const Manipulator<double, 1> arm(holdingJointsOffChain(system, "arm", &held), "arm");
+    EXPECT_EQ(held, (std::vector<std::pair<std::string, double>>{ { "finger", 0.2 } }));
+    EXPECT_EQ(arm.getMovingJointNames(), (std::vector<std::string>{ "arm" }));
+}
+
+// A slightly negative principal moment must not hide a large triangle violation.
+TEST(RealRobots, InertiaDiagnosisWeighsEveryViolation)
+{
+    const Inertia<double> both(1.0, Eigen::Vector3d::Zero(), Eigen::Vector3d(-0.01, 0.01, 1.0).asDiagonal().toDenseMatrix());
+    EXPECT_EQ(both.diagnose().severity, InertiaDiagnosis::Severity::invalid) << both.diagnose().problem;
+    EXPECT_NE(both.diagnose().problem.find("triangle"), std::string::npos) << both.diagnose().problem;
+    const Inertia<double> slight(1.0, Eigen::Vector3d::Zero(), Eigen::Vector3d(-0.001, 1.0, 1.0).asDiagonal().toDenseMatrix());
+    EXPECT_EQ(slight.diagnose().severity, InertiaDiagnosis::Severity::slight) << slight.diagnose().problem;
+}

@@ -284,6 +284,7 @@ TEST(RobotFileCorpus, AFileNamesItsPath)
     expectError(arm + "...\n# a comment\n\nname: other  # <-\n", "after_end.yaml", { "a robot file is one YAML document; this is a second one" });
     // Found by fuzzing: yaml-cpp 0.7's LoadAll never returns on the one-byte file "," (its memory grows without bound).
     expectError(",  # <-\n", "comma.yaml", { "expected a map" });
+    expectError("---\n---\nname: other  # <-\n", "empty_first.yaml", { "a robot file is one YAML document; this is a second one" });
 }
 
 TEST(UnknownNames, CallsListTheNearestNames)

@@ -296,6 +296,12 @@ namespace gafro
         template <class T, int N>
         InverseKinematicsResult<T, N> invalidResult(const Manipulator<T, N> &manipulator, const Eigen::Matrix<T, N, 1> &q0)
         {
+            // Every entry point passes here first: a start of the wrong size (possible at run-time size) is an error.
+            if (q0.size() != manipulator.dof())
+            {
+                throw std::invalid_argument("solveInverseKinematics: q0 has size " + std::to_string(q0.size()) + ", expected " +
+                                            std::to_string(manipulator.dof()) + " (the joints of the chain to '" + manipulator.getEEJoint() + "')");
+            }
             const Eigen::Matrix<T, N, 1> &lower = manipulator.getJointLimitsMin();
             const Eigen::Matrix<T, N, 1> &upper = manipulator.getJointLimitsMax();
             const int n = static_cast<int>(lower.size());
@@ -320,11 +326,6 @@ namespace gafro
         const Eigen::Matrix<T, N, 1> &lower = manipulator.getJointLimitsMin();
         const Eigen::Matrix<T, N, 1> &upper = manipulator.getJointLimitsMax();
         const int n = manipulator.dof();
-        if (q0.size() != n)
-        {
-            throw std::invalid_argument("solveInverseKinematics: q0 has size " + std::to_string(q0.size()) + ", expected " + std::to_string(n) +
-                                        " (the joints of the chain to '" + manipulator.getEEJoint() + "')");
-        }
         InverseKinematicsResult<T, N> invalid = detail::invalidResult(manipulator, q0);
         for (int i = 0; i < n; ++i)
         {

@@ -114,6 +114,9 @@ namespace gafro
     template <class First, class Second>
     class WeightedCostSum
     {
+        static_assert(First::residual_size != Eigen::Dynamic && Second::residual_size != Eigen::Dynamic,
+                      "WeightedCostSum stacks residuals of compile-time sizes (a JointPostureCost of a run-time-size manipulator has none)");
+
       public:
         static constexpr int residual_size = First::residual_size + Second::residual_size;
         using Vector = typename First::Vector;

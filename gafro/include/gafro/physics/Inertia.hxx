@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <gafro/physics/Inertia.hpp>
 #include <sstream>
@@ -129,22 +130,29 @@ namespace gafro
         {
             const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(t).eigenvalues();
             const double size = e.cwiseAbs().sum();
-            const auto severity = [&](double violation) {
-                return violation <= Tolerance<double>::slightInertiaViolation() * size ? Severity::slight : Severity::invalid;
-            };
-            if (e.minCoeff() < -tolerance)
+            // Both conditions are checked: a slightly negative moment must not hide a large triangle violation.
+            const double negative = -e.minCoeff(), triangle = e(2) - e(0) - e(1);
+            const bool not_psd = negative > tolerance, breaks_triangle = triangle > tolerance;
+            if (not_psd || breaks_triangle)
             {
-                problem << "the inertia tensor is not positive semi-definite (principal moments " << e.transpose() << ")";
-                d.severity = severity(-e.minCoeff());
-            }
-            else if (e(0) + e(1) < e(2) - tolerance)
-            {
-                problem << "the principal moments " << e.transpose() << " break the triangle inequality I1 + I2 >= I3";
-                d.severity = severity(e(2) - e(0) - e(1));
-            }
-            if (d.severity == Severity::slight)
-            {
-                problem << " by " << 100 * (e.minCoeff() < -tolerance ? -e.minCoeff() : e(2) - e(0) - e(1)) / size << " % of their sum";
+                const double violation = std::max(not_psd ? negative : 0.0, breaks_triangle ? triangle : 0.0);
+                d.severity = violation <= Tolerance<double>::slightInertiaViolation() * size ? Severity::slight : Severity::invalid;
+                if (not_psd)
+                {
+                    problem << "the inertia tensor is not positive semi-definite (principal moments " << e.transpose() << ")";
+                }
+                else
+                {
+                    problem << "the principal moments " << e.transpose() << " break the triangle inequality I1 + I2 >= I3";
+                }
+                if (not_psd && breaks_triangle)
+                {
+                    problem << " and they break the triangle inequality I1 + I2 >= I3";
+                }
+                if (d.severity == Severity::slight)
+                {
+                    problem << " by " << 100 * violation / size << " % of their sum";
+                }
             }
         }
         d.problem = problem.str();

@@ -110,6 +110,8 @@ namespace gafro
         using System<T>::getMassMatrix;
 
       private:
+        /// For the run-time size: std::invalid_argument when q has not dof() entries (a fixed size checks at compile time).
+        void checkChainSize(const Vector &q, const char *what) const;
         [[nodiscard]] detail::BodyArray<detail::Vector6<T>, N> endEffectorForces(const Wrench<T> &wrench) const;
         /// getJacobian(q, ReferenceFrame::local), in one pass from the end effector to the base.
         [[nodiscard]] GeometricJacobian bodyJacobian(const Vector &q, Motor<T> *end_effector) const;

@@ -44,7 +44,6 @@ namespace gafro
         const std::vector<std::string> &chain = copy.getKinematicChain(end_effector_joint).getMovingJoints();
         const auto onChain = [&chain](const std::string &name) { return std::find(chain.begin(), chain.end(), name) != chain.end(); };
         typename System<T>::Vector q = System<T>::Vector::Zero(copy.getDoF());
-        std::vector<std::string> off;
         for (int i = 0; i < copy.getDoF(); ++i)
         {
             const Joint<T> &j = copy.getJoint(copy.getJointNames()[static_cast<std::size_t>(i)]);
@@ -52,9 +51,11 @@ namespace gafro
             {
                 using std::clamp;
                 q(i) = clamp(T(0), j.getLimits().lower, j.getLimits().upper);
-                off.push_back(j.getName());
             }
         }
+        // Every moving joint off the chain is fixed, followers included (also those of a fixed joint, which move
+        // with nothing).
+        std::vector<std::string> off;
         const typename System<T>::Vector all = copy.getMovingJointPositions(q);
         const typename System<T>::Matrix g = copy.getCouplingMatrix();
         const std::vector<std::string> &moving = copy.getMovingJointNames();
@@ -73,6 +74,7 @@ namespace gafro
                                                 "' on it: a follower moved by the chain cannot be held fixed");
                 }
             }
+            off.push_back(moving[k]);
             if (held != nullptr)
             {
                 held->emplace_back(moving[k], all(static_cast<Eigen::Index>(k)));
@@ -142,6 +144,7 @@ namespace gafro
     template <class T, int N>
     Motor<T> Manipulator<T, N>::getJointMotor(int i, const Vector &q) const
     {
+        checkChainSize(q, "Manipulator::getJointMotor");
         if (i < 0 || i >= dof())
         {
             throw std::out_of_range("Manipulator::getJointMotor: joint index " + std::to_string(i) + " is not in [0, " + std::to_string(dof()) +
@@ -151,14 +154,29 @@ namespace gafro
     }
 
     template <class T, int N>
+    void Manipulator<T, N>::checkChainSize(const Vector &q, const char *what) const
+    {
+        if constexpr (N == Eigen::Dynamic)
+        {
+            if (q.size() != dof())
+            {
+                throw std::invalid_argument(std::string(what) + ": q has size " + std::to_string(q.size()) + ", expected " + std::to_string(dof()) +
+                                            " (the joints of the chain to '" + ee_joint_ + "')");
+            }
+        }
+    }
+
+    template <class T, int N>
     Motor<T> Manipulator<T, N>::getEEMotor(const Vector &q) const
     {
+        checkChainSize(q, "Manipulator::getEEMotor");
         return chain_.bodyMotors(q)[dof() - 1] * ee_offset_;
     }
 
     template <class T, int N>
     auto Manipulator<T, N>::getJacobian(const Vector &q, ReferenceFrame frame, Motor<T> *end_effector) const -> GeometricJacobian
     {
+        checkChainSize(q, "Manipulator::getJacobian");
         if (frame == ReferenceFrame::local)
         {
             return bodyJacobian(q, end_effector);

@@ -697,14 +697,16 @@ namespace gafro
                 }
             }
         }
-        // A follower whose master is above `link` follows a joint the subtree does not have: it stays where its
-        // coupling puts it for the master at 0, as a fixed joint.
-        for (const Joint<T> &j : joints_)
+        // A follower whose independent master is above `link` (directly or through other followers) follows a joint
+        // the subtree does not have: it stays where its coupling puts it for that master at 0, as a fixed joint.
+        for (std::size_t b = 0; b < moving_joint_names_.size(); ++b)
         {
-            if (out.hasJoint(j.getName()) && j.isFollower() && !out.hasJoint(j.getMimic()->joint))
+            const Joint<T> &j = getJoint(moving_joint_names_[b]);
+            const Coupling &c = coupling_[b];
+            if (out.hasJoint(j.getName()) && j.isFollower() && c.index >= 0 && !out.hasJoint(joint_names_[static_cast<std::size_t>(c.index)]))
             {
                 Joint<T> rigid(j.getName(), JointType::fixed);
-                rigid.setFrame(j.getMotor(j.getMimic()->offset));
+                rigid.setFrame(j.getMotor(c.offset));
                 rigid.setParentLink(j.getParentLink());
                 rigid.setChildLink(j.getChildLink());
                 out.joints_[out.joint_index_.at(j.getName())] = rigid;

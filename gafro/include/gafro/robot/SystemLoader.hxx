@@ -583,7 +583,7 @@ namespace gafro
                 const std::size_t at = line.find_first_not_of(" \t\r", from);
                 return at != std::string::npos && line[at] != '#';
             };
-            bool content = false, separated = false;
+            bool content = false, opened = false, separated = false;  // opened: a "---" started the first document
             int number = 0;
             std::istringstream in(text);
             std::string line;
@@ -592,7 +592,8 @@ namespace gafro
                 ++number;
                 if (marker(line, "---") || marker(line, "..."))
                 {
-                    separated = separated || content;
+                    separated = separated || content || opened;
+                    opened = opened || marker(line, "---");
                     if (marker(line, "---") && contentFrom(line, 3))
                     {
                         if (separated)
