@@ -50,6 +50,31 @@ namespace gafro::detail
         return i;
     }
 
+    /// The per-body workspace of an algorithm: `stack` (on the caller's stack) for a fixed N; for a run-time size one
+    /// per thread and algorithm, grown by `grow(workspace, n)` to the largest model it has served, so that calls do
+    /// not allocate. Every algorithm writes an entry before it reads it.
+    template <int N, class Workspace, class Grow>
+    Workspace &algorithmWorkspace(Workspace &stack, int n, Grow grow)
+    {
+        if constexpr (N == Eigen::Dynamic)
+        {
+            static thread_local Workspace shared;
+            static thread_local int capacity = 0;
+            if (capacity < n)
+            {
+                grow(shared, n);
+                capacity = n;
+            }
+            return shared;
+        }
+        else
+        {
+            (void)n;
+            (void)grow;
+            return stack;
+        }
+    }
+
     template <class Bodies>
     void throwSingularBody(const Bodies &bodies, int body)
     {
@@ -306,31 +331,18 @@ namespace gafro::detail
     {
         using Vector3 = Eigen::Matrix<T, 3, 1>;
         const int n = size();
-        // On the caller's stack for a fixed N; for a run-time size one workspace per thread, reused by every call.
         struct Workspace
         {
             BodyArray<SpatialTransform<T>, N> x;
             BodyArray<Pair3<T>, N> v, a, f;
         };
         Workspace stack;
-        Workspace &w = [&]() -> Workspace & {
-            if constexpr (N == Eigen::Dynamic)
-            {
-                static thread_local Workspace shared;
-                if (static_cast<int>(shared.x.size()) < n)
-                {
-                    shared.x.resize(n);
-                    shared.v.resize(n);
-                    shared.a.resize(n);
-                    shared.f.resize(n);
-                }
-                return shared;
-            }
-            else
-            {
-                return stack;
-            }
-        }();
+        Workspace &w = algorithmWorkspace<N>(stack, n, [](auto &shared, int size) {
+            shared.x.resize(size);
+            shared.v.resize(size);
+            shared.a.resize(size);
+            shared.f.resize(size);
+        });
         auto &x = w.x;
         auto &v = w.v, &a = w.a, &f = w.f;
         // The joint transforms first: they are independent of each other, and out of the recursion their
@@ -428,8 +440,6 @@ namespace gafro::detail
         using Vector3 = Eigen::Matrix<T, 3, 1>;
         using Matrix3 = Eigen::Matrix<T, 3, 3>;
         const int n = size();
-        // The per-body workspace: on the caller's stack for a fixed N; for a run-time size one per thread, grown to
-        // the largest model it has served, so that calls do not allocate.
         struct Workspace
         {
             BodyArray<Matrix3, N> rotation;
@@ -440,28 +450,18 @@ namespace gafro::detail
             BodyArray<SpatialTransform<T>, N> transforms;
         };
         Workspace stack;
-        Workspace &w = [&]() -> Workspace & {
-            if constexpr (N == Eigen::Dynamic)
+        Workspace &w = algorithmWorkspace<N>(stack, n, [](auto &shared, int size) {
+            shared.rotation.resize(size);
+            shared.position.resize(size);
+            for (auto *x : { &shared.s, &shared.v, &shared.c, &shared.pa, &shared.ua, &shared.a })
             {
-                static thread_local Workspace shared;
-                if (static_cast<int>(shared.d.size()) < n)
-                {
-                    shared.rotation.resize(n);
-                    shared.position.resize(n);
-                    for (auto *x : { &shared.s, &shared.v, &shared.c, &shared.pa, &shared.ua, &shared.a })
-                        x->resize(n);
-                    shared.ia.resize(n);
-                    shared.d.resize(n);
-                    shared.u.resize(n);
-                    shared.transforms.resize(n);
-                }
-                return shared;
+                x->resize(size);
             }
-            else
-            {
-                return stack;
-            }
-        }();
+            shared.ia.resize(size);
+            shared.d.resize(size);
+            shared.u.resize(size);
+            shared.transforms.resize(size);
+        });
         auto &rotation = w.rotation;
         auto &position = w.position;
         auto &s = w.s, &v = w.v, &c = w.c, &pa = w.pa, &ua = w.ua, &a = w.a;
