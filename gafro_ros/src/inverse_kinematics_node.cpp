@@ -226,6 +226,21 @@ namespace gafro_ros
                                                              [](double v) { return std::isfinite(v) && v >= 0 && v <= 10; }, "seconds in [0, 10]"));
 
         joint_states_publisher_ = private_node_.advertise<sensor_msgs::JointState>("joint_states", 1, true);
+        // The robot's state is a stream from the start, so that robot_state_publisher's tf exists before any request.
+        current_ = solver_->getNeutralConfiguration();
+        const double publish_rate =
+          parameter<double>(private_node_, "publish_rate", 50.0, [](double v) { return std::isfinite(v) && v >= 0 && v <= 1000; }, "Hz in [0, 1000]");
+        if (publish_rate > 0)
+        {
+            state_timer_ = node_.createTimer(ros::Duration(1.0 / publish_rate), [this](const ros::TimerEvent &) {
+                Eigen::VectorXd q;
+                {
+                    const std::lock_guard<std::mutex> lock(state_mutex_);
+                    q = current_;
+                }
+                joint_states_publisher_.publish(robotStateMsg(q));
+            });
+        }
         pose_publisher_ = private_node_.advertise<geometry_msgs::PoseStamped>("solution_pose", 1, true);
         target_publisher_ = private_node_.advertise<gafro_msgs::PrimitivesStamped>("target", 1, true);
         tool_publisher_ = private_node_.advertise<gafro_msgs::PrimitivesStamped>("tool", 1, true);
@@ -304,7 +319,12 @@ namespace gafro_ros
 
     void InverseKinematicsNode::publish(const Eigen::VectorXd &q, const gafro_msgs::Primitives &target, const gafro_msgs::Primitives &tool)
     {
-        // Every moving joint of the robot, so that robot_state_publisher places every link.
+        // Every moving joint of the robot, so that robot_state_publisher places every link; the solution becomes the
+        // state the stream publishes.
+        {
+            const std::lock_guard<std::mutex> lock(state_mutex_);
+            current_ = q;
+        }
         const sensor_msgs::JointState state = robotStateMsg(q);
         joint_states_publisher_.publish(state);
         geometry_msgs::PoseStamped pose;
@@ -397,6 +417,7 @@ namespace gafro_ros
             const Eigen::VectorXd q = fromJointState(*message, solver_->getJointNames());
             const std::lock_guard<std::mutex> lock(state_mutex_);
             latest_state_ = q;
+            current_ = solver_->clampToLimits(q);
         }
         catch (const std::exception &e)
         {

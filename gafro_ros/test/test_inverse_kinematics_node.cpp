@@ -93,6 +93,31 @@ namespace
     };
 }  // namespace
 
+// Before any request: the state is a stream (~publish_rate, default 50 Hz) naming every moving joint of the Panda
+// (the arm, both fingers), at the middle of the arm's limits, so that robot_state_publisher's tf exists at once.
+TEST_F(InverseKinematicsNode, StreamsTheRobotStateFromTheStart)
+{
+    std::mutex mutex;
+    std::vector<sensor_msgs::JointState> received;
+    const ros::Subscriber sub = node_.subscribe<sensor_msgs::JointState>("inverse_kinematics_node/joint_states", 100,
+                                                                         [&](const sensor_msgs::JointState::ConstPtr &m) {
+                                                                             const std::lock_guard<std::mutex> lock(mutex);
+                                                                             received.push_back(*m);
+                                                                         });
+    ros::Duration(1.0).sleep();
+    const std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_GE(received.size(), 10u) << "messages in 1 s at 50 Hz";
+    ASSERT_FALSE(received.empty());
+    const sensor_msgs::JointState &state = received.back();
+    EXPECT_EQ(state.name.size(), 9u);
+    for (std::size_t i = 0; i < joints.size(); ++i)
+    {
+        const auto at = std::find(state.name.begin(), state.name.end(), joints[i]);
+        ASSERT_NE(at, state.name.end()) << joints[i];
+        EXPECT_NEAR(state.position[at - state.name.begin()], 0.5 * (lower[i] + upper[i]), 1e-12) << joints[i];
+    }
+}
+
 TEST_F(InverseKinematicsNode, SolvesRandomReachablePoses)
 {
     int solved = 0;

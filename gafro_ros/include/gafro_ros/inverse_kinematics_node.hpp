@@ -17,7 +17,8 @@ namespace gafro_ros
 {
     /// Reads robot_description and its parameters (see the README's table), then serves
     /// `solve_inverse_kinematics` and `reach_primitive`, solves the poses published on `~target_pose`,
-    /// seeds from the latest `joint_states`, and publishes each solution on `~joint_states` (every moving
+    /// seeds from the latest `joint_states`, and streams its current state on `~joint_states` at `~publish_rate`
+    /// from the start (each solution becomes the current state; every moving
     /// joint of the robot, for a robot_state_publisher; the joints off the chain as joint_states last gave them), `~solution_pose`, `~target` and `~tool` (latched). A request that cannot be
     /// solved (NaN, an unknown frame, wrong joint names, an oversized message) gets a response whose
     /// status says why; a callback never throws and never waits longer than ~transform_timeout.
@@ -66,6 +67,10 @@ namespace gafro_ros
         std::optional<Eigen::VectorXd> latest_state_;
         /// The independent joints of robot_ at their latest known positions (see robotStateMsg).
         Eigen::VectorXd robot_state_;
+        /// The chain's current configuration, streamed on ~joint_states at ~publish_rate: the middle of the limits
+        /// at the start, then the latest joint_states or solution, whichever came last.
+        Eigen::VectorXd current_;
+        ros::Timer state_timer_;
 
         ros::ServiceServer pose_service_, primitive_service_;
         ros::Subscriber joint_states_subscriber_, target_pose_subscriber_;
