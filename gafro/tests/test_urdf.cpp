@@ -237,3 +237,52 @@ TEST(UrdfLoader, MissingFileIsAnError)
       },
       RobotFileError);
 }
+
+TEST(UrdfLoader, SoftLimitsOfTheSafetyControllerAreTheLimitsWhenAsked)
+{
+    const std::string panda = robotDirectory() + "/panda.urdf";
+    RobotFileOptions soft;
+    soft.soft_limits = true;
+    const System<double> hard_system = loadSystemFromUrdf<double>(panda);
+    const System<double> soft_system = loadSystemFromUrdf<double>(panda, soft);
+    // franka_description's panda_joint4: limit [-3.1416, -0.4], soft [-3.0718, -0.0698];
+    // the intersection is [-3.0718, -0.4]. panda_joint6: limit [-0.0873, 3.8223], soft [-0.0175, 3.7525].
+    EXPECT_DOUBLE_EQ(hard_system.getJoint("panda_joint4").getLimits().lower, -3.1416);
+    EXPECT_DOUBLE_EQ(soft_system.getJoint("panda_joint4").getLimits().lower, -3.0718);
+    EXPECT_DOUBLE_EQ(soft_system.getJoint("panda_joint4").getLimits().upper, -0.4);
+    EXPECT_DOUBLE_EQ(soft_system.getJoint("panda_joint6").getLimits().lower, -0.0175);
+    EXPECT_DOUBLE_EQ(soft_system.getJoint("panda_joint6").getLimits().upper, 3.7525);
+    EXPECT_DOUBLE_EQ(soft_system.getJoint("panda_joint1").getLimits().upper, 2.8973);
+    // Joints without a safety controller (the fingers) keep their limits; velocities and efforts are untouched.
+    EXPECT_DOUBLE_EQ(soft_system.getJoint("panda_finger_joint1").getLimits().upper, 0.04);
+    EXPECT_DOUBLE_EQ(soft_system.getJoint("panda_joint1").getLimits().velocity, 2.5);
+
+    const auto arm = [](const std::string &safety) {
+        return "<robot name=\"r\">\n<link name=\"a\"/>\n<link name=\"b\"/>\n<joint name=\"j\" type=\"revolute\">\n<parent link=\"a\"/>\n"
+               "<child link=\"b\"/>\n<axis xyz=\"0 0 1\"/>\n<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>\n" +
+               safety + "\n</joint>\n</robot>\n";
+    };
+    // An empty soft range (urdfdom reads absent attributes as 0) is ignored with a warning naming the line.
+    const System<double> empty = loadSystemFromUrdfString<double>(arm("<safety_controller k_velocity=\"1\"/>"), "r.urdf", soft);
+    EXPECT_DOUBLE_EQ(empty.getJoint("j").getLimits().lower, -1.0);
+    ASSERT_EQ(empty.getWarnings().size(), 1u);
+    EXPECT_EQ(empty.getWarnings()[0].rfind("r.urdf:9: joint 'j': the safety controller's soft range [0, 0] is empty", 0), 0u)
+      << empty.getWarnings()[0];
+    // A soft range wider than the hard one is cut to it; one outside it is an error at its line.
+    const System<double> wide =
+      loadSystemFromUrdfString<double>(arm("<safety_controller k_velocity=\"1\" soft_lower_limit=\"-2\" soft_upper_limit=\"0.5\"/>"), "r.urdf", soft);
+    EXPECT_DOUBLE_EQ(wide.getJoint("j").getLimits().lower, -1.0);
+    EXPECT_DOUBLE_EQ(wide.getJoint("j").getLimits().upper, 0.5);
+    try
+    {
+        (void)loadSystemFromUrdfString<double>(arm("<safety_controller k_velocity=\"1\" soft_lower_limit=\"2\" soft_upper_limit=\"3\"/>"), "r.urdf", soft);
+        ADD_FAILURE() << "a soft range outside the limits loaded";
+    }
+    catch (const RobotFileError &e)
+    {
+        EXPECT_EQ(std::string(e.what()).rfind("r.urdf:9: joint 'j': the soft range [2, 3] lies outside the limit range [-1, 1]", 0), 0u) << e.what();
+    }
+    // Without the option the safety controller changes nothing.
+    EXPECT_DOUBLE_EQ(loadSystemFromUrdfString<double>(arm("<safety_controller k_velocity=\"1\" soft_lower_limit=\"2\" soft_upper_limit=\"3\"/>"), "r.urdf")
+                       .getJoint("j").getLimits().lower, -1.0);
+}

@@ -380,6 +380,36 @@ namespace gafro
                     limits.velocity = T(j->limits->velocity);
                     limits.effort = T(j->limits->effort);
                 }
+                if (options.soft_limits && j->safety && type != JointType::continuous)
+                {
+                    // The soft range a real robot's controller accepts, within the hard one.
+                    const detail::NumberRange position = detail::positionRange(type == JointType::prismatic ? "m" : "rad");
+                    check(j->safety->soft_lower_limit, position, where, "safety_controller", "soft lower limit");
+                    check(j->safety->soft_upper_limit, position, where, "safety_controller", "soft upper limit");
+                    const int line = outline.lineOf(where, "safety_controller");
+                    if (!(j->safety->soft_lower_limit < j->safety->soft_upper_limit))
+                    {
+                        warnings.push_back(source + ":" + std::to_string(line) + ": " + where + ": the safety controller's soft range [" +
+                                           detail::boundText(j->safety->soft_lower_limit) + ", " + detail::boundText(j->safety->soft_upper_limit) +
+                                           "] is empty (missing soft_lower_limit/soft_upper_limit read as 0); the <limit> range is used");
+                    }
+                    else
+                    {
+                        const double hard_lower = j->limits ? j->limits->lower : -std::numeric_limits<double>::infinity();
+                        const double hard_upper = j->limits ? j->limits->upper : std::numeric_limits<double>::infinity();
+                        const double lower = std::max(hard_lower, j->safety->soft_lower_limit);
+                        const double upper = std::min(hard_upper, j->safety->soft_upper_limit);
+                        if (!(lower <= upper))
+                        {
+                            detail::failUrdf(source, line,
+                                             where + ": the soft range [" + detail::boundText(j->safety->soft_lower_limit) + ", " +
+                                               detail::boundText(j->safety->soft_upper_limit) + "] lies outside the limit range [" +
+                                               detail::boundText(hard_lower) + ", " + detail::boundText(hard_upper) + "]");
+                        }
+                        limits.lower = T(lower);
+                        limits.upper = T(upper);
+                    }
+                }
                 joint.setLimits(limits);
                 if (j->mimic)
                 {
