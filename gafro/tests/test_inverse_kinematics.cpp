@@ -252,6 +252,55 @@ TEST(InverseKinematicsSolver, UnreachableTargetsAndInvalidInputEndWithAStatus)
     EXPECT_EQ(rejected.residual, std::numeric_limits<double>::infinity()) << "invalid input must not read as a zero residual";
 }
 
+TEST(InverseKinematicsSolver, TargetsJustOutOfReachEndStalledWithinTheBudget)
+{
+    // Poses a little beyond the Panda's reach (0.95 to 1.3 m from the shoulder at z = 0.333 m), any orientation:
+    // every one ends stalled (none runs to the iteration limit), well within (restarts + 1) * max_iterations.
+    const InverseKinematicsOptions<double> defaults;
+    std::mt19937_64 generator(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0), distance(0.95, 1.3);
+    int worst = 0;
+    for (int k = 0; k < 20; ++k)
+    {
+        Eigen::Vector3d direction(unit(generator), unit(generator), std::abs(unit(generator)));
+        direction.normalize();
+        const Eigen::Vector3d position = Eigen::Vector3d(0, 0, 0.333) + distance(generator) * direction;
+        const Eigen::Quaterniond orientation = Eigen::Quaterniond(unit(generator), unit(generator), unit(generator), unit(generator)).normalized();
+        const Motor<double> target{ Translator<double>(position), Rotor<double>(orientation) };
+        const auto result = solveInverseKinematics(robot(), target, Vector7(robot().getRandomConfiguration(std::uint64_t(k))));
+        EXPECT_EQ(result.status, InverseKinematicsStatus::stalled) << "target " << position.transpose() << ": " << toString(result.status);
+        EXPECT_GT(result.residual, 1e-3);
+        worst = std::max(worst, result.iterations);
+    }
+    EXPECT_LT(worst, (defaults.restarts + 1) * defaults.max_iterations / 2) << "the worst unreachable target took " << worst << " iterations";
+}
+
+TEST(InverseKinematicsSolver, AJointLimitMarginKeepsEveryJointInside)
+{
+    InverseKinematicsOptions<double> options;
+    options.joint_limit_margin = 0.1;
+    const Vector7 lower = (robot().getJointLimitsMin().array() + 0.1).matrix();
+    const Vector7 upper = (robot().getJointLimitsMax().array() - 0.1).matrix();
+    std::mt19937_64 generator(11);
+    int converged = 0;
+    for (int k = 0; k < 50; ++k)
+    {
+        // A pose reachable inside the margins, from a start at a limit (clamped into the margins by the solver).
+        Vector7 q = robot().getRandomConfiguration(generator);
+        q = q.cwiseMax(lower).cwiseMin(upper);
+        const Vector7 start = k % 2 == 0 ? Vector7(robot().getJointLimitsMin()) : Vector7(robot().getJointLimitsMax());
+        const auto result = solveInverseKinematics(robot(), robot().getEEMotor(q), start, options);
+        converged += result.converged();
+        EXPECT_TRUE(((result.q - lower).array() >= -1e-12).all() && ((upper - result.q).array() >= -1e-12).all())
+          << "pose " << k << ": " << result.q.transpose();
+    }
+    EXPECT_GE(converged, 49);
+    // A negative margin is an error, not a wider box.
+    options.joint_limit_margin = -0.1;
+    EXPECT_THROW((void)solveInverseKinematics(robot(), robot().getEEMotor(Vector7::Zero()), Vector7(robot().getJointLimitsMin()), options),
+                 std::invalid_argument);
+}
+
 TEST(InverseKinematicsSolver, TargetsThatAreNotMotionsAreInvalidInput)
 {
     const Vector7 q0 = robot().getRandomConfiguration(std::uint64_t(4));

@@ -48,6 +48,14 @@ namespace gafro
         T max_damping = T(1e12);
         T max_damping_far = T(1e6);
         T min_relative_decrease = T(1e-9);
+        /// The same fraction while |r| > far_residual, on every start: far from the target a cost that no longer
+        /// falls by a useful fraction per step is at a minimum above the tolerance (an unreachable target), which
+        /// then ends stalled instead of running to max_iterations.
+        T min_relative_decrease_far = T(1e-4);
+        /// Keeps every joint this far (radians or metres) inside its limits: the solver's box is the limits
+        /// moved inwards by the margin on each side (a range narrower than twice the margin becomes its
+        /// middle), and the start is clamped into it. 0 uses the limits as they are.
+        T joint_limit_margin = T(0);
         std::uint64_t seed = 1;
     };
 

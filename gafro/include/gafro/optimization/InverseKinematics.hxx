@@ -259,7 +259,11 @@ namespace gafro
                         result.q = candidate;
                         r.swap(rc);
                         j.swap(jc);
-                        const bool flat = valueOf(T(value - candidate_value)) < valueOf(T(options.min_relative_decrease * value));
+                        // Far from the target a step that barely decreases the cost is at a minimum above the tolerance
+                        // (an unreachable target): min_relative_decrease_far there, min_relative_decrease near it.
+                        const bool far_now = valueOf(value) > valueOf(T(options.far_residual * options.far_residual));
+                        const T flat_fraction = far_now ? options.min_relative_decrease_far : options.min_relative_decrease;
+                        const bool flat = valueOf(T(value - candidate_value)) < valueOf(T(flat_fraction * value));
                         value = candidate_value;
                         accepted = true;
                         if (flat && valueOf(T(sqrt(value))) > valueOf(options.tolerance))
@@ -323,21 +327,37 @@ namespace gafro
     InverseKinematicsResult<T, N> solveInverseKinematics(const Manipulator<T, N> &manipulator, const Cost &cost, const Eigen::Matrix<T, N, 1> &q0,
                                                          const InverseKinematicsOptions<T> &options)
     {
-        const Eigen::Matrix<T, N, 1> &lower = manipulator.getJointLimitsMin();
-        const Eigen::Matrix<T, N, 1> &upper = manipulator.getJointLimitsMax();
         const int n = manipulator.dof();
         InverseKinematicsResult<T, N> invalid = detail::invalidResult(manipulator, q0);
         for (int i = 0; i < n; ++i)
         {
-            if (!std::isfinite(valueOf(q0(i))) || valueOf(q0(i)) < valueOf(lower(i)) || valueOf(q0(i)) > valueOf(upper(i)))
+            if (!std::isfinite(valueOf(q0(i))) || valueOf(q0(i)) < valueOf(manipulator.getJointLimitsMin()(i)) ||
+                valueOf(q0(i)) > valueOf(manipulator.getJointLimitsMax()(i)))
             {
                 invalid.status = InverseKinematicsStatus::invalid_input;
                 return invalid;
             }
         }
-        InverseKinematicsResult<T, N> best = detail::solveFrom<T, N>(cost, q0, lower, upper, options, options.restarts > 0);
+        if (!(valueOf(options.joint_limit_margin) >= 0) || !std::isfinite(valueOf(options.joint_limit_margin)))
+        {
+            throw std::invalid_argument("solveInverseKinematics: joint_limit_margin must be a finite number >= 0, got " +
+                                        std::to_string(double(valueOf(options.joint_limit_margin))));
+        }
+        // The box the solver keeps to: the limits moved inwards by the margin (a range narrower than twice the
+        // margin shrinks to its middle). The start is clamped into it.
+        Eigen::Matrix<T, N, 1> lower = manipulator.getJointLimitsMin();
+        Eigen::Matrix<T, N, 1> upper = manipulator.getJointLimitsMax();
+        for (int i = 0; i < n && valueOf(options.joint_limit_margin) > 0; ++i)
+        {
+            const T width = upper(i) - lower(i);
+            const T inset = valueOf(width) > valueOf(T(2 * options.joint_limit_margin)) ? T(options.joint_limit_margin) : T(T(0.5) * width);
+            lower(i) += inset;
+            upper(i) -= inset;
+        }
+        const Eigen::Matrix<T, N, 1> start = q0.cwiseMax(lower).cwiseMin(upper);
+        InverseKinematicsResult<T, N> best = detail::solveFrom<T, N>(cost, start, lower, upper, options, options.restarts > 0);
         std::mt19937_64 generator(options.seed);
-        Eigen::Matrix<T, N, 1> middle = q0;  // a joint without finite limits keeps its start
+        Eigen::Matrix<T, N, 1> middle = start;  // a joint without finite limits keeps its start
         for (int i = 0; i < n; ++i)
         {
             if (std::isfinite(valueOf(lower(i))) && std::isfinite(valueOf(upper(i))))
@@ -349,8 +369,9 @@ namespace gafro
         for (int restart = 1; restart <= options.restarts && !best.converged(); ++restart)
         {
             // The middle of the joint ranges first: the configuration farthest from every limit.
-            const Eigen::Matrix<T, N, 1> start = restart == 1 ? middle : manipulator.getRandomConfiguration(generator);
-            InverseKinematicsResult<T, N> attempt = detail::solveFrom<T, N>(cost, start, lower, upper, options, restart < options.restarts);
+            const Eigen::Matrix<T, N, 1> next =
+              restart == 1 ? middle : Eigen::Matrix<T, N, 1>(manipulator.getRandomConfiguration(generator).cwiseMax(lower).cwiseMin(upper));
+            InverseKinematicsResult<T, N> attempt = detail::solveFrom<T, N>(cost, next, lower, upper, options, restart < options.restarts);
             iterations += attempt.iterations;
             attempt.restarts = restart;
             if (attempt.converged() || best.status == InverseKinematicsStatus::invalid_input || valueOf(attempt.residual) < valueOf(best.residual))
