@@ -6,7 +6,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 # gafro_msgs brings the extras that make Debian's ROS message headers compile as C++20.
-find_package(catkin REQUIRED COMPONENTS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs tf2 tf2_ros)
+find_package(catkin REQUIRED COMPONENTS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs visualization_msgs tf2 tf2_ros
+  interactive_markers)
 if(NOT TARGET gafro::urdf)
   message(FATAL_ERROR "gafro_ros: gafro was built without its URDF loader (install liburdfdom-dev and libtinyxml2-dev)")
 endif()
@@ -14,7 +15,7 @@ endif()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES gafro_ros
-  CATKIN_DEPENDS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs tf2 tf2_ros)
+  CATKIN_DEPENDS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs visualization_msgs tf2 tf2_ros interactive_markers)
 
 add_library(gafro_ros
   src/conversions.cpp
@@ -23,6 +24,7 @@ add_library(gafro_ros
   src/robot_description.cpp
   src/inverse_kinematics_solver.cpp
   src/inverse_kinematics_node.cpp
+  src/interactive_target.cpp
   src/primitive_publisher.cpp)
 target_include_directories(gafro_ros PUBLIC include ${catkin_INCLUDE_DIRS} PRIVATE src)
 target_link_libraries(gafro_ros PUBLIC gafro::urdf ${catkin_LIBRARIES})

@@ -13,6 +13,9 @@
   <depend>roslib</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>std_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>interactive_markers</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>urdfdom</depend>

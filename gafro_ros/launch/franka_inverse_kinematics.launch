@@ -1,23 +1,18 @@
 <launch>
-  <!-- The Franka Emika Panda's inverse kinematics as a service:
+  <!-- The Franka Emika Panda (franka_description's, with its hand) through inverse_kinematics.launch:
        roslaunch gafro_ros franka_inverse_kinematics.launch [rviz:=true]
-       Services: solve_inverse_kinematics, reach_primitive. Each solution is published on
-       inverse_kinematics_node/joint_states, which robot_state_publisher renders as tf. -->
-  <arg name="rviz" default="false" doc="start rviz with the gafro_rviz_plugins configuration"/>
+       The robot starts in its ready pose; drag the marker in rviz and the arm follows. Services:
+       solve_inverse_kinematics, reach_primitive. -->
+  <arg name="rviz" default="false" doc="start rviz with the robot, the interactive target, the primitives and the status"/>
   <arg name="restarts" default="50" doc="random restarts of the solver when a start does not converge"/>
-
-  <param name="robot_description" textfile="$(find gafro)/robots/panda.urdf"/>
-
-  <node pkg="gafro_ros" type="inverse_kinematics_node" name="inverse_kinematics_node" output="screen">
-    <param name="end_effector_joint" value="panda_hand_tcp_joint"/>
-    <param name="restarts" value="$(arg restarts)"/>
-  </node>
-
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
-    <remap from="joint_states" to="inverse_kinematics_node/joint_states"/>
-  </node>
-
-  <group if="$(arg rviz)">
-    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find gafro_ros)/config/franka_inverse_kinematics.rviz"/>
-  </group>
+  <arg name="use_soft_limits" default="true" doc="the safety_controller soft limits (where a real Franka's reflex stops it)"/>
+  <include file="$(find gafro_ros)/launch/inverse_kinematics.launch">
+    <arg name="robot_description_file" value="$(find gafro)/robots/panda.urdf"/>
+    <arg name="end_effector_joint" value="panda_hand_tcp_joint"/>
+    <arg name="fixed_frame" value="panda_link0"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="restarts" value="$(arg restarts)"/>
+    <arg name="use_soft_limits" value="$(arg use_soft_limits)"/>
+    <arg name="parameters" value="$(find gafro_ros)/config/franka_ready.yaml"/>
+  </include>
 </launch>

@@ -2,6 +2,7 @@
 #include <gafro/gafro.hpp>
 #include <gafro/physics/Twist.hxx>
 #include <gafro_ros/conversions.hpp>
+#include <ros/console.h>
 
 namespace gafro_ros
 {
@@ -87,6 +88,11 @@ namespace gafro_ros
             if (!(n > 0))
             {
                 invalid(std::string(field) + ": expected a non-zero quaternion, got (0, 0, 0, 0)");
+            }
+            if (std::abs(n - 1) > 1e-6)
+            {
+                // Accepted as the rotation it stands for (tf2 and rviz normalise too); a note for those who debug.
+                ROS_DEBUG_NAMED("gafro_ros", "%s: a quaternion of norm %g, normalised", field, n);
             }
             return gafro::Rotor<double>(Eigen::Quaterniond(x(0) / n, x(1) / n, x(2) / n, x(3) / n));
         }

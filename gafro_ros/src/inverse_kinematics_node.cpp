@@ -153,6 +153,11 @@ namespace gafro_ros
             {
                 fail(response, std::string("invalid_input: ") + e.what());
             }
+            catch (const std::domain_error &e)
+            {
+                // What the algebra refuses of a request (an imaginary round, a degenerate primitive) is the request's fault.
+                fail(response, std::string("invalid_input: ") + e.what());
+            }
             catch (const std::exception &e)
             {
                 fail(response, std::string("error: ") + e.what());
@@ -172,6 +177,8 @@ namespace gafro_ros
         // Kinematics only: no inertia, however invalid, keeps the node from serving (each one is warned about once).
         gafro::RobotFileOptions load_options;
         load_options.inertia = gafro::InertiaPolicy::ignore;
+        // The range a real robot's controller accepts (a Franka stops with a joint-limit reflex outside it).
+        load_options.soft_limits = private_node_.param<bool>("use_soft_limits", true);
         const gafro::System<double> system = loadSystemFromParameter(node_, description, &unresolved, load_options);
         for (const std::string &warning : system.getWarnings())
         {
@@ -184,14 +191,19 @@ namespace gafro_ros
         }
         robot_ = std::make_unique<gafro::System<double>>(system);
         // The chain may start inside the tree (a humanoid's torso, a mobile base's arm mount).
-        const std::string base_link = private_node_.param<std::string>("base_link", system.getRootLink());
+        // An empty string (a launch file's default) means the parameter is not given.
+        std::string base_link = private_node_.param<std::string>("base_link", "");
+        if (base_link.empty())
+        {
+            base_link = system.getRootLink();
+        }
         if (!system.hasLink(base_link))
         {
             throw std::invalid_argument("~base_link: " + gafro::unknownNameMessage("link", "links", base_link, gafro::detail::namesOf(system.getLinks())));
         }
         const gafro::System<double> below = base_link == system.getRootLink() ? system : system.subtree(base_link);
         std::string end_effector;
-        if (!private_node_.getParam("end_effector_joint", end_effector))
+        if (!private_node_.getParam("end_effector_joint", end_effector) || end_effector.empty())
         {
             end_effector = ManipulatorSolver::onlyLeafJoint(below);
         }
@@ -222,12 +234,39 @@ namespace gafro_ros
         options_.tolerance = parameter<double>(private_node_, "tolerance", options_.tolerance, positive, "a positive number");
         options_.initial_damping = parameter<double>(private_node_, "initial_damping", options_.initial_damping, positive, "a positive number");
         options_.max_step = parameter<double>(private_node_, "max_step", options_.max_step, positive, "a positive number");
+        options_.joint_limit_margin = parameter<double>(private_node_, "joint_limit_margin", options_.joint_limit_margin,
+                                                        [](double v) { return std::isfinite(v) && v >= 0 && v <= 1; }, "radians or metres in [0, 1]");
         transform_timeout_ = ros::Duration(parameter<double>(private_node_, "transform_timeout", 0.05,
                                                              [](double v) { return std::isfinite(v) && v >= 0 && v <= 10; }, "seconds in [0, 10]"));
 
         joint_states_publisher_ = private_node_.advertise<sensor_msgs::JointState>("joint_states", 1, true);
         // The robot's state is a stream from the start, so that robot_state_publisher's tf exists before any request.
         current_ = solver_->getNeutralConfiguration();
+        // ~initial_positions: {joint: position} for any moving joint of the robot (a ready pose), clamped into its limits.
+        std::map<std::string, double> initial;
+        if (private_node_.hasParam("initial_positions") && !private_node_.getParam("initial_positions", initial))
+        {
+            throw std::invalid_argument("parameter " + private_node_.resolveName("initial_positions") + ": expected a map {joint name: position}");
+        }
+        for (const auto &[name, position] : initial)
+        {
+            const auto &robot_joints = system.getJointNames();
+            const auto at = std::find(robot_joints.begin(), robot_joints.end(), name);
+            if (at == robot_joints.end() || !std::isfinite(position))
+            {
+                throw std::invalid_argument("parameter " + private_node_.resolveName("initial_positions") + ": " +
+                                            (at == robot_joints.end() ? gafro::unknownNameMessage("moving joint", "moving joints", name, robot_joints)
+                                                                      : "joint '" + name + "': expected a finite position"));
+            }
+            const auto index = at - robot_joints.begin();
+            const gafro::JointLimits<double> &l = system.getJoint(name).getLimits();
+            robot_state_(index) = std::clamp(position, l.lower, l.upper);
+            if (chain_index_[static_cast<std::size_t>(index)] >= 0)
+            {
+                current_(chain_index_[static_cast<std::size_t>(index)]) = robot_state_(index);
+            }
+        }
+        current_ = solver_->clampToLimits(current_);
         const double publish_rate =
           parameter<double>(private_node_, "publish_rate", 50.0, [](double v) { return std::isfinite(v) && v >= 0 && v <= 1000; }, "Hz in [0, 1000]");
         if (publish_rate > 0)
@@ -248,9 +287,20 @@ namespace gafro_ros
         target_pose_subscriber_ = private_node_.subscribe("target_pose", 10, &InverseKinematicsNode::targetPoseCallback, this);
         pose_service_ = node_.advertiseService("solve_inverse_kinematics", &InverseKinematicsNode::solvePose, this);
         primitive_service_ = node_.advertiseService("reach_primitive", &InverseKinematicsNode::reachPrimitive, this);
-        ROS_INFO("inverse kinematics: %d joints from '%s' to '%s' (joint '%s'), %d restarts, %zu joints off the chain held", solver_->getDoF(),
-                 solver_->getRootLink().c_str(), solver_->getEELink().c_str(), end_effector.c_str(), options_.restarts,
-                 solver_->getHeldJoints().size());
+        ROS_INFO("inverse kinematics: %d joints from '%s' to '%s' (joint '%s'), %d restarts, %zu joints off the chain held, %s limits",
+                 solver_->getDoF(), solver_->getRootLink().c_str(), solver_->getEELink().c_str(), end_effector.c_str(), options_.restarts,
+                 solver_->getHeldJoints().size(), load_options.soft_limits ? "soft" : "hard");
+        if (private_node_.param<bool>("interactive", true))
+        {
+            target_radius_ = parameter<double>(private_node_, "target_radius", 0.1, [](double v) { return std::isfinite(v) && v > 0 && v <= 10; },
+                                               "metres in (0, 10]");
+            startInteractiveTarget();
+        }
+    }
+
+    InverseKinematicsNode::~InverseKinematicsNode()
+    {
+        stopInteractiveTarget();
     }
 
     const ManipulatorSolver &InverseKinematicsNode::solver() const
@@ -269,8 +319,9 @@ namespace gafro_ros
         {
             return fromJointState(request_seed, solver_->getJointNames());
         }
+        // The current state: the latest joint_states or solution, so that a sequence of nearby targets stays on one branch.
         const std::lock_guard<std::mutex> lock(state_mutex_);
-        return latest_state_ ? *latest_state_ : solver_->getNeutralConfiguration();
+        return current_;
     }
 
     gafro::Motor<double> InverseKinematicsNode::rootFromFrame(const std::string &frame_id, const ros::Time &stamp) const
@@ -416,7 +467,6 @@ namespace gafro_ros
             }
             const Eigen::VectorXd q = fromJointState(*message, solver_->getJointNames());
             const std::lock_guard<std::mutex> lock(state_mutex_);
-            latest_state_ = q;
             current_ = solver_->clampToLimits(q);
         }
         catch (const std::exception &e)

@@ -189,6 +189,22 @@ namespace gafro_ros
                                         " target is not supported (supported: a point onto a point, line, point pair, circle, plane or "
                                         "sphere; a line onto a point, line or plane; a plane onto a plane)");
         }
+        // An imaginary round (negative squared radius: a negative radius in the messages) has no real point to reach.
+        std::visit(
+          [](const auto &x) {
+              using X = std::decay_t<decltype(x)>;
+              if constexpr (std::is_same_v<X, gafro::Sphere<double>> || std::is_same_v<X, gafro::Circle<double>> ||
+                            std::is_same_v<X, gafro::PointPair<double>>)
+              {
+                  const double squared = x.getSquaredRadius();
+                  if (!(squared >= 0))
+                  {
+                      throw std::invalid_argument(std::string("target: an imaginary ") + kindName(TargetPrimitive(x)) + " (squared radius " +
+                                                  std::to_string(squared) + ") has no point to reach; expected a radius >= 0");
+                  }
+              }
+          },
+          target);
         const Eigen::VectorXd q0 = clampToLimits(seed);
         return std::visit(
           [&](const auto &t, const auto &x) {

@@ -33,3 +33,11 @@ if(EXISTS ${GAFRO_ROS_README} AND EXISTS ${GAFRO_SNIPPETS_CMAKE})
   add_library(gafro_ros_readme_snippets OBJECT ${GAFRO_ROS_README_SNIPPETS})
   target_link_libraries(gafro_ros_readme_snippets PRIVATE gafro_ros)
 endif()
+
+# The headline launches end to end: tf from the start, the interactive marker dragged (the Panda, and the UR5
+# through the general launch); one client program, two robots.
+add_rostest_gtest(gafro_ros_test_interactive_target franka_interactive_target.test test_interactive_target.cpp)
+add_rostest(ur5_interactive_target.test DEPENDENCIES gafro_ros_test_interactive_target)
+target_link_libraries(gafro_ros_test_interactive_target gafro::urdf ${catkin_LIBRARIES} ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES})
+target_include_directories(gafro_ros_test_interactive_target PRIVATE ${catkin_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
+add_dependencies(gafro_ros_test_interactive_target ${catkin_EXPORTED_TARGETS} inverse_kinematics_node)

@@ -18,9 +18,10 @@ namespace
 {
     const std::vector<std::string> joints = { "panda_joint1", "panda_joint2", "panda_joint3", "panda_joint4",
                                               "panda_joint5", "panda_joint6", "panda_joint7" };
-    // The Panda's limits (its URDF).
-    const double lower[] = { -2.9671, -1.8326, -2.9671, -3.1416, -2.9671, -0.0873, -2.9671 };
-    const double upper[] = { 2.9671, 1.8326, 2.9671, -0.4, 2.9671, 3.8223, 2.9671 };
+    // The Panda's limits as the node uses them by default (~use_soft_limits): its URDF's <limit> ranges
+    // intersected with its safety controllers' soft ranges.
+    const double lower[] = { -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973 };
+    const double upper[] = { 2.8973, 1.7628, 2.8973, -0.4, 2.8973, 3.7525, 2.8973 };
 
     class Kdl
     {

@@ -51,6 +51,12 @@ namespace
                 {
                     limits.emplace_back(-std::numbers::pi, std::numbers::pi);
                 }
+                else if (joint->safety && joint->safety->soft_lower_limit < joint->safety->soft_upper_limit)
+                {
+                    // The node's default (~use_soft_limits): the safety controller's soft range within the limits.
+                    limits.emplace_back(std::max(joint->limits->lower, joint->safety->soft_lower_limit),
+                                        std::min(joint->limits->upper, joint->safety->soft_upper_limit));
+                }
                 else
                 {
                     limits.emplace_back(joint->limits->lower, joint->limits->upper);

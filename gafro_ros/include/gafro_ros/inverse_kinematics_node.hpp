@@ -3,15 +3,21 @@
 
 #include <gafro_msgs/ReachPrimitive.h>
 #include <gafro_msgs/SolveInverseKinematics.h>
+#include <condition_variable>
 #include <gafro_ros/inverse_kinematics_solver.hpp>
 #include <geometry_msgs/PoseStamped.h>
+#include <interactive_markers/interactive_marker_server.h>
+#include <interactive_markers/menu_handler.h>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
+#include <thread>
+#include <visualization_msgs/InteractiveMarkerFeedback.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
+#include <map>
 
 namespace gafro_ros
 {
@@ -27,6 +33,19 @@ namespace gafro_ros
       public:
         /// Throws gafro::RobotFileError or std::invalid_argument when the robot or a parameter is unusable.
         InverseKinematicsNode(ros::NodeHandle node, ros::NodeHandle private_node);
+        ~InverseKinematicsNode();
+        InverseKinematicsNode(const InverseKinematicsNode &) = delete;
+        InverseKinematicsNode &operator=(const InverseKinematicsNode &) = delete;
+
+        /// What the interactive target asks of the tool: the end-effector frame onto the marker's pose, or the
+        /// end-effector frame's origin onto a sphere (radius ~target_radius) about the marker or onto the plane
+        /// through the marker normal to its z axis. Chosen in the marker's menu.
+        enum class TargetMode
+        {
+            pose,
+            sphere,
+            plane
+        };
 
         bool solvePose(gafro_msgs::SolveInverseKinematics::Request &request, gafro_msgs::SolveInverseKinematics::Response &response);
         bool reachPrimitive(gafro_msgs::ReachPrimitive::Request &request, gafro_msgs::ReachPrimitive::Response &response);
@@ -64,13 +83,44 @@ namespace gafro_ros
         tf2_ros::TransformListener listener_;
 
         mutable std::mutex state_mutex_;
-        std::optional<Eigen::VectorXd> latest_state_;
         /// The independent joints of robot_ at their latest known positions (see robotStateMsg).
         Eigen::VectorXd robot_state_;
         /// The chain's current configuration, streamed on ~joint_states at ~publish_rate: the middle of the limits
         /// at the start, then the latest joint_states or solution, whichever came last.
         Eigen::VectorXd current_;
         ros::Timer state_timer_;
+
+        /// The interactive target (~interactive, default true): a 6-DoF marker served on ~target_marker. Feedback
+        /// only stores the latest pose; a worker thread solves it (latest wins, never queued) from the current
+        /// state and publishes the result (see interactive_target.cpp).
+        void startInteractiveTarget();
+        void stopInteractiveTarget();
+        void markerFeedback(const visualization_msgs::InteractiveMarkerFeedbackConstPtr &feedback);
+        void dragWorker();
+        /// Solves one dragged pose (in the root frame) in `mode`, publishes the state and the marker's look and status.
+        void solveDrag(const gafro::Motor<double> &pose, TargetMode mode);
+        /// The marker at `pose`, coloured for `reached`, its menu applied; with the server's changes applied. On the
+        /// callback thread only (the server and the menu are not used from the worker).
+        void showMarker(const gafro::Motor<double> &pose, bool reached);
+        void publishStatus(const std::string &status, const gafro::Motor<double> &pose, bool reached);
+
+        std::unique_ptr<interactive_markers::InteractiveMarkerServer> marker_server_;
+        interactive_markers::MenuHandler menu_;
+        std::map<interactive_markers::MenuHandler::EntryHandle, TargetMode> menu_modes_;
+        double target_radius_ = 0.1;
+        gafro::InverseKinematicsOptions<double> drag_options_;
+        std::mutex drag_mutex_;
+        std::condition_variable drag_wakeup_;
+        std::optional<gafro::Motor<double>> pending_drag_;
+        gafro::Motor<double> last_drag_;
+        TargetMode mode_ = TargetMode::pose;
+        /// The look the worker asks for (drag_mutex_) and the one shown (callback thread only).
+        bool look_reached_ = true, shown_reached_ = true;
+        TargetMode shown_mode_ = TargetMode::pose;
+        ros::Timer look_timer_;
+        bool stop_ = false;
+        std::thread drag_thread_;
+        ros::Publisher status_publisher_, status_text_publisher_;
 
         ros::ServiceServer pose_service_, primitive_service_;
         ros::Subscriber joint_states_subscriber_, target_pose_subscriber_;

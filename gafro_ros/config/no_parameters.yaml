@@ -1,0 +1,2 @@
+# Further private parameters of inverse_kinematics_node (inverse_kinematics.launch's `parameters`): none.
+{}
