@@ -8,6 +8,8 @@
 #include <gafro_msgs/SphereStamped.h>
 #include <gafro_ros/conversions.hpp>
 #include <gafro_ros/primitive_publisher.hpp>
+#include <yaml-cpp/yaml.h>
+#include <yaml-cpp/yaml.h>
 #include <map>
 #include <set>
 
@@ -261,12 +263,88 @@ namespace gafro_ros
         return out;
     }
 
+    namespace
+    {
+        /// A YAML node as the parameter server would hold it: maps, lists, numbers (integers as ints), booleans, strings.
+        XmlRpc::XmlRpcValue xmlRpcFromYaml(const YAML::Node &node, const std::string &where, int depth = 0)
+        {
+            if (depth > 16)
+            {
+                throw std::invalid_argument(where + ": nested deeper than 16 levels");
+            }
+            XmlRpc::XmlRpcValue value;
+            switch (node.Type())
+            {
+                case YAML::NodeType::Sequence:
+                    value.setSize(static_cast<int>(node.size()));
+                    for (std::size_t k = 0; k < node.size(); ++k)
+                    {
+                        value[static_cast<int>(k)] = xmlRpcFromYaml(node[k], where, depth + 1);
+                    }
+                    return value;
+                case YAML::NodeType::Map:
+                    if (node.size() == 0)
+                    {
+                        throw std::invalid_argument(where + ": an empty map {} (expected an entry with a type and its keys)");
+                    }
+                    for (const auto &entry : node)
+                    {
+                        value[entry.first.as<std::string>()] = xmlRpcFromYaml(entry.second, where, depth + 1);
+                    }
+                    return value;
+                case YAML::NodeType::Scalar: {
+                    const std::string text = node.Scalar();
+                    if (node.Tag() != "!")  // a quoted scalar is a string
+                    {
+                        int i;
+                        double d;
+                        bool b;
+                        if (YAML::convert<int>::decode(node, i) && text.find_first_of(".eE") == std::string::npos)
+                            return XmlRpc::XmlRpcValue(i);
+                        if (YAML::convert<double>::decode(node, d))
+                            return XmlRpc::XmlRpcValue(d);
+                        if (YAML::convert<bool>::decode(node, b))
+                            return XmlRpc::XmlRpcValue(b);
+                    }
+                    return XmlRpc::XmlRpcValue(text);
+                }
+                default:
+                    return XmlRpc::XmlRpcValue(std::string());
+            }
+        }
+    }  // namespace
+
+    XmlRpc::XmlRpcValue primitiveListFromYaml(const std::string &text, const std::string &where)
+    {
+        YAML::Node document;
+        try
+        {
+            // YAML::Load, not LoadAll: Debian's yaml-cpp 0.7 does not return from LoadAll on some inputs (",").
+            document = YAML::Load(text);
+        }
+        catch (const YAML::Exception &e)
+        {
+            throw std::invalid_argument(where + ": not YAML (line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1) +
+                                        "): " + e.msg);
+        }
+        if (!document.IsSequence())
+        {
+            throw std::invalid_argument(where + ": expected a list of primitives, e.g. \"[{type: sphere, center: [0.5, 0, 0.4], radius: 0.1}]\"");
+        }
+        return xmlRpcFromYaml(document, where);
+    }
+
     PrimitivePublisher::PrimitivePublisher(ros::NodeHandle node, ros::NodeHandle private_node) : node_(node)
     {
         XmlRpc::XmlRpcValue list;
         if (!private_node.getParam("primitives", list))
         {
             throw std::invalid_argument("parameter " + private_node.resolveName("primitives") + ": not set (expected a list of primitives)");
+        }
+        // rosrun's _primitives:="[...]" arrives as a string: the list as YAML text.
+        if (list.getType() == XmlRpc::XmlRpcValue::TypeString)
+        {
+            list = primitiveListFromYaml(static_cast<std::string>(list), private_node.resolveName("primitives"));
         }
         const std::string frame = private_node.param<std::string>("frame", "world");
         entries_ = parsePrimitiveList(list, frame, private_node.resolveName("primitives"));

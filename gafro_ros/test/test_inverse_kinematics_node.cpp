@@ -211,6 +211,18 @@ TEST_F(InverseKinematicsNode, ReachesPrimitivesWithATool)
     ASSERT_TRUE(srv.response.success) << srv.response.status;
     EXPECT_NEAR((kdl_->pose(srv.response.solution) * Eigen::Vector3d(0, 0, 0.05) - Eigen::Vector3d(0.4, 0, 0.4)).norm(), 0.2, 1e-6);
 
+    // An imaginary sphere (negative radius) is invalid input like every other refusal; a sphere out of reach
+    // ends stalled (the README's promise), not at the iteration limit.
+    srv.request.target.primitives.spheres[0].radius = -0.2;
+    ASSERT_TRUE(primitive_.call(srv));
+    EXPECT_FALSE(srv.response.success);
+    EXPECT_EQ(srv.response.status.rfind("invalid_input: target: an imaginary sphere", 0), 0u) << srv.response.status;
+    srv.request.target.primitives.spheres[0].radius = 0.1;
+    srv.request.target.primitives.spheres[0].center.x = 3.0;
+    ASSERT_TRUE(primitive_.call(srv));
+    EXPECT_EQ(srv.response.status, "stalled");
+    EXPECT_LT(srv.response.iterations, 51u * 100u / 2u);
+
     // Unsupported pairs and ambiguous requests are refused with a reason.
     srv.request.tool = gafro_msgs::Primitives();
     srv.request.tool.planes.push_back(plane);

@@ -335,6 +335,38 @@ TEST(PrimitiveList, ParsesEveryKindAndNamesBadEntries)
     expectMessage(cube, "unknown type 'cube'");
 }
 
+// The README's rosrun command passes the list as a string: YAML text, read as the parameter server reads YAML.
+TEST(PrimitiveList, ReadsTheListAsYamlText)
+{
+    const XmlRpc::XmlRpcValue list = gafro_ros::primitiveListFromYaml(
+      "[{type: sphere, center: [0.5, 0, 0.4], radius: 0.1}, {type: line, point: [0, 0, 0.3], direction: [1, 0, 0], topic: \"edge\"}]", "~primitives");
+    const std::vector<gafro_ros::ListedPrimitive> parsed = gafro_ros::parsePrimitiveList(list, "panda_link0");
+    ASSERT_EQ(parsed.size(), 2u);
+    ASSERT_EQ(parsed[0].primitive.spheres.size(), 1u);
+    EXPECT_EQ(parsed[0].primitive.spheres[0].center.x, 0.5);
+    EXPECT_EQ(parsed[0].primitive.spheres[0].radius, 0.1);
+    EXPECT_EQ(parsed[0].frame, "panda_link0");
+    EXPECT_EQ(parsed[1].topic, "edge");
+    ASSERT_EQ(parsed[1].primitive.lines.size(), 1u);
+    const auto refused = [](const std::string &text, const std::string &part) {
+        try
+        {
+            (void)gafro_ros::parsePrimitiveList(gafro_ros::primitiveListFromYaml(text, "~primitives"), "world");
+            ADD_FAILURE() << "accepted '" << text << "'";
+        }
+        catch (const std::invalid_argument &e)
+        {
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+        }
+    };
+    refused("[{type: sphere, center: [0.5, 0, 0.4], radius: 0.1}", "~primitives: not YAML (line 1");
+    refused("{type: sphere}", "~primitives: expected a list of primitives");
+    refused(",", "~primitives: ");
+    refused("[{type: sphere, center: [0.5, 0, 0.4], radius: \"0.1\"}]", "key 'radius': expected a number");
+    refused("[{}]", "an empty map");
+    refused(std::string(40, '[') + std::string(40, ']'), "nested deeper than 16 levels");
+}
+
 int main(int argc, char **argv)
 {
     testing::InitGoogleTest(&argc, argv);

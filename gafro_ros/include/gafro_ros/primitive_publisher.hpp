@@ -28,7 +28,11 @@ namespace gafro_ros
     std::vector<ListedPrimitive> parsePrimitiveList(const XmlRpc::XmlRpcValue &list, const std::string &default_frame,
                                                     const std::string &where = "primitives");
 
-    /// Parameters: ~primitives (the list), ~frame (default "world"), ~rate (Hz, default 1). Publishes each
+    /// The same list written as YAML text (rosrun passes `_primitives:="[{type: sphere, ...}]"` as a string), as the
+    /// parameter server would hold it. Throws std::invalid_argument naming `where` and the line of a YAML error.
+    XmlRpc::XmlRpcValue primitiveListFromYaml(const std::string &text, const std::string &where = "primitives");
+
+    /// Parameters: ~primitives (the list, or the list as YAML text), ~frame (default "world"), ~rate (Hz, default 1). Publishes each
     /// entry as its Stamped message on its own topic (latched; two entries on one topic are an error) and,
     /// each period, all entries of a frame together as a PrimitivesStamped on `primitives`.
     class PrimitivePublisher
