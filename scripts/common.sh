@@ -24,5 +24,6 @@ run_workspace_tests() {
   catkin_make run_tests -j"$JOBS" "$@" || true
   catkin_test_results build/test_results
   log "CTest: compile-fail tests and tutorial programs"
-  (cd build && ctest --output-on-failure -j"$JOBS")
+  # catkin's own tests (_ctest_*: the GoogleTest suites and rostests) ran above; running them twice cost half a minute.
+  (cd build && ctest --output-on-failure -j"$JOBS" -E '^_ctest_')
 }
