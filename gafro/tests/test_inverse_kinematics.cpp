@@ -1,5 +1,6 @@
 // Inverse-kinematics costs against finite differences and automatic differentiation, their zeros at
 // incidence, and the bounded solver on reachable, singular, limit and unreachable targets.
+#include <chrono>
 #include <gafro/optimization.hpp>
 #include <gtest/gtest.h>
 #include <map>
@@ -260,6 +261,7 @@ TEST(InverseKinematicsSolver, TargetsJustOutOfReachEndStalledWithinTheBudget)
     std::mt19937_64 generator(7);
     std::uniform_real_distribution<double> unit(-1.0, 1.0), distance(0.95, 1.3);
     int worst = 0;
+    double worst_ms = 0;
     for (int k = 0; k < 20; ++k)
     {
         Eigen::Vector3d direction(unit(generator), unit(generator), std::abs(unit(generator)));
@@ -267,11 +269,14 @@ TEST(InverseKinematicsSolver, TargetsJustOutOfReachEndStalledWithinTheBudget)
         const Eigen::Vector3d position = Eigen::Vector3d(0, 0, 0.333) + distance(generator) * direction;
         const Eigen::Quaterniond orientation = Eigen::Quaterniond(unit(generator), unit(generator), unit(generator), unit(generator)).normalized();
         const Motor<double> target{ Translator<double>(position), Rotor<double>(orientation) };
+        const auto started = std::chrono::steady_clock::now();
         const auto result = solveInverseKinematics(robot(), target, Vector7(robot().getRandomConfiguration(std::uint64_t(k))));
+        worst_ms = std::max(worst_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
         EXPECT_EQ(result.status, InverseKinematicsStatus::stalled) << "target " << position.transpose() << ": " << toString(result.status);
         EXPECT_GT(result.residual, 1e-3);
         worst = std::max(worst, result.iterations);
     }
+    std::printf("[ MEASURED ] unreachable poses: at most %d iterations, %.2f ms (this build)\n", worst, worst_ms);
     EXPECT_LT(worst, (defaults.restarts + 1) * defaults.max_iterations / 2) << "the worst unreachable target took " << worst << " iterations";
 }
 

@@ -212,9 +212,14 @@ namespace gafro_ros
             fromMsg(feedback->pose, pose);
             // The latest transform: a drag is about now, and rviz stamps feedback with its own clock.
             pose = gafro::Motor<double>(rootFromFrame(feedback->header.frame_id, ros::Time(0)) * pose);
-            const std::lock_guard<std::mutex> lock(drag_mutex_);
-            pending_drag_ = pose;  // the latest wins: an older pose not yet solved is dropped
+            {
+                const std::lock_guard<std::mutex> lock(drag_mutex_);
+                pending_drag_ = pose;  // the latest wins: an older pose not yet solved is dropped
+            }
             drag_wakeup_.notify_one();
+            // The server keeps a dragged pose pending until changes are applied: applied now, every other client
+            // (a second rviz, a late one) sees the marker where it was dragged.
+            marker_server_->applyChanges();
         }
         catch (const std::exception &e)
         {

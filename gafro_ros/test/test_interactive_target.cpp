@@ -139,6 +139,12 @@ namespace
                 ros::WallDuration(0.05).sleep();
             }
             ASSERT_GT(feedback_.getNumSubscribers(), 0u) << "no one listens on the marker's feedback topic";
+            // The marker's updates are not latched: a look published before this client is connected is lost to it.
+            for (int k = 0; k < 200 && (updates_.getNumPublishers() == 0 || solutions_.getNumPublishers() == 0); ++k)
+            {
+                ros::WallDuration(0.05).sleep();
+            }
+            ASSERT_GT(updates_.getNumPublishers(), 0u);
         }
 
         sensor_msgs::JointState::ConstPtr state() const
@@ -498,6 +504,13 @@ TEST_F(InteractiveTarget, TheMenuSwitchesToASphereTarget)
     }
     EXPECT_NEAR(distance, 0.1, 1e-6);
     EXPECT_EQ(status().rfind("point onto sphere target: converged", 0), 0u) << status();
+    // Every client (a late rviz) sees the marker where it was dragged.
+    const auto full =
+      ros::topic::waitForMessage<visualization_msgs::InteractiveMarkerInit>("inverse_kinematics_node/target_marker/update_full", node_, ros::Duration(5));
+    ASSERT_TRUE(full);
+    ASSERT_EQ(full->markers.size(), 1u);
+    EXPECT_NEAR(full->markers[0].pose.position.x, marker.translation().x(), 1e-9);
+    EXPECT_NEAR(full->markers[0].pose.position.z, marker.translation().z(), 1e-9);
     // Back to poses.
     select.menu_entry_id = pose;
     feedback_.publish(select);
