@@ -255,7 +255,7 @@ namespace gafro_python
           py::arg("count") = 100000, py::arg("repeats") = 5, "ns per motor * motor (a chain of products).");
         b.def(
           "frankaForwardKinematics",
-          [rows](py::handle q, int repeats, bool matrices) {
+          [rows](py::object q, int repeats, bool matrices) {
               const auto Q = rows(q, "Q");
               py::gil_scoped_release release;
               return benchmarkFrankaForwardKinematics(Q.data(), Q.shape(0), repeats, matrices);
@@ -264,7 +264,7 @@ namespace gafro_python
           "ns per getEEMotor of the Panda over the rows of Q (matrices: and toTransformationMatrix).");
         b.def(
           "frankaInverseDynamics",
-          [rows](py::handle q, py::handle dq, py::handle ddq, int repeats) {
+          [rows](py::object q, py::object dq, py::object ddq, int repeats) {
               const auto Q = rows(q, "Q"), DQ = rows(dq, "DQ"), DDQ = rows(ddq, "DDQ");
               if (DQ.shape(0) != Q.shape(0) || DDQ.shape(0) != Q.shape(0))
               {
@@ -307,9 +307,15 @@ PYBIND11_MODULE(_gafro, m)
         }
     });
     // Registered after the translator above, so tried before it: the robot errors have Python classes of their own.
-    py::register_exception<gafro::SystemError>(m, "SystemError", PyExc_ValueError);
-    py::register_exception<gafro::RobotFileError>(m, "RobotFileError", PyExc_RuntimeError);
-    py::register_exception<gafro::SingularMassMatrixError>(m, "SingularMassMatrixError", PyExc_ValueError);
+    py::register_exception<gafro::SystemError>(m, "SystemError", PyExc_ValueError).attr("__doc__") =
+      "A ValueError raised by System.finalize for an invalid system, and by a System for a name it does not have; the message "
+      "names the element and the problem.";
+    py::register_exception<gafro::RobotFileError>(m, "RobotFileError", PyExc_RuntimeError).attr("__doc__") =
+      "A RuntimeError for a robot file that cannot be used: the message starts with `file:line: ` and names the element, the key and "
+      "what was expected.";
+    py::register_exception<gafro::SingularMassMatrixError>(m, "SingularMassMatrixError", PyExc_ValueError).attr("__doc__") =
+      "A ValueError raised by forward dynamics when the mass matrix is singular: a joint moves a body that has no inertia along the "
+      "joint's axis; the message names the joint and its link.";
 
     gafro_python::bindAlgebra(m);
     gafro_python::bindPrimitives(m);

@@ -144,7 +144,7 @@ namespace gafro_python
             return gafro::Motor<double>(toEigen<4, 4>(target, "target"));
         }
 
-        InverseKinematicsSolution solve(const PyManipulator &manipulator, py::handle target, py::handle q0, py::handle options)
+        InverseKinematicsSolution solve(const PyManipulator &manipulator, py::object target, py::object q0, py::object options)
         {
             const AnyManipulator &m = *manipulator.impl;
             auto start = toArray(q0, "q0");
@@ -174,7 +174,8 @@ namespace gafro_python
           .value("stalled", Status::stalled, "the cost stopped decreasing above the tolerance: a local minimum or an unreachable target")
           .value("invalid_input", Status::invalid_input, "q0 not finite or outside the limits, a target that is no motion");
         m.def(
-          "toString", [](Status s) { return std::string(gafro::toString(s)); }, py::arg("status"));
+          "toString", [](Status s) { return std::string(gafro::toString(s)); }, py::arg("status"),
+          "The name of an InverseKinematicsStatus: 'converged', 'iteration limit', 'stalled' or 'invalid input'.");
 
         py::class_<Options> options(m, "InverseKinematicsOptions", "The parameters of the solver; the defaults are meant to be used as they are.");
         options.def(py::init([](py::kwargs kwargs) {
@@ -198,34 +199,49 @@ namespace gafro_python
                         return self.cast<Options>();
                     }),
                     "The defaults, with any field given by keyword: InverseKinematicsOptions(tolerance=1e-12, restarts=10).");
-        options.def_readwrite("max_iterations", &Options::max_iterations);
-        options.def_readwrite("tolerance", &Options::tolerance, "Convergence: |r| <= tolerance.");
-        options.def_readwrite("initial_damping", &Options::initial_damping);
-        options.def_readwrite("max_step", &Options::max_step, "Largest change of any joint in one step.");
-        options.def_readwrite("restarts", &Options::restarts, "Further starts when a start does not converge.");
-        options.def_readwrite("progress_window", &Options::progress_window);
-        options.def_readwrite("far_residual", &Options::far_residual);
-        options.def_readwrite("max_damping", &Options::max_damping);
-        options.def_readwrite("max_damping_far", &Options::max_damping_far);
-        options.def_readwrite("min_relative_decrease", &Options::min_relative_decrease);
-        options.def_readwrite("seed", &Options::seed);
-        options.def("__repr__", [](const Options &o) {
-            return "InverseKinematicsOptions(max_iterations=" + std::to_string(o.max_iterations) + ", tolerance=" + number(o.tolerance) +
-                   ", initial_damping=" + number(o.initial_damping) + ", max_step=" + number(o.max_step) + ", restarts=" + std::to_string(o.restarts) +
-                   ", progress_window=" + std::to_string(o.progress_window) + ", far_residual=" + number(o.far_residual) +
-                   ", max_damping=" + number(o.max_damping) + ", max_damping_far=" + number(o.max_damping_far) +
-                   ", min_relative_decrease=" + number(o.min_relative_decrease) + ", seed=" + std::to_string(o.seed) + ")";
-        });
+        options.def_readwrite("max_iterations", &Options::max_iterations, "The most iterations of one start (default 100).");
+        options.def_readwrite("tolerance", &Options::tolerance, "Convergence: |r| <= tolerance (default 1e-10).");
+        options.def_readwrite("initial_damping", &Options::initial_damping,
+                              "Initial Levenberg-Marquardt damping, relative to the Gauss-Newton Hessian's largest diagonal entry (default 1e-2).");
+        options.def_readwrite("max_step", &Options::max_step,
+                              "Largest change of any joint in one step (radians or metres; default 1): a trust region.");
+        options.def_readwrite("restarts", &Options::restarts,
+                              "Further starts when a start does not converge (default 50): the first from the middle of the joint ranges, "
+                              "the others from random configurations within the limits (drawn with seed).");
+        options.def_readwrite("progress_window", &Options::progress_window,
+                              "When another start follows, a start still far from the target (|r| > far_residual) that has not halved "
+                              "0.5 |r|^2 over the last progress_window accepted iterations is abandoned (default 2; 0: no progress test).");
+        options.def_readwrite("far_residual", &Options::far_residual,
+                              "The |r| above which a start is far from the target (default 1e-3; infinity: no early end).");
+        options.def_readwrite("max_damping", &Options::max_damping, "A start has stalled when its damping passes max_damping (default 1e12).");
+        options.def_readwrite("max_damping_far", &Options::max_damping_far,
+                              "The same while it is far and another start follows (default 1e6).");
+        options.def_readwrite("min_relative_decrease", &Options::min_relative_decrease,
+                              "A start has stalled when an accepted step decreased 0.5 |r|^2 by less than this fraction (default 1e-9).");
+        options.def_readwrite("seed", &Options::seed, "The seed of the random restarts (an integer >= 0; default 1).");
+        options.def(
+          "__repr__",
+          [](const Options &o) {
+              return "InverseKinematicsOptions(max_iterations=" + std::to_string(o.max_iterations) + ", tolerance=" + number(o.tolerance) +
+                     ", initial_damping=" + number(o.initial_damping) + ", max_step=" + number(o.max_step) + ", restarts=" + std::to_string(o.restarts) +
+                     ", progress_window=" + std::to_string(o.progress_window) + ", far_residual=" + number(o.far_residual) +
+                     ", max_damping=" + number(o.max_damping) + ", max_damping_far=" + number(o.max_damping_far) +
+                     ", min_relative_decrease=" + number(o.min_relative_decrease) + ", seed=" + std::to_string(o.seed) + ")";
+          },
+          "InverseKinematicsOptions(field=value, ...) of every field.");
 
-        py::class_<InverseKinematicsSolution> result(m, "InverseKinematicsResult", "status, q, iterations, residual, restarts.");
-        result.def_readonly("status", &InverseKinematicsSolution::status);
+        py::class_<InverseKinematicsSolution> result(m, "InverseKinematicsResult",
+                                                     "The result of solveInverseKinematics: status, q, iterations, residual, restarts.");
+        result.def_readonly("status", &InverseKinematicsSolution::status, "How the solve ended, an InverseKinematicsStatus.");
         result.def_property_readonly(
-          "q", [](const InverseKinematicsSolution &s) { return toNumpy(s.q); }, "The joint vector (within the limits, never NaN).");
+          "q", [](const InverseKinematicsSolution &s) { return toNumpy(s.q); },
+          "The joint vector, shape (dof,) (within the limits, never NaN).");
         result.def_readonly("iterations", &InverseKinematicsSolution::iterations, "Iterations of all starts together.");
-        result.def_readonly("residual", &InverseKinematicsSolution::residual, "|r| at q; infinite for invalid input.");
-        result.def_readonly("restarts", &InverseKinematicsSolution::restarts);
-        result.def("converged", &InverseKinematicsSolution::converged);
-        result.def("__repr__", &resultRepresentation);
+        result.def_readonly("residual", &InverseKinematicsSolution::residual,
+                            "|r| at q: above the tolerance unless converged, infinite for invalid input.");
+        result.def_readonly("restarts", &InverseKinematicsSolution::restarts, "The number of further starts used.");
+        result.def("converged", &InverseKinematicsSolution::converged, "Whether status is InverseKinematicsStatus.converged.");
+        result.def("__repr__", &resultRepresentation, "InverseKinematicsResult(status ..., iterations ..., residual ..., restarts ..., q [...]).");
 
         py::class_<InverseKinematicsBatch> batch(m, "InverseKinematicsBatchResult",
                                                  "The results of solveInverseKinematicsBatch, one entry per problem, as arrays.");
@@ -233,13 +249,16 @@ namespace gafro_python
           "status", [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.status.size()), b.status.data()); },
           "The statuses as integers: int(InverseKinematicsStatus.converged), ...");
         batch.def_property_readonly(
-          "q", [](const InverseKinematicsBatch &b) { return toNumpy(b.q); }, "(n, dof).");
+          "q", [](const InverseKinematicsBatch &b) { return toNumpy(b.q); }, "The joint vectors, one row per problem: shape (n, dof).");
         batch.def_property_readonly(
-          "iterations", [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.iterations.size()), b.iterations.data()); });
+          "iterations", [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.iterations.size()), b.iterations.data()); },
+          "The iterations of each problem (all starts together), shape (n,).");
         batch.def_property_readonly(
-          "residual", [](const InverseKinematicsBatch &b) { return py::array_t<double>(static_cast<py::ssize_t>(b.residual.size()), b.residual.data()); });
+          "residual", [](const InverseKinematicsBatch &b) { return py::array_t<double>(static_cast<py::ssize_t>(b.residual.size()), b.residual.data()); },
+          "|r| at each q, shape (n,).");
         batch.def_property_readonly(
-          "restarts", [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.restarts.size()), b.restarts.data()); });
+          "restarts", [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.restarts.size()), b.restarts.data()); },
+          "The further starts each problem used, shape (n,).");
         batch.def(
           "converged",
           [](const InverseKinematicsBatch &b) {
@@ -250,13 +269,14 @@ namespace gafro_python
               }
               return out;
           },
-          "A boolean array: which problems converged.");
-        batch.def("__len__", [](const InverseKinematicsBatch &b) { return b.status.size(); });
+          "A boolean array, shape (n,): which problems converged.");
+        batch.def(
+          "__len__", [](const InverseKinematicsBatch &b) { return b.status.size(); }, "The number of problems n.");
 
         py::class_<PyTarget> target(m, "SingleManipulatorTarget",
                                     "A tool primitive (Point, Line or Plane, in the end-effector frame) brought onto a target primitive (in the "
                                     "base frame) by solveInverseKinematics.");
-        target.def(py::init([](const PyManipulator &manipulator, py::handle tool, py::handle target) {
+        target.def(py::init([](const PyManipulator &manipulator, py::object tool, py::object target) {
                        PyTarget t{ manipulator.impl, toTool(tool), toTarget(target) };
                        if (targetResidualSize(t.tool, t.target) == 0)
                        {
@@ -265,25 +285,34 @@ namespace gafro_python
                        }
                        return t;
                    }),
-                   py::arg("manipulator"), py::arg("tool"), py::arg("target"));
-        target.def_property_readonly("residual_size", [](const PyTarget &t) { return targetResidualSize(t.tool, t.target); });
+                   py::arg("manipulator"), py::arg("tool"), py::arg("target"),
+                   "manipulator: the Manipulator (FrankaEmikaRobot, UR5, ...) it is for; tool: a Point, Line or Plane in the end-effector "
+                   "frame; target: a Point, Line, PointPair, Circle, Plane or Sphere in the base frame. ValueError for a pair without a "
+                   "residual (the pairs: Point onto any target, Line onto Point, Line or Plane, Plane onto Plane).");
+        target.def_property_readonly(
+          "residual_size", [](const PyTarget &t) { return targetResidualSize(t.tool, t.target); },
+          "The size of the residual of the tool/target pair (1 to 6).");
         target.def(
-          "getTool", [](const PyTarget &t) { return std::visit([](const auto &x) { return py::cast(x); }, t.tool); });
+          "getTool", [](const PyTarget &t) { return std::visit([](const auto &x) { return py::cast(x); }, t.tool); },
+          "The tool primitive (a Point, Line or Plane in the end-effector frame).");
         target.def(
-          "getTarget", [](const PyTarget &t) { return std::visit([](const auto &x) { return py::cast(x); }, t.target); });
+          "getTarget", [](const PyTarget &t) { return std::visit([](const auto &x) { return py::cast(x); }, t.target); },
+          "The target primitive (in the base frame).");
         target.def(
           "getError",
-          [](const PyTarget &t, py::handle q) {
+          [](const PyTarget &t, py::object q) {
               auto a = toArray(q, "q");
               requireShape(a, { t.manipulator->dof() }, "q");
               Eigen::VectorXd error;
               t.manipulator->primitiveError(t.tool, t.target, a.data(), error, nullptr);
               return toNumpy(error);
           },
-          py::arg("q"), "The residual at q (a distance or a direction difference).");
+          py::arg("q"),
+          "The residual r at q (joint positions, shape (dof,)), shape (residual_size,): a Euclidean quantity (metres, or a direction "
+          "difference) that is zero exactly when the incidence holds.");
         target.def(
           "getJacobian",
-          [](const PyTarget &t, py::handle q) {
+          [](const PyTarget &t, py::object q) {
               auto a = toArray(q, "q");
               requireShape(a, { t.manipulator->dof() }, "q");
               Eigen::VectorXd error;
@@ -291,27 +320,29 @@ namespace gafro_python
               t.manipulator->primitiveError(t.tool, t.target, a.data(), error, &jacobian);
               return toNumpy(jacobian);
           },
-          py::arg("q"), "d(residual)/dq: (residual_size, dof).");
+          py::arg("q"), "d(residual)/dq at q (shape (dof,)), analytic: shape (residual_size, dof).");
         target.def(
           "getValue",
-          [](const PyTarget &t, py::handle q) {
+          [](const PyTarget &t, py::object q) {
               auto a = toArray(q, "q");
               requireShape(a, { t.manipulator->dof() }, "q");
               Eigen::VectorXd error;
               t.manipulator->primitiveError(t.tool, t.target, a.data(), error, nullptr);
               return 0.5 * error.squaredNorm();
           },
-          py::arg("q"), "0.5 |r|^2.");
-        target.def("__repr__", [](const PyTarget &t) {
-            return std::string("SingleManipulatorTarget(") + toolName(t.tool) + " onto " + targetName(t.target) + ")";
-        });
+          py::arg("q"), "The cost 0.5 |r|^2 at q (joint positions, shape (dof,)), a number.");
+        target.def(
+          "__repr__", [](const PyTarget &t) { return std::string("SingleManipulatorTarget(") + toolName(t.tool) + " onto " + targetName(t.target) + ")"; },
+          "SingleManipulatorTarget(Tool onto Target).");
 
         m.def("solveInverseKinematics", &solve, py::arg("manipulator"), py::arg("target"), py::arg("q0"), py::arg("options") = py::none(),
-              "Bounded Levenberg-Marquardt from q0 towards a target: a Motor (or a 4x4 rigid transformation) for the pose of the end "
-              "effector, or a SingleManipulatorTarget. Returns an InverseKinematicsResult.");
+              "Bounded Levenberg-Marquardt from q0 towards a target, within the joint limits: a Motor (or a rigid transformation "
+              "matrix, shape (4, 4)) for the pose of the end effector in the base frame, or a SingleManipulatorTarget made for this "
+              "manipulator. q0: the start, shape (dof,); options: InverseKinematicsOptions or None for the defaults. Returns an "
+              "InverseKinematicsResult.");
         m.def(
           "solveInverseKinematicsBatch",
-          [](const PyManipulator &manipulator, py::handle targets, py::handle q0, py::handle options) {
+          [](const PyManipulator &manipulator, py::object targets, py::object q0, py::object options) {
               const AnyManipulator &mm = *manipulator.impl;
               // The shapes first, then the values.
               std::optional<py::array_t<double, py::array::c_style>> matrices;
@@ -361,7 +392,9 @@ namespace gafro_python
               return mm.solvePoseBatch(motors, start.data(), shared, o);
           },
           py::arg("manipulator"), py::arg("targets"), py::arg("q0"), py::arg("options") = py::none(),
-          "Solves n pose problems in C++: targets as an (n, 4, 4) array or a sequence of Motors, q0 one start (dof,) for all or (n, dof).");
+          "Solves n pose problems in C++ (without the GIL): targets as an array of rigid transformations, shape (n, 4, 4), or a "
+          "sequence of Motors (or (4, 4) matrices); q0 one start for all, shape (dof,), or one per problem, shape (n, dof); options: "
+          "InverseKinematicsOptions or None. Returns an InverseKinematicsBatchResult.");
     }
 
 }  // namespace gafro_python

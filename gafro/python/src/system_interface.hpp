@@ -13,7 +13,7 @@ namespace gafro_python
     {
         using Self = typename Cls::type;
         cls.def(
-          "getName", [get](const Self &s) { return get(s).getName(); });
+          "getName", [get](const Self &s) { return get(s).getName(); }, "The system's name.");
         cls.def(
           "getDoF", [get](const Self &s) { return get(s).getDoF(); }, "The number of independent moving joints (followers excluded).");
         cls.def(
@@ -23,14 +23,16 @@ namespace gafro_python
           "Every moving joint, followers (mimic joints) included: the order of getMovingJointPositions.");
         cls.def(
           "getMovingJointPositions",
-          [get](const Self &s, py::handle q) {
+          [get](const Self &s, py::object q) {
               const auto &system = get(s);
               return toNumpy(system.getMovingJointPositions(toVectorX(q, system.getDoF(), "q")));
           },
-          py::arg("q"), "The positions of every moving joint (followers at multiplier * q_master + offset) for the independent q.");
+          py::arg("q"),
+          "The positions of every moving joint (followers at multiplier * q_master + offset) for the independent q (shape (dof,)), in "
+          "the order of getMovingJointNames().");
         cls.def(
           "getCouplingMatrix", [get](const Self &s) { return toNumpy(get(s).getCouplingMatrix()); },
-          "G (moving joints x independent joints): the velocities of all moving joints are G dq.");
+          "G, shape (len(getMovingJointNames()), dof): the velocities of all moving joints are G dq.");
         cls.def(
           "hasFollowers", [get](const Self &s) { return get(s).hasFollowers(); }, "Whether some moving joint follows another (mimic).");
         cls.def(
@@ -41,40 +43,48 @@ namespace gafro_python
         cls.def(
           "getJoints", [get](const Self &s) { return get(s).getJoints(); }, "Copies of the joints, in the system's order.");
         cls.def(
-          "getLink", [get](const Self &s, const std::string &name) { return get(s).getLink(name); }, py::arg("name"));
+          "getLink", [get](const Self &s, const std::string &name) { return get(s).getLink(name); }, py::arg("name"),
+          "A copy of the link named `name`; SystemError when there is none.");
         cls.def(
-          "getJoint", [get](const Self &s, const std::string &name) { return get(s).getJoint(name); }, py::arg("name"));
+          "getJoint", [get](const Self &s, const std::string &name) { return get(s).getJoint(name); }, py::arg("name"),
+          "A copy of the joint named `name`; SystemError when there is none.");
         cls.def(
-          "hasLink", [get](const Self &s, const std::string &name) { return get(s).hasLink(name); }, py::arg("name"));
+          "hasLink", [get](const Self &s, const std::string &name) { return get(s).hasLink(name); }, py::arg("name"),
+          "Whether the system has a link named `name`.");
         cls.def(
-          "hasJoint", [get](const Self &s, const std::string &name) { return get(s).hasJoint(name); }, py::arg("name"));
+          "hasJoint", [get](const Self &s, const std::string &name) { return get(s).hasJoint(name); }, py::arg("name"),
+          "Whether the system has a joint named `name`.");
         cls.def(
-          "getRootLink", [get](const Self &s) { return get(s).getRootLink(); });
+          "getRootLink", [get](const Self &s) { return get(s).getRootLink(); }, "The name of the root link (after finalize()).");
         cls.def(
-          "isFinalized", [get](const Self &s) { return get(s).isFinalized(); });
+          "isFinalized", [get](const Self &s) { return get(s).isFinalized(); }, "Whether finalize() has validated the system.");
         cls.def(
-          "getKinematicChain", [get](const Self &s, const std::string &name) { return get(s).getKinematicChain(name); }, py::arg("name"));
+          "getKinematicChain", [get](const Self &s, const std::string &name) { return get(s).getKinematicChain(name); }, py::arg("name"),
+          "The KinematicChain registered under `name` (addKinematicChain).");
         cls.def(
           "computeLinkMotor",
-          [get](const Self &s, const std::string &link, py::handle q) {
+          [get](const Self &s, const std::string &link, py::object q) {
               const auto &system = get(s);
               return system.computeLinkMotor(link, toVectorX(q, system.getDoF(), "q"));
           },
-          py::arg("link"), py::arg("q"), "The pose of a link frame in the root frame.");
+          py::arg("link"), py::arg("q"),
+          "The pose (a Motor) of the frame of the link named `link` in the root frame. q: joint positions, shape (dof,).");
         cls.def(
           "computeLinkMotors",
-          [get](const Self &s, py::handle q) {
+          [get](const Self &s, py::object q) {
               const auto &system = get(s);
               return system.computeLinkMotors(toVectorX(q, system.getDoF(), "q"));
           },
-          py::arg("q"), "The poses of all links, in the order of getLinks().");
+          py::arg("q"), "The poses (Motors) of all links in the root frame, in the order of getLinks(). q: joint positions, shape (dof,).");
         cls.def(
           "getLinkPlacement",
           [get](const Self &s, const std::string &link) {
               const auto [body, motor] = get(s).getLinkPlacement(link);
               return py::make_tuple(body, motor);
           },
-          py::arg("link"), "(body, pose): the moving body a link belongs to (-1: the fixed base) and its pose in that body's frame.");
+          py::arg("link"),
+          "(body, pose): the moving body the link named `link` belongs to (an int; -1: the fixed base) and its pose (a Motor) in that "
+          "body's frame.");
     }
 
     /// A System, or the System of a Manipulator; a TypeError naming `argument` otherwise.
