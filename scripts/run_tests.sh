@@ -8,6 +8,9 @@ cd "$WORKSPACE"
 
 run_workspace_tests "${CATKIN_ARGS[@]}"
 
+log "the README's ROS commands, as written"
+(set +u; source "$WORKSPACE/devel/setup.bash"; set -u; python3 "$REPO/scripts/test_readme_ros_commands.py" "$REPO/README.md")
+
 log "standalone CMake package: install with --prefix, move the installation, find it with find_package and pkg-config"
 rm -rf "$WORKSPACE/standalone"
 mkdir -p "$WORKSPACE/standalone"

@@ -116,11 +116,12 @@ def run_block(block, directory, log):
                     session.launch = process
                     # Up when the master answers and every node of the launch has started (its services are listed).
                     wait_until(lambda: process.poll() is not None or len(services()) > 2, 30)
-                    time.sleep(3)
+                    time.sleep(1.5)
                 elif command.startswith("roscore"):
                     wait_until(lambda: subprocess.run(["rosnode", "list"], capture_output=True).returncode == 0, 20)
-                else:
-                    time.sleep(4)
+                elif "tf_echo" not in command:
+                    # A node that refuses its parameters ends within a second or two; rviz needs a little longer to load.
+                    time.sleep(3 if "rviz" in command else 2)
                 if process.poll() is not None:
                     raise RuntimeError(f"{where}: ended with exit code {process.returncode} (expected it to keep running); "
                                        f"its output:\n{open(output.name).read()[-3000:]}")
