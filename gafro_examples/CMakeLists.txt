@@ -213,14 +213,21 @@ if(NOT DEFINED CATKIN_ENABLE_TESTING OR CATKIN_ENABLE_TESTING)
   elseif(NOT GAFRO_EXAMPLES_PYTHON)
     message(STATUS "gafro_examples: no Python interpreter found: the Python tutorials are not tested")
   else()
+    set(GAFRO_EXAMPLES_PYTHON_ENVIRONMENT "PYTHONPATH=${GAFRO_EXAMPLES_PYTHON_PATH}" "PYTHONDONTWRITEBYTECODE=1")
+    # A module built with AddressSanitizer (scripts/run_sanitizers.sh) loads into the uninstrumented interpreter only
+    # with the sanitizer's runtime and libstdc++ preloaded, as the pytest suite does (gafro/python/CMakeLists.txt).
+    if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+      execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libstdc++.so OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+      list(APPEND GAFRO_EXAMPLES_PYTHON_ENVIRONMENT "LD_PRELOAD=${asan_runtime}:${cxx_runtime}" "ASAN_OPTIONS=detect_leaks=0:halt_on_error=1")
+    endif()
     foreach(example IN LISTS GAFRO_PYTHON_EXAMPLES)
       add_test(NAME gafro_example_python_${example}
         COMMAND ${CMAKE_COMMAND} "-DPROGRAM=${GAFRO_EXAMPLES_PYTHON};${CMAKE_CURRENT_SOURCE_DIR}/python/${example}.py"
                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_output.cmake
                 -- ${GAFRO_EXAMPLE_OUTPUT_${example}} ${GAFRO_PYTHON_EXAMPLE_OUTPUT_${example}})
       # The scripts leave no bytecode in the source tree.
-      set_tests_properties(gafro_example_python_${example} PROPERTIES
-        ENVIRONMENT "PYTHONPATH=${GAFRO_EXAMPLES_PYTHON_PATH};PYTHONDONTWRITEBYTECODE=1")
+      set_tests_properties(gafro_example_python_${example} PROPERTIES ENVIRONMENT "${GAFRO_EXAMPLES_PYTHON_ENVIRONMENT}")
     endforeach()
   endif()
 endif()

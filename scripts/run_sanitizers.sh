@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the whole workspace with AddressSanitizer and UndefinedBehaviorSanitizer in its own workspace
 # ($GAFRO_SANITIZER_WORKSPACE, default .ws-sanitizers) and runs every test there: the GoogleTest suites of all
-# packages, the rostests (the nodes run sanitized), the compile-fail tests and the tutorial programs. Any
+# packages, the rostests (the nodes run sanitized), the compile-fail tests and the tutorial programs (the Python
+# ones too: the sanitized module with the sanitizer's runtime preloaded, as the pytest suite runs it). Any
 # report fails the run (UBSan does not recover; ASan stops at the first error).
 #
 # Not covered: the headless rviz test. rviz is Debian's binary, not built with ASan, and a sanitized plugin

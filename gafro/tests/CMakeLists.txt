@@ -59,6 +59,8 @@ find_package(kdl_parser QUIET)
 if(GAFRO_HAS_YAML)
   gafro_add_gtest(gafro_test_robot_model test_robot_model.cpp)
   gafro_add_gtest(gafro_test_robot_files test_robot_files.cpp)
+  # The fuzz targets' corpora and regression inputs (../../fuzz) are replayed by the loaders' suites.
+  target_compile_definitions(gafro_test_robot_files PRIVATE GAFRO_FUZZ_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/../../fuzz")
   gafro_add_gtest(gafro_test_inverse_kinematics test_inverse_kinematics.cpp)
   # The facts the tutorials about robots show, against closed forms and references computed without gafro.
   gafro_add_gtest(gafro_test_closed_form_arm test_closed_form_arm.cpp)
@@ -72,7 +74,8 @@ if(GAFRO_HAS_YAML)
       gafro_add_gtest(gafro_test_urdf test_urdf.cpp)
       target_include_directories(gafro_test_urdf PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS})
       target_link_libraries(gafro_test_urdf gafro::urdf ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
-      target_compile_definitions(gafro_test_urdf PRIVATE GAFRO_TEST_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}")
+      target_compile_definitions(gafro_test_urdf PRIVATE GAFRO_TEST_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}"
+                                                     GAFRO_FUZZ_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/../../fuzz")
       # The real vendors' files of robots/real (SOURCES.md) and edge cases of real files against KDL's tree.
       gafro_add_gtest(gafro_test_real_robots test_real_robots.cpp)
       target_include_directories(gafro_test_real_robots PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS})

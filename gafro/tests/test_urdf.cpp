@@ -286,3 +286,21 @@ TEST(UrdfLoader, SoftLimitsOfTheSafetyControllerAreTheLimitsWhenAsked)
     EXPECT_DOUBLE_EQ(loadSystemFromUrdfString<double>(arm("<safety_controller k_velocity=\"1\" soft_lower_limit=\"2\" soft_upper_limit=\"3\"/>"), "r.urdf")
                        .getJoint("j").getLimits().lower, -1.0);
 }
+
+// The fuzz target urdf_loader (fuzz/harnesses/urdf_loader.cpp, compiled into this suite): its contract holds on every
+// input of its corpus and on every input that ever broke it (fuzz/regressions/urdf_loader); scripts/run_fuzzers.sh
+// runs the long campaigns.
+#include "../../fuzz/harnesses/urdf_loader.cpp"
+#include "../../fuzz/harnesses/replay.hpp"
+
+TEST(FuzzReplay, TheUrdfLoaderKeepsItsContractOnTheCorpusAndEveryRegression)
+{
+    const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);
+    if (!std::filesystem::is_directory(fuzz))
+    {
+        GTEST_SKIP() << "no fuzz directory beside the package (" << fuzz << ")";
+    }
+    const std::size_t inputs = gafro_fuzz::replay({ fuzz / "corpus" / "urdf_loader", fuzz / "regressions" / "urdf_loader" });
+    EXPECT_GT(inputs, 0u) << "no URDF input was replayed";
+    std::printf("[ REPLAYED ] %zu inputs of urdf_loader\n", inputs);
+}

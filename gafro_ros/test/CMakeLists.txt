@@ -5,12 +5,15 @@ find_package(orocos_kdl REQUIRED)
 
 catkin_add_gtest(gafro_ros_test_conversions test_conversions.cpp)
 target_link_libraries(gafro_ros_test_conversions gafro_ros)
+# The fuzz targets' corpora and regression inputs (../../fuzz) are replayed by these suites.
+target_compile_definitions(gafro_ros_test_conversions PRIVATE GAFRO_FUZZ_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/../../fuzz")
 
 catkin_add_gtest(gafro_ros_test_robots_and_nodes test_robots_and_nodes.cpp)
 target_link_libraries(gafro_ros_test_robots_and_nodes gafro_ros ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES})
 target_include_directories(gafro_ros_test_robots_and_nodes PRIVATE ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(gafro_ros_test_robots_and_nodes PRIVATE
-  URDF_TO_YAML="$<TARGET_FILE:urdf_to_yaml>" GAFRO_ROS_TEST_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}")
+  URDF_TO_YAML="$<TARGET_FILE:urdf_to_yaml>" GAFRO_ROS_TEST_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}"
+  GAFRO_FUZZ_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/../../fuzz")
 add_dependencies(gafro_ros_test_robots_and_nodes urdf_to_yaml)
 
 add_rostest_gtest(gafro_ros_test_inverse_kinematics_node inverse_kinematics_node.test test_inverse_kinematics_node.cpp)

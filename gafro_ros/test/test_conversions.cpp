@@ -600,3 +600,21 @@ int main(int argc, char **argv)
     ros::Time::init();
     return RUN_ALL_TESTS();
 }
+
+// The fuzz target ros_messages (fuzz/harnesses/ros_messages.cpp, compiled into this suite): its contract holds on every
+// input of its corpus and on every input that ever broke it (fuzz/regressions/ros_messages); scripts/run_fuzzers.sh
+// runs the long campaigns.
+#include "../../fuzz/harnesses/ros_messages.cpp"
+#include "../../fuzz/harnesses/replay.hpp"
+
+TEST(FuzzReplay, EveryFromMsgKeepsItsContractOnTheCorpusAndEveryRegression)
+{
+    const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);
+    if (!std::filesystem::is_directory(fuzz))
+    {
+        GTEST_SKIP() << "no fuzz directory beside the package (" << fuzz << ")";
+    }
+    const std::size_t inputs = gafro_fuzz::replay({ fuzz / "corpus" / "ros_messages", fuzz / "regressions" / "ros_messages" });
+    EXPECT_GT(inputs, 0u) << "no message input was replayed";
+    std::printf("[ REPLAYED ] %zu inputs of ros_messages\n", inputs);
+}

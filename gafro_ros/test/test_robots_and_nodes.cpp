@@ -367,6 +367,24 @@ TEST(PrimitiveList, ReadsTheListAsYamlText)
     refused(std::string(40, '[') + std::string(40, ']'), "nested deeper than 16 levels");
 }
 
+// The fuzz target primitive_list (fuzz/harnesses/primitive_list.cpp, compiled into this suite): its contract holds on every
+// input of its corpus and on every input that ever broke it (fuzz/regressions/primitive_list); scripts/run_fuzzers.sh
+// runs the long campaigns.
+#include "../../fuzz/harnesses/primitive_list.cpp"
+#include "../../fuzz/harnesses/replay.hpp"
+
+TEST(FuzzReplay, ThePrimitiveListKeepsItsContractOnTheCorpusAndEveryRegression)
+{
+    const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);
+    if (!std::filesystem::is_directory(fuzz))
+    {
+        GTEST_SKIP() << "no fuzz directory beside the package (" << fuzz << ")";
+    }
+    const std::size_t inputs = gafro_fuzz::replay({ fuzz / "corpus" / "primitive_list", fuzz / "regressions" / "primitive_list" });
+    EXPECT_GT(inputs, 0u) << "no primitive list input was replayed";
+    std::printf("[ REPLAYED ] %zu inputs of primitive_list\n", inputs);
+}
+
 int main(int argc, char **argv)
 {
     testing::InitGoogleTest(&argc, argv);

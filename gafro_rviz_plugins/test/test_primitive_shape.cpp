@@ -279,3 +279,21 @@ TEST(ReadPrimitives, EveryListIsReadAndProblemsNameTheElement)
     EXPECT_STREQ(kindName(r.shapes[3]), "point");
     EXPECT_STREQ(kindName(r.shapes[2]), "sphere");
 }
+
+// The fuzz target rviz_messages (fuzz/harnesses/rviz_messages.cpp, compiled into this suite): its contract holds on every
+// input of its corpus and on every input that ever broke it (fuzz/regressions/rviz_messages); scripts/run_fuzzers.sh
+// runs the long campaigns.
+#include "../../fuzz/harnesses/rviz_messages.cpp"
+#include "../../fuzz/harnesses/replay.hpp"
+
+TEST(FuzzReplay, TheDisplaysReadingKeepsItsContractOnTheCorpusAndEveryRegression)
+{
+    const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);
+    if (!std::filesystem::is_directory(fuzz))
+    {
+        GTEST_SKIP() << "no fuzz directory beside the package (" << fuzz << ")";
+    }
+    const std::size_t inputs = gafro_fuzz::replay({ fuzz / "corpus" / "rviz_messages", fuzz / "regressions" / "rviz_messages" });
+    EXPECT_GT(inputs, 0u) << "no Primitives message input was replayed";
+    std::printf("[ REPLAYED ] %zu inputs of rviz_messages\n", inputs);
+}

@@ -120,7 +120,8 @@ namespace gafro_python
         {
             static const std::vector<std::string> names = { "max_iterations", "tolerance",     "initial_damping", "max_step",
                                                             "restarts",       "progress_window", "far_residual",  "max_damping",
-                                                            "max_damping_far", "min_relative_decrease", "seed" };
+                                                            "max_damping_far", "min_relative_decrease", "min_relative_decrease_far",
+                                                            "joint_limit_margin", "seed" };
             return names;
         }
 
@@ -218,6 +219,12 @@ namespace gafro_python
                               "The same while it is far and another start follows (default 1e6).");
         options.def_readwrite("min_relative_decrease", &Options::min_relative_decrease,
                               "A start has stalled when an accepted step decreased 0.5 |r|^2 by less than this fraction (default 1e-9).");
+        options.def_readwrite("min_relative_decrease_far", &Options::min_relative_decrease_far,
+                              "The same fraction while |r| > far_residual, on every start: an unreachable target ends stalled instead of "
+                              "running to max_iterations (default 1e-4).");
+        options.def_readwrite("joint_limit_margin", &Options::joint_limit_margin,
+                              "Radians or metres every joint keeps inside its limits (default 0): the solver's box is the limits moved "
+                              "inwards by it, and the start is clamped into that box.");
         options.def_readwrite("seed", &Options::seed, "The seed of the random restarts (an integer >= 0; default 1).");
         options.def(
           "__repr__",

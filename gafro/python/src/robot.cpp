@@ -371,18 +371,27 @@ namespace gafro_python
           "Writes toRobotFile(system, comment) to `path` (a str or os.PathLike) atomically: a temporary file beside it, renamed at the "
           "end; RobotFileError naming the path when it cannot.");
 #if defined(GAFRO_PYTHON_HAS_URDF)
+        const auto urdf_options = [](gafro::InertiaPolicy inertia, bool soft_limits) {
+            gafro::RobotFileOptions o;
+            o.inertia = inertia;
+            o.soft_limits = soft_limits;
+            return o;
+        };
         m.def(
           "loadSystemFromUrdf",
-          [options](py::object path, gafro::InertiaPolicy inertia) { return gafro::loadSystemFromUrdf<double>(toPath(path, "path"), options(inertia)); },
-          py::arg("path"), py::arg("inertia") = gafro::InertiaPolicy::warn,
+          [urdf_options](py::object path, gafro::InertiaPolicy inertia, bool soft_limits) {
+              return gafro::loadSystemFromUrdf<double>(toPath(path, "path"), urdf_options(inertia, soft_limits));
+          },
+          py::arg("path"), py::arg("inertia") = gafro::InertiaPolicy::warn, py::arg("soft_limits") = false,
           "A finalized System from a URDF file (mimic joints as followers). path: a str or os.PathLike; inertia: what to do with a "
-          "slightly invalid inertia tensor. RobotFileError with file and line for every problem.");
+          "slightly invalid inertia tensor; soft_limits: the joints' <safety_controller> soft ranges (within <limit>) as their "
+          "limits. RobotFileError with file and line for every problem.");
         m.def(
           "loadSystemFromUrdfString",
-          [options](const std::string &xml, const std::string &source, gafro::InertiaPolicy inertia) {
-              return gafro::loadSystemFromUrdfString<double>(xml, source, options(inertia));
+          [urdf_options](const std::string &xml, const std::string &source, gafro::InertiaPolicy inertia, bool soft_limits) {
+              return gafro::loadSystemFromUrdfString<double>(xml, source, urdf_options(inertia, soft_limits));
           },
-          py::arg("xml"), py::arg("source") = "<string>", py::arg("inertia") = gafro::InertiaPolicy::warn,
+          py::arg("xml"), py::arg("source") = "<string>", py::arg("inertia") = gafro::InertiaPolicy::warn, py::arg("soft_limits") = false,
           "loadSystemFromUrdf from the XML text `xml`; `source` names it in messages (a file name, 'robot_description').");
         m.attr("has_urdf") = true;
 #else

@@ -40,8 +40,13 @@ def test_statuses_of_failures(panda):
     assert invalid.status == Status.invalid_input and invalid.residual == np.inf and not invalid.converged()
     far = gafro.Motor(gafro.Translator([3.0, 0.0, 0.0]))  # out of reach
     unreachable = gafro.solveInverseKinematics(panda, far, panda.getRandomConfiguration(1), gafro.InverseKinematicsOptions(restarts=2))
-    assert unreachable.status in (Status.stalled, Status.iteration_limit)
+    assert unreachable.status == Status.stalled
     assert unreachable.residual > 1.0
+    # A margin keeps the solution inside the limits by that much.
+    margin = gafro.InverseKinematicsOptions(joint_limit_margin=0.2)
+    target = panda.getEEMotor(np.clip(panda.getRandomConfiguration(3), panda.getJointLimitsMin() + 0.2, panda.getJointLimitsMax() - 0.2))
+    kept = gafro.solveInverseKinematics(panda, target, panda.getJointLimitsMax(), margin)
+    assert np.all(kept.q >= panda.getJointLimitsMin() + 0.2 - 1e-12) and np.all(kept.q <= panda.getJointLimitsMax() - 0.2 + 1e-12)
     zero = gafro.Motor.fromVector(np.zeros(8))  # no motion: a zero rotor part
     assert gafro.solveInverseKinematics(panda, zero, panda.getRandomConfiguration(1)).status == Status.invalid_input
 

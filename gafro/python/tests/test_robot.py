@@ -161,6 +161,10 @@ def test_urdf_loader_gives_the_same_robot(panda):
     q = panda.getRandomConfiguration(4)
     np.testing.assert_allclose(arm.getEEMotor(q).toTransformationMatrix(), reference.panda_dh_pose(q), atol=1e-9)
     np.testing.assert_allclose(arm.computeJointTorques(q, q, q), panda.computeJointTorques(q, q, q), atol=1e-8)
+    # The safety controllers' soft ranges on request (franka_description's panda_joint6: soft [-0.0175, 3.7525]).
+    soft = gafro.loadSystemFromUrdf(os.path.join(gafro.robotDirectory(), "panda.urdf"), soft_limits=True)
+    assert soft.getJoint("panda_joint6").getLimits().lower == -0.0175 and soft.getJoint("panda_joint6").getLimits().upper == 3.7525
+    assert system.getJoint("panda_joint6").getLimits().lower == -0.0873
 
 
 def test_ur5(ur5):

@@ -1,0 +1,40 @@
+// Replays every file under the given directories through the harness compiled into the same program (the test
+// suites include one harness each): the corpus and the regression inputs, as the test command runs them.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size);
+
+namespace gafro_fuzz
+{
+    /// The number of inputs replayed (a broken contract aborts the program, naming it).
+    inline std::size_t replay(const std::vector<std::filesystem::path> &directories)
+    {
+        std::size_t count = 0;
+        for (const auto &directory : directories)
+        {
+            if (!std::filesystem::is_directory(directory))
+            {
+                continue;
+            }
+            for (const auto &entry : std::filesystem::recursive_directory_iterator(directory))
+            {
+                if (!entry.is_regular_file() || entry.path().filename().string()[0] == '.')
+                {
+                    continue;
+                }
+                std::ifstream in(entry.path(), std::ios::binary);
+                const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+                LLVMFuzzerTestOneInput(reinterpret_cast<const std::uint8_t *>(bytes.data()), bytes.size());
+                ++count;
+            }
+        }
+        return count;
+    }
+}  // namespace gafro_fuzz
