@@ -9,6 +9,8 @@
 #include <gafro_ros/joint_state.hpp>
 #include <ros/serialization.h>
 
+#include "bounded_allocation.hpp"
+
 namespace
 {
     using gafro_fuzz::require;
@@ -73,6 +75,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     {
         return 0;
     }
+    const gafro_fuzz::BoundedScope bounded;
     const std::uint8_t kind = data[0] % 13;
     ++data;
     --size;

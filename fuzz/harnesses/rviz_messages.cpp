@@ -7,6 +7,8 @@
 #include <primitive_shape.hpp>
 #include <ros/serialization.h>
 
+#include "bounded_allocation.hpp"
+
 namespace
 {
     using gafro_fuzz::require;
@@ -14,6 +16,13 @@ namespace
     bool finite(const gafro_rviz_plugins::Vector3 &v)
     {
         return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+    }
+
+    std::string text(const gafro_rviz_plugins::Vector3 &v)
+    {
+        char buffer[128];
+        std::snprintf(buffer, sizeof buffer, "(%.17g, %.17g, %.17g)", v.x(), v.y(), v.z());
+        return buffer;
     }
 
     bool unit(const gafro_rviz_plugins::Vector3 &v)
@@ -32,7 +41,8 @@ namespace
               else if constexpr (std::is_same_v<S, PointPairShape>)
                   require(finite(s.first) && finite(s.second), "a point pair shape is finite");
               else if constexpr (std::is_same_v<S, LineShape>)
-                  require(finite(s.point) && unit(s.direction), "a line shape is finite with a unit direction");
+                  require(finite(s.point) && unit(s.direction), "a line shape is finite with a unit direction: point " + text(s.point) + ", direction " +
+                                                                   text(s.direction));
               else if constexpr (std::is_same_v<S, CircleShape>)
                   require(finite(s.center) && unit(s.normal) && std::isfinite(s.radius) && s.radius > 0, "a circle shape: unit normal, radius > 0");
               else if constexpr (std::is_same_v<S, PlaneShape>)
@@ -50,6 +60,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     {
         return 0;
     }
+    const gafro_fuzz::BoundedScope bounded;
     gafro_msgs::Primitives message;
     try
     {

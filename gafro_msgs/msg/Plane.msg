@@ -1,4 +1,5 @@
 # An oriented plane: the points x with normal . x = distance.
-# normal: unit (normalised on receipt, zero is an error). distance: signed, metres.
+# normal: any non-zero length (the plane is the same as (normal, distance) / |normal|; zero is an error).
+# distance: signed, metres (along the unit normal when the normal is unit).
 geometry_msgs/Vector3 normal
 float64 distance

@@ -15,6 +15,28 @@ namespace gafro_ros
             throw std::invalid_argument(message);
         }
 
+        /// Builds a primitive from checked values: what the algebra still refuses (a circle whose weight is lost to
+        /// rounding beside a far centre) and what overflows (a point's e_inf coefficient is |x|^2 / 2) is an
+        /// invalid_argument naming the message type, never a domain_error or a primitive of infinities.
+        template <class Build>
+        auto built(const char *type, Build build)
+        {
+            try
+            {
+                auto x = build();
+                if (!x.vector().allFinite())
+                {
+                    invalid(std::string(type) + ": the values are too large for a finite " + type +
+                            " (a squared coordinate or radius overflows a double); expected magnitudes below about 1e150");
+                }
+                return x;
+            }
+            catch (const std::domain_error &e)
+            {
+                invalid(std::string(type) + ": " + e.what());
+            }
+        }
+
         double finite(double value, const char *field)
         {
             if (!std::isfinite(value))
@@ -40,12 +62,15 @@ namespace gafro_ros
         Vector3 unitVector(const Message &v, const char *field)
         {
             const Vector3 x = finiteVector(v, field);
-            const double n = x.norm();
-            if (!(n > 0))
+            // Scaled by its largest component first: components near the limits of a double (subnormal 1e-320,
+            // 1e300) neither underflow to a zero length, nor overflow, nor lose their precision in the division.
+            const double largest = x.cwiseAbs().maxCoeff();
+            if (!(largest > 0))
             {
                 invalid(std::string(field) + ": expected a non-zero vector, got (0, 0, 0)");
             }
-            return x / n;
+            const Vector3 scaled = x / largest;
+            return scaled / scaled.norm();
         }
 
         geometry_msgs::Point pointMsg(const Vector3 &x)
@@ -118,7 +143,7 @@ namespace gafro_ros
 
     void fromMsg(const gafro_msgs::Point &message, gafro::Point<double> &point)
     {
-        point = gafro::Point<double>(finiteVector(message.position, "gafro_msgs/Point.position"));
+        point = built("gafro_msgs/Point", [&] { return gafro::Point<double>(finiteVector(message.position, "gafro_msgs/Point.position")); });
     }
 
     gafro_msgs::PointPair toMsg(const gafro::PointPair<double> &point_pair)
@@ -146,7 +171,7 @@ namespace gafro_ros
         {
             invalid("gafro_msgs/PointPair: first and second are the same point: a pair needs two distinct points");
         }
-        point_pair = gafro::PointPair<double>(gafro::Point<double>(a), gafro::Point<double>(b));
+        point_pair = built("gafro_msgs/PointPair", [&] { return gafro::PointPair<double>(gafro::Point<double>(a), gafro::Point<double>(b)); });
     }
 
     gafro_msgs::Line toMsg(const gafro::Line<double> &line)
@@ -160,7 +185,7 @@ namespace gafro_ros
     void fromMsg(const gafro_msgs::Line &message, gafro::Line<double> &line)
     {
         const Vector3 p = finiteVector(message.point, "gafro_msgs/Line.point");
-        line = gafro::Line<double>::fromPointAndDirection(p, unitVector(message.direction, "gafro_msgs/Line.direction"));
+        line = built("gafro_msgs/Line", [&] { return gafro::Line<double>::fromPointAndDirection(p, unitVector(message.direction, "gafro_msgs/Line.direction")); });
     }
 
     gafro_msgs::Circle toMsg(const gafro::Circle<double> &circle)
@@ -177,7 +202,7 @@ namespace gafro_ros
         const Vector3 c = finiteVector(message.center, "gafro_msgs/Circle.center");
         const Vector3 n = unitVector(message.normal, "gafro_msgs/Circle.normal");
         const double r = finite(message.radius, "gafro_msgs/Circle.radius");
-        circle = gafro::Circle<double>::fromCenterNormalAndSquaredRadius(c, n, squaredRadius(r));
+        circle = built("gafro_msgs/Circle", [&] { return gafro::Circle<double>::fromCenterNormalAndSquaredRadius(c, n, squaredRadius(r)); });
     }
 
     gafro_msgs::Plane toMsg(const gafro::Plane<double> &plane)
@@ -190,8 +215,18 @@ namespace gafro_ros
 
     void fromMsg(const gafro_msgs::Plane &message, gafro::Plane<double> &plane)
     {
+        // The points x with normal . x = distance, for a normal of any non-zero length: the same plane as
+        // (normal, distance) / |normal| (the length computed without under- or overflow).
         const Vector3 n = unitVector(message.normal, "gafro_msgs/Plane.normal");
-        plane = gafro::Plane<double>::fromNormalAndDistance(n, finite(message.distance, "gafro_msgs/Plane.distance"));
+        const Vector3 raw(message.normal.x, message.normal.y, message.normal.z);
+        const double largest = raw.cwiseAbs().maxCoeff();
+        const double distance = finite(message.distance, "gafro_msgs/Plane.distance") / largest / (raw / largest).norm();
+        if (!std::isfinite(distance))
+        {
+            invalid("gafro_msgs/Plane: distance / |normal| is not finite (" + std::to_string(message.distance) +
+                    " over a normal of length below 1e-300): the plane is too far from the origin");
+        }
+        plane = built("gafro_msgs/Plane", [&] { return gafro::Plane<double>::fromNormalAndDistance(n, distance); });
     }
 
     gafro_msgs::Sphere toMsg(const gafro::Sphere<double> &sphere)
@@ -206,7 +241,7 @@ namespace gafro_ros
     {
         const Vector3 c = finiteVector(message.center, "gafro_msgs/Sphere.center");
         const double r = finite(message.radius, "gafro_msgs/Sphere.radius");
-        sphere = gafro::Sphere<double>::fromCenterAndSquaredRadius(c, squaredRadius(r));
+        sphere = built("gafro_msgs/Sphere", [&] { return gafro::Sphere<double>::fromCenterAndSquaredRadius(c, squaredRadius(r)); });
     }
 
     namespace detail
@@ -278,13 +313,17 @@ namespace gafro_ros
     void fromMsg(const geometry_msgs::Pose &message, gafro::Motor<double> &motor)
     {
         const Vector3 t = finiteVector(message.position, "geometry_msgs/Pose.position");
-        motor = gafro::Motor<double>(gafro::Translator<double>(t), rotorFromQuaternion(message.orientation, "geometry_msgs/Pose.orientation"));
+        motor = built("geometry_msgs/Pose", [&] {
+            return gafro::Motor<double>(gafro::Translator<double>(t), rotorFromQuaternion(message.orientation, "geometry_msgs/Pose.orientation"));
+        });
     }
 
     void fromMsg(const geometry_msgs::Transform &message, gafro::Motor<double> &motor)
     {
         const Vector3 t = finiteVector(message.translation, "geometry_msgs/Transform.translation");
-        motor = gafro::Motor<double>(gafro::Translator<double>(t), rotorFromQuaternion(message.rotation, "geometry_msgs/Transform.rotation"));
+        motor = built("geometry_msgs/Transform", [&] {
+            return gafro::Motor<double>(gafro::Translator<double>(t), rotorFromQuaternion(message.rotation, "geometry_msgs/Transform.rotation"));
+        });
     }
 
     geometry_msgs::Twist toMsg(const gafro::Twist<double> &twist)

@@ -289,7 +289,13 @@ namespace gafro_ros
                     }
                     for (const auto &entry : node)
                     {
-                        value[entry.first.as<std::string>()] = xmlRpcFromYaml(entry.second, where, depth + 1);
+                        if (!entry.first.IsScalar())
+                        {
+                            // A key that is itself a list or a map ({[1]: 2}): not a field name.
+                            throw std::invalid_argument(where + ": line " + std::to_string(entry.first.Mark().line + 1) +
+                                                        ": a key that is not a name (expected keys such as type, center, radius)");
+                        }
+                        value[entry.first.Scalar()] = xmlRpcFromYaml(entry.second, where, depth + 1);
                     }
                     return value;
                 case YAML::NodeType::Scalar: {
@@ -331,7 +337,15 @@ namespace gafro_ros
         {
             throw std::invalid_argument(where + ": expected a list of primitives, e.g. \"[{type: sphere, center: [0.5, 0, 0.4], radius: 0.1}]\"");
         }
-        return xmlRpcFromYaml(document, where);
+        try
+        {
+            return xmlRpcFromYaml(document, where);
+        }
+        catch (const YAML::Exception &e)
+        {
+            // Whatever yaml-cpp refuses while the list is converted is the text's problem too.
+            throw std::invalid_argument(where + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+        }
     }
 
     PrimitivePublisher::PrimitivePublisher(ros::NodeHandle node, ros::NodeHandle private_node) : node_(node)

@@ -601,6 +601,51 @@ int main(int argc, char **argv)
     return RUN_ALL_TESTS();
 }
 
+// Finite values whose squares overflow (found by the ros_messages fuzz target): refused, never infinities.
+TEST(Conversions, ValuesTooLargeForAFinitePrimitiveAreRefused)
+{
+    gafro_msgs::Sphere sphere;
+    sphere.center.z = -2.7e154;
+    sphere.radius = 0.5;
+    gafro::Sphere<double> s;
+    try
+    {
+        gafro_ros::fromMsg(sphere, s);
+        ADD_FAILURE() << "a sphere about (0, 0, -2.7e154) was accepted";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_EQ(std::string(e.what()).rfind("gafro_msgs/Sphere: the values are too large for a finite gafro_msgs/Sphere", 0), 0u) << e.what();
+    }
+    gafro_msgs::Point point;
+    point.position.x = 1e160;
+    gafro::Point<double> p;
+    EXPECT_THROW(gafro_ros::fromMsg(point, p), std::invalid_argument);
+    point.position.x = 1e100;  // large, still representable
+    gafro_ros::fromMsg(point, p);
+    EXPECT_TRUE(p.vector().allFinite());
+}
+
+// A plane's normal of any length: the points with normal . x = distance (found by the rviz_messages fuzz target,
+// where the displays and fromMsg read a non-unit normal differently). (0, 3, 4) . x = 10 is (0, 0.6, 0.8) . x = 2.
+TEST(Conversions, APlaneOfANonUnitNormalIsThePlaneOfItsEquation)
+{
+    gafro_msgs::Plane message;
+    message.normal.y = 3;
+    message.normal.z = 4;
+    message.distance = 10;
+    gafro::Plane<double> plane;
+    gafro_ros::fromMsg(message, plane);
+    const gafro_msgs::Plane back = gafro_ros::toMsg(plane);
+    EXPECT_NEAR(back.normal.y, 0.6, 1e-15);
+    EXPECT_NEAR(back.normal.z, 0.8, 1e-15);
+    EXPECT_NEAR(back.distance, 2.0, 1e-15);
+    message.normal.y = 3e-320;
+    message.normal.z = 0;
+    message.distance = 1e300;
+    EXPECT_THROW(gafro_ros::fromMsg(message, plane), std::invalid_argument);
+}
+
 // The fuzz target ros_messages (fuzz/harnesses/ros_messages.cpp, compiled into this suite): its contract holds on every
 // input of its corpus and on every input that ever broke it (fuzz/regressions/ros_messages); scripts/run_fuzzers.sh
 // runs the long campaigns.

@@ -33,6 +33,14 @@ namespace gafro_rviz_plugins
 
         // The shape of a message already checked by gafro_ros::fromMsg; imaginary circles and spheres
         // (negative radius) and zero radii are problems, not shapes.
+        /// v / |v| with v scaled by its largest component first, so that subnormal or huge components keep a unit
+        /// result (v is not zero: the messages were checked).
+        Vector3 unit(const Vector3 &v)
+        {
+            const Vector3 scaled = v / v.cwiseAbs().maxCoeff();
+            return scaled / scaled.norm();
+        }
+
         Shape shapeOf(const gafro_msgs::Point &m)
         {
             return PointShape{ vector(m.position) };
@@ -45,19 +53,22 @@ namespace gafro_rviz_plugins
 
         Shape shapeOf(const gafro_msgs::Line &m)
         {
-            return LineShape{ vector(m.point), vector(m.direction).normalized() };
+            return LineShape{ vector(m.point), unit(vector(m.direction)) };
         }
 
         Shape shapeOf(const gafro_msgs::Circle &m)
         {
-            return CircleShape{ vector(m.center), vector(m.normal).normalized(), m.radius };
+            return CircleShape{ vector(m.center), unit(vector(m.normal)), m.radius };
         }
 
         Shape shapeOf(const gafro_msgs::Plane &m)
         {
+            // The points x with normal . x = distance, as gafro_ros::fromMsg reads them: the distance along the unit
+            // normal is distance / |normal| (the length computed without under- or overflow; fromMsg has refused a
+            // quotient that is not finite).
             const Vector3 n = vector(m.normal);
-            const double length = n.norm();
-            return PlaneShape{ n / length, m.distance / length };
+            const double largest = n.cwiseAbs().maxCoeff();
+            return PlaneShape{ unit(n), m.distance / largest / (n / largest).norm() };
         }
 
         Shape shapeOf(const gafro_msgs::Sphere &m)
@@ -225,7 +236,15 @@ namespace gafro_rviz_plugins
             if (x.norm() > floor)
             {
                 reading.description = "the dual of a plane (grade 1), drawn as the plane";
-                reading.shapes.push_back(PlaneShape{ x.normalized(), b / x.norm() });
+                const double largest = x.cwiseAbs().maxCoeff();
+                const double distance = b / largest / (x / largest).norm();
+                if (!std::isfinite(distance))
+                {
+                    reading.description = "gafro_msgs/Multivector: the dual of a plane (grade 1) too far from the origin to draw";
+                    reading.problems.push_back(reading.description);
+                    return;
+                }
+                reading.shapes.push_back(PlaneShape{ unit(x), distance });
                 return;
             }
             reading.description = "gafro_msgs/Multivector: a multiple of ei, the point at infinity (grade 1): nothing is drawn";

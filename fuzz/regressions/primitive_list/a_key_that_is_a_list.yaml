@@ -1,0 +1,1 @@
+[{type: point, position: [1, 2, 3]}, {type: point_pair, first: [0,0 , 0], se)cond: [1join0t:]}, {type: line, poal: [0,(0, 1], radius: 0.2}, {[0, 6], values: [1, 0.5], topic: m}]
