@@ -18,12 +18,20 @@ log() { printf '\n==> %s\n' "$*"; }
 
 # Runs every test of the workspace in the current directory, built with the given catkin arguments: the
 # GoogleTest suites and rostests, then CTest (compile-fail tests, tutorial programs). Exits on any failure.
-run_workspace_tests() {
+run_catkin_tests() {
   log "GoogleTest suites and rostests (catkin_make run_tests)"
   # run_tests exits 0 even when tests fail: catkin_test_results is the gate.
   catkin_make run_tests -j"$JOBS" "$@" || true
   catkin_test_results build/test_results
+}
+
+run_ctest() {
   log "CTest: compile-fail tests and tutorial programs"
   # catkin's own tests (_ctest_*: the GoogleTest suites and rostests) ran above; running them twice cost half a minute.
   (cd build && ctest --output-on-failure -j"$JOBS" -E '^_ctest_')
+}
+
+run_workspace_tests() {
+  run_catkin_tests "$@"
+  run_ctest
 }

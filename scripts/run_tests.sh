@@ -6,10 +6,18 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 "$REPO/scripts/build.sh"
 cd "$WORKSPACE"
 
-run_workspace_tests "${CATKIN_ARGS[@]}"
+run_catkin_tests "${CATKIN_ARGS[@]}"
 
-log "the README's ROS commands, as written"
-(set +u; source "$WORKSPACE/devel/setup.bash"; set -u; python3 "$REPO/scripts/test_readme_ros_commands.py" "$REPO/README.md")
+# The README's ROS commands mostly wait (for masters, launches, rviz): they run beside the CPU-bound checks below,
+# and their result is awaited at the end.
+log "the README's ROS commands, as written (in the background; the result at the end)"
+readme_log="$WORKSPACE/readme_commands.log"
+(set +u; source "$WORKSPACE/devel/setup.bash"; set -u; python3 "$REPO/scripts/test_readme_ros_commands.py" "$REPO/README.md") \
+  >"$readme_log" 2>&1 &
+readme_pid=$!
+trap 'kill "$readme_pid" 2>/dev/null || true' EXIT
+
+run_ctest
 
 log "standalone CMake package: install with --prefix, move the installation, find it with find_package and pkg-config"
 rm -rf "$WORKSPACE/standalone"
@@ -47,3 +55,10 @@ printf '#!/bin/sh\nexec /usr/bin/python3 -S "$@"\n' >"$WORKSPACE/standalone/fore
 chmod +x "$WORKSPACE/standalone/foreign_python/python3"
 PATH="$WORKSPACE/standalone/foreign_python:$PATH" cmake -S "$REPO/gafro" -B "$WORKSPACE/standalone/foreign" >/dev/null
 echo "configured with python3 = $(PATH="$WORKSPACE/standalone/foreign_python:$PATH" command -v python3)"
+
+log "the README's ROS commands"
+if ! wait "$readme_pid"; then
+  cat "$readme_log"
+  exit 1
+fi
+tail -4 "$readme_log"
