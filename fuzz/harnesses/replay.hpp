@@ -38,3 +38,18 @@ namespace gafro_fuzz
         return count;
     }
 }  // namespace gafro_fuzz
+
+/// A GoogleTest case replaying the corpus and the regression inputs of `target` (a string literal) through the harness
+/// compiled into the suite, in GAFRO_FUZZ_DIRECTORY (skipped when the suite is built without the repository's fuzz/).
+#define GAFRO_FUZZ_REPLAY_TEST(name, target)                                                                                  \
+    TEST(FuzzReplay, name)                                                                                                    \
+    {                                                                                                                         \
+        const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);                                                               \
+        if (!std::filesystem::is_directory(fuzz))                                                                             \
+        {                                                                                                                     \
+            GTEST_SKIP() << "no fuzz directory beside the package (" << fuzz << ")";                                          \
+        }                                                                                                                     \
+        const std::size_t inputs = gafro_fuzz::replay({ fuzz / "corpus" / target, fuzz / "regressions" / target });           \
+        EXPECT_GT(inputs, 0u) << "no input of " << target << " was replayed";                                                 \
+        std::printf("[ REPLAYED ] %zu inputs of %s\n", inputs, target);                                                       \
+    }

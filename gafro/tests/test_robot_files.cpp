@@ -389,14 +389,4 @@ TEST(JointAxes, ZeroAndNonFiniteAxesAreRejected)
 #include "../../fuzz/harnesses/yaml_loader.cpp"
 #include "../../fuzz/harnesses/replay.hpp"
 
-TEST(FuzzReplay, TheYamlLoaderKeepsItsContractOnTheCorpusAndEveryRegression)
-{
-    const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);
-    if (!std::filesystem::is_directory(fuzz))
-    {
-        GTEST_SKIP() << "no fuzz directory beside the package (" << fuzz << ")";
-    }
-    const std::size_t inputs = gafro_fuzz::replay({ fuzz / "corpus" / "yaml_loader", fuzz / "regressions" / "yaml_loader" });
-    EXPECT_GT(inputs, 0u) << "no robot file input was replayed";
-    std::printf("[ REPLAYED ] %zu inputs of yaml_loader\n", inputs);
-}
+GAFRO_FUZZ_REPLAY_TEST(TheYamlLoaderKeepsItsContractOnTheCorpusAndEveryRegression, "yaml_loader")

@@ -293,14 +293,4 @@ TEST(UrdfLoader, SoftLimitsOfTheSafetyControllerAreTheLimitsWhenAsked)
 #include "../../fuzz/harnesses/urdf_loader.cpp"
 #include "../../fuzz/harnesses/replay.hpp"
 
-TEST(FuzzReplay, TheUrdfLoaderKeepsItsContractOnTheCorpusAndEveryRegression)
-{
-    const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);
-    if (!std::filesystem::is_directory(fuzz))
-    {
-        GTEST_SKIP() << "no fuzz directory beside the package (" << fuzz << ")";
-    }
-    const std::size_t inputs = gafro_fuzz::replay({ fuzz / "corpus" / "urdf_loader", fuzz / "regressions" / "urdf_loader" });
-    EXPECT_GT(inputs, 0u) << "no URDF input was replayed";
-    std::printf("[ REPLAYED ] %zu inputs of urdf_loader\n", inputs);
-}
+GAFRO_FUZZ_REPLAY_TEST(TheUrdfLoaderKeepsItsContractOnTheCorpusAndEveryRegression, "urdf_loader")

@@ -652,14 +652,4 @@ TEST(Conversions, APlaneOfANonUnitNormalIsThePlaneOfItsEquation)
 #include "../../fuzz/harnesses/ros_messages.cpp"
 #include "../../fuzz/harnesses/replay.hpp"
 
-TEST(FuzzReplay, EveryFromMsgKeepsItsContractOnTheCorpusAndEveryRegression)
-{
-    const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);
-    if (!std::filesystem::is_directory(fuzz))
-    {
-        GTEST_SKIP() << "no fuzz directory beside the package (" << fuzz << ")";
-    }
-    const std::size_t inputs = gafro_fuzz::replay({ fuzz / "corpus" / "ros_messages", fuzz / "regressions" / "ros_messages" });
-    EXPECT_GT(inputs, 0u) << "no message input was replayed";
-    std::printf("[ REPLAYED ] %zu inputs of ros_messages\n", inputs);
-}
+GAFRO_FUZZ_REPLAY_TEST(EveryFromMsgKeepsItsContractOnTheCorpusAndEveryRegression, "ros_messages")

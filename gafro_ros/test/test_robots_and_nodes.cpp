@@ -373,17 +373,7 @@ TEST(PrimitiveList, ReadsTheListAsYamlText)
 #include "../../fuzz/harnesses/primitive_list.cpp"
 #include "../../fuzz/harnesses/replay.hpp"
 
-TEST(FuzzReplay, ThePrimitiveListKeepsItsContractOnTheCorpusAndEveryRegression)
-{
-    const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);
-    if (!std::filesystem::is_directory(fuzz))
-    {
-        GTEST_SKIP() << "no fuzz directory beside the package (" << fuzz << ")";
-    }
-    const std::size_t inputs = gafro_fuzz::replay({ fuzz / "corpus" / "primitive_list", fuzz / "regressions" / "primitive_list" });
-    EXPECT_GT(inputs, 0u) << "no primitive list input was replayed";
-    std::printf("[ REPLAYED ] %zu inputs of primitive_list\n", inputs);
-}
+GAFRO_FUZZ_REPLAY_TEST(ThePrimitiveListKeepsItsContractOnTheCorpusAndEveryRegression, "primitive_list")
 
 int main(int argc, char **argv)
 {

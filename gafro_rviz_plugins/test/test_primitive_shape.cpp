@@ -286,14 +286,4 @@ TEST(ReadPrimitives, EveryListIsReadAndProblemsNameTheElement)
 #include "../../fuzz/harnesses/rviz_messages.cpp"
 #include "../../fuzz/harnesses/replay.hpp"
 
-TEST(FuzzReplay, TheDisplaysReadingKeepsItsContractOnTheCorpusAndEveryRegression)
-{
-    const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);
-    if (!std::filesystem::is_directory(fuzz))
-    {
-        GTEST_SKIP() << "no fuzz directory beside the package (" << fuzz << ")";
-    }
-    const std::size_t inputs = gafro_fuzz::replay({ fuzz / "corpus" / "rviz_messages", fuzz / "regressions" / "rviz_messages" });
-    EXPECT_GT(inputs, 0u) << "no Primitives message input was replayed";
-    std::printf("[ REPLAYED ] %zu inputs of rviz_messages\n", inputs);
-}
+GAFRO_FUZZ_REPLAY_TEST(TheDisplaysReadingKeepsItsContractOnTheCorpusAndEveryRegression, "rviz_messages")
