@@ -19,6 +19,13 @@ else()
   set(flags -g -O1)
 endif()
 
+# The readers under test are compiled in gafro::io: instrumented like the harnesses (coverage, sanitizers).
+if(GAFRO_FUZZ_LIBFUZZER)
+  target_compile_options(gafro_io PRIVATE -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+else()
+  target_compile_options(gafro_io PRIVATE ${flags})
+endif()
+
 function(gafro_fuzz_target name)
   if(GAFRO_FUZZ_LIBFUZZER)
     add_executable(fuzz_${name} harnesses/${name}.cpp ${ARGN})
@@ -31,7 +38,7 @@ function(gafro_fuzz_target name)
 endfunction()
 
 gafro_fuzz_target(yaml_loader)
-target_link_libraries(fuzz_yaml_loader PRIVATE gafro::gafro)
+target_link_libraries(fuzz_yaml_loader PRIVATE gafro::io)
 gafro_fuzz_target(urdf_loader)
 target_link_libraries(fuzz_urdf_loader PRIVATE gafro::urdf)
 

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(gafro VERSION 0.1.0 LANGUAGES CXX)
 
-# gafro is header-only. It builds standalone (cmake -S gafro -B build) and as a catkin package.
+# gafro::gafro is header-only; gafro::io (robot files) is compiled. It builds standalone (cmake -S gafro -B build) and as a catkin package.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # Inside a catkin workspace the toplevel has defined CATKIN_DEVEL_PREFIX before this file runs; test
@@ -20,43 +20,69 @@ target_include_directories(gafro INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(gafro INTERFACE Eigen3::Eigen)
 
-# Robot files (YAML, with yaml-cpp): loadSystem, FrankaEmikaRobot, UR5. The shipped files are found through
-# GAFRO_ROBOT_DIRECTORY, the source tree when built, the install tree when installed ($<INSTALL_PREFIX> is where
-# the package is found, so a prefix chosen at install time or a moved installation works; the environment
-# variable GAFRO_ROBOT_DIRECTORY overrides, and without the target the headers look beside themselves).
-find_package(yaml-cpp QUIET)
-if(yaml-cpp_FOUND)
-  target_link_libraries(gafro INTERFACE yaml-cpp)
-  set(GAFRO_HAS_YAML ON)
-endif()
 include(GNUInstallDirs)
+# The shipped robot files are found through GAFRO_ROBOT_DIRECTORY (robotDirectory(), inline in the headers): the
+# source tree when built, the install tree when installed ($<INSTALL_PREFIX> is where the package is found, so a
+# prefix chosen at install time or a moved installation works; the environment variable GAFRO_ROBOT_DIRECTORY
+# overrides, and without the target the headers look beside themselves).
 target_compile_definitions(gafro INTERFACE
   $<BUILD_INTERFACE:GAFRO_ROBOT_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/robots">
   $<INSTALL_INTERFACE:GAFRO_ROBOT_DIRECTORY="$<INSTALL_PREFIX>/${CMAKE_INSTALL_DATADIR}/gafro/robots">)
 # Only the language level is required of users; no optimisation or architecture flags.
 target_compile_features(gafro INTERFACE cxx_std_20)
 
-# URDF robot descriptions (with urdfdom): gafro::urdf, <gafro/urdf.hpp>, loadSystemFromUrdf.
+# Robot files: gafro::io, a compiled library (static, position-independent, so that it links into executables,
+# shared libraries and the Python module alike) holding the YAML reader and writer (yaml-cpp) and, where urdfdom and
+# tinyxml2 are found, the URDF reader. loadSystem, toRobotFile, FrankaEmikaRobot and UR5 need it; the algebra, the
+# systems built in code and the algorithms (gafro::gafro) need neither yaml-cpp nor XML. gafro::urdf, kept for the
+# projects that name it, is gafro::io with its URDF reader.
+find_package(yaml-cpp QUIET)
 find_package(urdfdom QUIET)
 find_package(tinyxml2 QUIET)
-if(urdfdom_FOUND AND tinyxml2_FOUND AND yaml-cpp_FOUND)
+set(GAFRO_HAS_YAML ${yaml-cpp_FOUND})
+if(GAFRO_HAS_YAML AND urdfdom_FOUND AND tinyxml2_FOUND)
   set(GAFRO_HAS_URDF ON)
+else()
+  set(GAFRO_HAS_URDF OFF)
+endif()
+if(GAFRO_HAS_YAML)
+  add_library(gafro_io STATIC src/io/YamlReader.cpp src/io/YamlWriter.cpp $<$<BOOL:${GAFRO_HAS_URDF}>:src/io/UrdfReader.cpp>)
+  add_library(gafro::io ALIAS gafro_io)
+  set_target_properties(gafro_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(gafro_io PUBLIC gafro PRIVATE yaml-cpp)
+  # The library's own build is optimised when no build type is chosen (a plain `cmake -S gafro -B build`); no flag
+  # of this reaches users.
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    target_compile_options(gafro_io PRIVATE -O2)
+  endif()
+  message(STATUS "gafro: yaml-cpp found, gafro::io built")
+else()
+  message(STATUS "gafro: yaml-cpp not found (libyaml-cpp-dev), gafro::io (robot files, FrankaEmikaRobot, UR5) not built")
+endif()
+if(GAFRO_HAS_URDF)
+  target_link_libraries(gafro_io PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
   add_library(gafro_urdf INTERFACE)
   add_library(gafro::urdf ALIAS gafro_urdf)
   set_target_properties(gafro_urdf PROPERTIES EXPORT_NAME urdf)
-  target_link_libraries(gafro_urdf INTERFACE gafro urdfdom::urdfdom_model tinyxml2::tinyxml2)
-  message(STATUS "gafro: urdfdom found, gafro::urdf built")
+  target_link_libraries(gafro_urdf INTERFACE gafro_io)
+  message(STATUS "gafro: urdfdom and tinyxml2 found, gafro::io reads URDF (gafro::urdf)")
 else()
-  set(GAFRO_HAS_URDF OFF)
-  message(STATUS "gafro: urdfdom or tinyxml2 not found (liburdfdom-dev, libtinyxml2-dev), gafro::urdf not built")
+  message(STATUS "gafro: urdfdom or tinyxml2 not found (liburdfdom-dev, libtinyxml2-dev), gafro::io without its URDF reader")
 endif()
 
 if(GAFRO_CATKIN)
-  catkin_package(INCLUDE_DIRS include DEPENDS EIGEN3)
+  if(GAFRO_HAS_YAML)
+    catkin_package(INCLUDE_DIRS include LIBRARIES gafro_io DEPENDS EIGEN3)
+  else()
+    catkin_package(INCLUDE_DIRS include DEPENDS EIGEN3)
+  endif()
 endif()
 
 include(CMakePackageConfigHelpers)
 install(TARGETS gafro EXPORT gafroTargets)
+if(GAFRO_HAS_YAML)
+  install(TARGETS gafro_io EXPORT gafroTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 if(GAFRO_HAS_URDF)
   install(TARGETS gafro_urdf EXPORT gafroTargets)
 endif()
@@ -68,6 +94,13 @@ configure_package_config_file(cmake/gafroConfig.cmake.in ${CMAKE_CURRENT_BINARY_
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gafroConfigVersion.cmake COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gafroConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/gafroConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gafro)
+if(GAFRO_HAS_YAML)
+  set(GAFRO_PC_LIBS "-L\${libdir} -lgafro_io")
+  set(GAFRO_PC_REQUIRES "yaml-cpp")
+  if(GAFRO_HAS_URDF)
+    set(GAFRO_PC_REQUIRES "yaml-cpp urdfdom tinyxml2")
+  endif()
+endif()
 configure_file(cmake/gafro.pc.in ${CMAKE_CURRENT_BINARY_DIR}/gafro.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gafro.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 

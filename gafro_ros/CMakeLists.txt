@@ -27,7 +27,9 @@ add_library(gafro_ros
   src/interactive_target.cpp
   src/primitive_publisher.cpp)
 target_include_directories(gafro_ros PUBLIC include ${catkin_INCLUDE_DIRS} PRIVATE src)
-target_link_libraries(gafro_ros PUBLIC gafro::urdf ${catkin_LIBRARIES})
+# The primitive publisher reads its list as YAML text.
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(gafro_ros PUBLIC gafro::urdf ${catkin_LIBRARIES} PRIVATE yaml-cpp)
 
 add_dependencies(gafro_ros ${catkin_EXPORTED_TARGETS})
 

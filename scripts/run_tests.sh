@@ -23,11 +23,12 @@ log "standalone CMake package: install with --prefix, move the installation, fin
 rm -rf "$WORKSPACE/standalone"
 mkdir -p "$WORKSPACE/standalone"
 # The README's commands: configure with the default prefix, choose the prefix at install time.
-cmake -S "$REPO/gafro" -B "$WORKSPACE/standalone/gafro" -DGAFRO_BUILD_TESTS=OFF >/dev/null
+cmake -S "$REPO/gafro" -B "$WORKSPACE/standalone/gafro" -DGAFRO_BUILD_TESTS=OFF -DGAFRO_BUILD_PYTHON=OFF >/dev/null
+cmake --build "$WORKSPACE/standalone/gafro" -j"$JOBS" >/dev/null
 cmake --install "$WORKSPACE/standalone/gafro" --prefix "$WORKSPACE/standalone/installed" >/dev/null
 # A moved installation must still find its robot files.
 mv "$WORKSPACE/standalone/installed" "$WORKSPACE/standalone/prefix"
-# With find_package and the gafro::gafro target.
+# With find_package and the gafro::io target.
 cmake -S "$REPO/gafro/tests/install" -B "$WORKSPACE/standalone/consumer_cmake" -DCMAKE_PREFIX_PATH="$WORKSPACE/standalone/prefix" >/dev/null
 cmake --build "$WORKSPACE/standalone/consumer_cmake" -j"$JOBS" >/dev/null
 "$WORKSPACE/standalone/consumer_cmake/robot_directory_consumer"

@@ -20,12 +20,12 @@ set(GAFRO_PYTHON_BINDING_SOURCES
   src/optimization.cpp)
 
 add_library(_gafro_models OBJECT ${GAFRO_PYTHON_MODEL_SOURCES})
-target_link_libraries(_gafro_models PRIVATE gafro::gafro)
+target_link_libraries(_gafro_models PRIVATE gafro::io)
 set_target_properties(_gafro_models PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_precompile_headers(_gafro_models PRIVATE <gafro/optimization.hpp>)
 
 add_library(_gafro_bindings OBJECT ${GAFRO_PYTHON_BINDING_SOURCES})
-target_link_libraries(_gafro_bindings PRIVATE pybind11::module gafro::gafro)
+target_link_libraries(_gafro_bindings PRIVATE pybind11::module gafro::io)
 if(GAFRO_HAS_URDF)
   target_link_libraries(_gafro_bindings PRIVATE gafro::urdf)
   target_compile_definitions(_gafro_bindings PRIVATE GAFRO_PYTHON_HAS_URDF)
@@ -37,7 +37,7 @@ target_precompile_headers(_gafro_bindings PRIVATE <pybind11/numpy.h> <pybind11/p
 # The computations' objects come first on the link line: a template function that both they (-O3) and the glue (-Os)
 # instantiate is then linked from them (the linker keeps the first copy), and the kinematics run at C++ speed.
 pybind11_add_module(_gafro MODULE NO_EXTRAS $<TARGET_OBJECTS:_gafro_models> $<TARGET_OBJECTS:_gafro_bindings>)
-target_link_libraries(_gafro PRIVATE gafro::gafro)
+target_link_libraries(_gafro PRIVATE gafro::io)
 if(GAFRO_HAS_URDF)
   target_link_libraries(_gafro PRIVATE gafro::urdf)
 endif()

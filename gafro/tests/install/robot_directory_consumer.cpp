@@ -1,5 +1,5 @@
 // Compiled by scripts/run_tests.sh against an installed (and moved) gafro twice: through find_package and the
-// gafro::gafro target (CMakeLists.txt here), and without CMake with only `pkg-config --cflags gafro`. Either way
+// gafro::io target (CMakeLists.txt here), and without CMake with only `pkg-config --cflags --libs gafro`. Either way
 // the shipped robots must be found where the installation now is.
 #include <gafro/robot.hpp>
 

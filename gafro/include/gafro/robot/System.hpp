@@ -135,6 +135,12 @@ namespace gafro
         /// a tree: a humanoid's torso, a mobile base's arm mount). Throws SystemError for an unknown link.
         [[nodiscard]] System subtree(const std::string &link) const;
 
+        /// The same system in the scalar type U, as Eigen's cast: links (inertias, visuals), joints (frames, axes,
+        /// limits, mimics), warnings and the inertia policy converted value by value (from an automatic-differentiation
+        /// scalar, its value); finalized when this one is. Kinematic chains are not copied (register them again).
+        template <class U>
+        [[nodiscard]] System<U> cast() const;
+
         /// Pose of a link frame in the root link frame.
         [[nodiscard]] Motor<T> computeLinkMotor(const std::string &link, const Vector &q) const;
         /// Poses of all links, in the order of getLinks().

@@ -863,4 +863,100 @@ namespace gafro
         return model_;
     }
 
+    namespace detail
+    {
+        /// A scalar in another scalar type: constructed where it can be (double to float, to an automatic-differentiation
+        /// scalar), else through its value (an automatic-differentiation scalar to double).
+        template <class U, class T>
+        U scalarCast(const T &x)
+        {
+            if constexpr (std::is_constructible_v<U, const T &>)
+            {
+                return U(x);
+            }
+            else
+            {
+                return U(valueOf(x));
+            }
+        }
+
+        template <class U, class T, int R, int C>
+        Eigen::Matrix<U, R, C> matrixCast(const Eigen::Matrix<T, R, C> &m)
+        {
+            return m.unaryExpr([](const T &x) { return scalarCast<U>(x); });
+        }
+
+        template <class U, class T>
+        Motor<U> motorCast(const Motor<T> &motor)
+        {
+            Motor<U> out;
+            out.vector() = matrixCast<U>(motor.vector());
+            return out;
+        }
+
+        template <class U, class T>
+        Link<U> linkCast(const Link<T> &link)
+        {
+            Link<U> out(link.getName());
+            const Inertia<T> &i = link.getInertia();
+            out.setInertia(Inertia<U>(scalarCast<U>(i.mass()), matrixCast<U>(i.centerOfMass()), matrixCast<U>(i.tensorAboutCenterOfMass())));
+            for (const LinkVisual<T> &v : link.getVisuals())
+            {
+                LinkVisual<U> visual{ v.type, motorCast<U>(v.origin), {}, v.filename };
+                for (const auto &[key, values] : v.parameters)
+                {
+                    std::vector<U> &converted = visual.parameters[key];
+                    for (const T &x : values)
+                    {
+                        converted.push_back(scalarCast<U>(x));
+                    }
+                }
+                out.addVisual(visual);
+            }
+            return out;
+        }
+
+        template <class U, class T>
+        Joint<U> jointCast(const Joint<T> &joint)
+        {
+            Joint<U> out(joint.getName(), joint.getType());
+            out.setFrame(motorCast<U>(joint.getFrame()));
+            out.setAxis(matrixCast<U>(joint.getAxis()));
+            const JointLimits<T> &l = joint.getLimits();
+            out.setLimits(JointLimits<U>{ scalarCast<U>(l.lower), scalarCast<U>(l.upper), scalarCast<U>(l.velocity), scalarCast<U>(l.effort) });
+            if (const auto &mimic = joint.getMimic())
+            {
+                out.setMimic(JointMimic<U>{ mimic->joint, scalarCast<U>(mimic->multiplier), scalarCast<U>(mimic->offset) });
+            }
+            out.setParentLink(joint.getParentLink());
+            out.setChildLink(joint.getChildLink());
+            return out;
+        }
+    }  // namespace detail
+
+    template <class T>
+    template <class U>
+    System<U> System<T>::cast() const
+    {
+        System<U> out(name_);
+        for (const Link<T> &link : links_)
+        {
+            out.addLink(detail::linkCast<U>(link));
+        }
+        for (const Joint<T> &joint : joints_)
+        {
+            out.addJoint(detail::jointCast<U>(joint));
+        }
+        for (const std::string &warning : warnings_)
+        {
+            out.addWarning(warning);
+        }
+        out.setInertiaPolicy(inertia_policy_);
+        if (finalized_)
+        {
+            out.finalize();
+        }
+        return out;
+    }
+
 }  // namespace gafro

@@ -1,4 +1,5 @@
-// Loading systems from YAML robot files (schema: gafro/robots/README.md).
+// Loading systems from YAML robot files (schema: gafro/robots/README.md). The readers are compiled in the
+// library gafro::io (CMake target; pkg-config gafro), which links yaml-cpp; gafro::gafro itself needs neither.
 #pragma once
 
 #include <gafro/robot/System.hpp>
@@ -38,6 +39,12 @@ namespace gafro
     /// The same from YAML text; `source` names it in error messages.
     template <class T>
     System<T> loadSystemFromString(const std::string &yaml, const std::string &source = "<string>", const RobotFileOptions &options = {});
+
+    /// The readers themselves, compiled in gafro::io (the templates above read in double and convert).
+    template <>
+    System<double> loadSystem<double>(const std::string &path, const RobotFileOptions &options);
+    template <>
+    System<double> loadSystemFromString<double>(const std::string &yaml, const std::string &source, const RobotFileOptions &options);
 
     /// The directory of the shipped robot files: $GAFRO_ROBOT_DIRECTORY when set (an error when it does not
     /// hold them), else the one the CMake target names, else the one beside the headers

@@ -1,4 +1,4 @@
-// Writing systems as YAML robot files (schema: gafro/robots/README.md).
+// Writing systems as YAML robot files (schema: gafro/robots/README.md); compiled in gafro::io.
 #pragma once
 
 #include <gafro/robot/System.hpp>
@@ -19,5 +19,11 @@ namespace gafro
     /// that `path` is never left half written. Throws RobotFileError naming the path when it cannot.
     template <class T>
     void saveSystem(const System<T> &system, const std::string &path, const std::string &comment = "");
+
+    /// The writer itself, compiled in gafro::io (other scalar types are written through System::cast<double>).
+    template <>
+    std::string toRobotFile<double>(const System<double> &system, const std::string &comment);
+    template <>
+    void saveSystem<double>(const System<double> &system, const std::string &path, const std::string &comment);
 
 }  // namespace gafro

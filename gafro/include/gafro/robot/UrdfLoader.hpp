@@ -1,4 +1,4 @@
-// Loading systems from URDF robot descriptions (needs urdfdom; target gafro::urdf).
+// Loading systems from URDF robot descriptions (compiled in gafro::io where urdfdom and tinyxml2 are found; target gafro::urdf).
 #pragma once
 
 #include <gafro/robot/SystemLoader.hpp>
@@ -25,5 +25,11 @@ namespace gafro
     /// The same from the XML text; `source` names it in messages (a file name, "robot_description").
     template <class T>
     System<T> loadSystemFromUrdfString(const std::string &xml, const std::string &source = "<string>", const RobotFileOptions &options = {});
+
+    /// The reader itself, compiled in gafro::io (the templates above read in double and convert).
+    template <>
+    System<double> loadSystemFromUrdf<double>(const std::string &path, const RobotFileOptions &options);
+    template <>
+    System<double> loadSystemFromUrdfString<double>(const std::string &xml, const std::string &source, const RobotFileOptions &options);
 
 }  // namespace gafro
