@@ -68,15 +68,17 @@ namespace gafro
                 }
             }
         };
+
+        /// Selects the residual function of a tool/target pair by overload.
+        template <class Tool, class Target>
+        struct ToolOnTarget
+        {};
     }  // namespace detail
 
     template <class T, int N, class Tool, class Target>
     class SingleManipulatorTarget
       : public LeastSquaresCost<SingleManipulatorTarget<T, N, Tool, Target>, T, N, detail::TargetResidual<T, Tool, Target>::size()>
     {
-        template <template <class> class A, template <class> class B>
-        static constexpr bool is = std::is_same_v<Tool, A<T>> && std::is_same_v<Target, B<T>>;
-
       public:
         static constexpr int residual_size = detail::TargetResidual<T, Tool, Target>::size();
         static_assert(residual_size > 0, "SingleManipulatorTarget: this pair of tool and target primitives has no residual; see the table "
@@ -105,8 +107,54 @@ namespace gafro
         T s_ = T(0);
         const Manipulator<T, N> *manipulator_;
 
+        /// The tool moved by the forward kinematics: its point p and direction d in the base frame, the end
+        /// effector's spatial Jacobian g (filled only when a Jacobian is asked for) and the number of joints n.
+        struct MovedTool
+        {
+            Vector3 p;
+            Vector3 d;
+            const Eigen::Matrix<T, 6, N> &g;
+            int n;
+        };
+
+        /// The residual at q and, when with_jacobian, its Jacobian: moves the tool, then calls the pair's residual.
         template <bool with_jacobian>
         void evaluate(const Vector &q, Residual &error, Jacobian *jacobian) const;
+
+        /// Calls column(i, dp, dd) for each joint i with the rates of the tool point (dp) and direction (dd).
+        template <class Column>
+        static void forEachJoint(const MovedTool &tool, const Column &column);
+
+        /// Point onto point: p - x.
+        template <bool with_jacobian>
+        void residual(detail::ToolOnTarget<Point<T>, Point<T>>, const MovedTool &tool, Residual &r, Jacobian *jacobian) const;
+        /// Point onto point pair: p - (the nearer of x and y).
+        template <bool with_jacobian>
+        void residual(detail::ToolOnTarget<Point<T>, PointPair<T>>, const MovedTool &tool, Residual &r, Jacobian *jacobian) const;
+        /// Point onto line: the point's offset from the line, (1 - d d^T)(p - x).
+        template <bool with_jacobian>
+        void residual(detail::ToolOnTarget<Point<T>, Line<T>>, const MovedTool &tool, Residual &r, Jacobian *jacobian) const;
+        /// Point onto circle: (height above the circle's plane, in-plane distance from the centre - radius).
+        template <bool with_jacobian>
+        void residual(detail::ToolOnTarget<Point<T>, Circle<T>>, const MovedTool &tool, Residual &r, Jacobian *jacobian) const;
+        /// Point onto plane: the signed distance n.p - delta.
+        template <bool with_jacobian>
+        void residual(detail::ToolOnTarget<Point<T>, Plane<T>>, const MovedTool &tool, Residual &r, Jacobian *jacobian) const;
+        /// Point onto sphere: the signed distance |p - c| - r.
+        template <bool with_jacobian>
+        void residual(detail::ToolOnTarget<Point<T>, Sphere<T>>, const MovedTool &tool, Residual &r, Jacobian *jacobian) const;
+        /// Line through point: the point's offset from the tool line.
+        template <bool with_jacobian>
+        void residual(detail::ToolOnTarget<Line<T>, Point<T>>, const MovedTool &tool, Residual &r, Jacobian *jacobian) const;
+        /// Line onto line: (d - d*, m - m*) of unit directions and moments.
+        template <bool with_jacobian>
+        void residual(detail::ToolOnTarget<Line<T>, Line<T>>, const MovedTool &tool, Residual &r, Jacobian *jacobian) const;
+        /// Plane onto plane: (n - n*, delta - delta*).
+        template <bool with_jacobian>
+        void residual(detail::ToolOnTarget<Plane<T>, Plane<T>>, const MovedTool &tool, Residual &r, Jacobian *jacobian) const;
+        /// Line into plane: (n.d, n.a - delta).
+        template <bool with_jacobian>
+        void residual(detail::ToolOnTarget<Line<T>, Plane<T>>, const MovedTool &tool, Residual &r, Jacobian *jacobian) const;
     };
 
     /// A residual stacked from two costs with weights: r = (sqrt(w1) r1, sqrt(w2) r2), so that the value

@@ -69,10 +69,8 @@ namespace gafro
     template <bool with_jacobian>
     void SingleManipulatorTarget<T, N, Tool, Target>::evaluate(const Vector &q, Residual &r, Jacobian *jacobian) const
     {
-        using std::sqrt;
         Motor<T> m;
         Eigen::Matrix<T, 6, N> g;
-        const int n = manipulator_->dof();
         if constexpr (with_jacobian && N == Eigen::Dynamic)
         {
             jacobian->resize(Residual::RowsAtCompileTime, q.size());
@@ -86,156 +84,184 @@ namespace gafro
             m = manipulator_->getEEMotor(q);
         }
         const Eigen::Matrix<T, 3, 3> rotation = m.getRotor().toRotationMatrix();
-        const Vector3 p = rotation * tool_point_ + m.getTranslation();
-        const Vector3 d = rotation * tool_direction_;
-        // Per joint: the velocity of the tool point and the rate of the tool direction.
-        const auto rates = [&](int i, Vector3 &dp, Vector3 &dd) {
-            const Vector3 w = ScrewLayout<T>::angular(g.col(i));
-            const Vector3 v = ScrewLayout<T>::linear(g.col(i));
-            dp = v + w.cross(p);
-            dd = w.cross(d);
-        };
-        const Eigen::Matrix<T, 3, 3> identity = Eigen::Matrix<T, 3, 3>::Identity();
+        const MovedTool tool{ rotation * tool_point_ + m.getTranslation(), rotation * tool_direction_, g, manipulator_->dof() };
+        residual<with_jacobian>(detail::ToolOnTarget<Tool, Target>(), tool, r, jacobian);
+    }
 
-        if constexpr (is<Point, Point> || is<Point, PointPair>)
+    template <class T, int N, class Tool, class Target>
+    template <class Column>
+    void SingleManipulatorTarget<T, N, Tool, Target>::forEachJoint(const MovedTool &tool, const Column &column)
+    {
+        for (int i = 0; i < tool.n; ++i)
         {
-            Vector3 nearest = x_;
-            if constexpr (is<Point, PointPair>)
-            {
-                if ((p - y_).squaredNorm() < (p - x_).squaredNorm())
-                {
-                    nearest = y_;
-                }
-            }
-            r = p - nearest;
-            if constexpr (with_jacobian)
-            {
-                for (int i = 0; i < n; ++i)
-                {
-                    Vector3 dp, dd;
-                    rates(i, dp, dd);
-                    jacobian->col(i) = dp;
-                }
-            }
+            const Vector3 w = ScrewLayout<T>::angular(tool.g.col(i));
+            const Vector3 v = ScrewLayout<T>::linear(tool.g.col(i));
+            Vector3 dp, dd;
+            dp = v + w.cross(tool.p);
+            dd = w.cross(tool.d);
+            column(i, dp, dd);
         }
-        else if constexpr (is<Point, Line>)
+    }
+
+    template <class T, int N, class Tool, class Target>
+    template <bool with_jacobian>
+    void SingleManipulatorTarget<T, N, Tool, Target>::residual(detail::ToolOnTarget<Point<T>, Point<T>>, const MovedTool &tool, Residual &r,
+                                                               Jacobian *jacobian) const
+    {
+        r = tool.p - x_;
+        if constexpr (with_jacobian)
         {
-            const Eigen::Matrix<T, 3, 3> projector = identity - d_ * d_.transpose();
-            r = projector * (p - x_);
-            if constexpr (with_jacobian)
-            {
-                for (int i = 0; i < n; ++i)
-                {
-                    Vector3 dp, dd;
-                    rates(i, dp, dd);
-                    jacobian->col(i) = projector * dp;
-                }
-            }
+            forEachJoint(tool, [&](int i, const Vector3 &dp, const Vector3 &) { jacobian->col(i) = dp; });
         }
-        else if constexpr (is<Point, Circle>)
+    }
+
+    template <class T, int N, class Tool, class Target>
+    template <bool with_jacobian>
+    void SingleManipulatorTarget<T, N, Tool, Target>::residual(detail::ToolOnTarget<Point<T>, PointPair<T>>, const MovedTool &tool, Residual &r,
+                                                               Jacobian *jacobian) const
+    {
+        const Vector3 &p = tool.p;
+        Vector3 nearest = x_;
+        if ((p - y_).squaredNorm() < (p - x_).squaredNorm())
         {
-            const Vector3 offset = p - x_;
-            const Vector3 in_plane = offset - d_ * d_.dot(offset);
-            const T radial = sqrt(in_plane.squaredNorm());
-            r << d_.dot(offset), radial - s_;
-            if constexpr (with_jacobian)
-            {
-                for (int i = 0; i < n; ++i)
-                {
-                    Vector3 dp, dd;
-                    rates(i, dp, dd);
-                    const Vector3 in_plane_rate = dp - d_ * d_.dot(dp);
-                    (*jacobian)(0, i) = d_.dot(dp);
-                    (*jacobian)(1, i) = valueOf(radial) > 0 ? T(in_plane.dot(in_plane_rate) / radial) : T(0);
-                }
-            }
+            nearest = y_;
         }
-        else if constexpr (is<Point, Plane>)
+        r = p - nearest;
+        if constexpr (with_jacobian)
         {
-            r(0) = d_.dot(p) - s_;
-            if constexpr (with_jacobian)
-            {
-                for (int i = 0; i < n; ++i)
-                {
-                    Vector3 dp, dd;
-                    rates(i, dp, dd);
-                    (*jacobian)(0, i) = d_.dot(dp);
-                }
-            }
+            forEachJoint(tool, [&](int i, const Vector3 &dp, const Vector3 &) { jacobian->col(i) = dp; });
         }
-        else if constexpr (is<Point, Sphere>)
+    }
+
+    template <class T, int N, class Tool, class Target>
+    template <bool with_jacobian>
+    void SingleManipulatorTarget<T, N, Tool, Target>::residual(detail::ToolOnTarget<Point<T>, Line<T>>, const MovedTool &tool, Residual &r,
+                                                               Jacobian *jacobian) const
+    {
+        const Eigen::Matrix<T, 3, 3> identity = Eigen::Matrix<T, 3, 3>::Identity();
+        const Eigen::Matrix<T, 3, 3> projector = identity - d_ * d_.transpose();
+        r = projector * (tool.p - x_);
+        if constexpr (with_jacobian)
         {
-            const Vector3 offset = p - x_;
-            const T distance = sqrt(offset.squaredNorm());
-            r(0) = distance - s_;
-            if constexpr (with_jacobian)
-            {
-                for (int i = 0; i < n; ++i)
-                {
-                    Vector3 dp, dd;
-                    rates(i, dp, dd);
-                    (*jacobian)(0, i) = valueOf(distance) > 0 ? T(offset.dot(dp) / distance) : T(0);
-                }
-            }
+            forEachJoint(tool, [&](int i, const Vector3 &dp, const Vector3 &) { jacobian->col(i) = projector * dp; });
         }
-        else if constexpr (is<Line, Point>)
+    }
+
+    template <class T, int N, class Tool, class Target>
+    template <bool with_jacobian>
+    void SingleManipulatorTarget<T, N, Tool, Target>::residual(detail::ToolOnTarget<Point<T>, Circle<T>>, const MovedTool &tool, Residual &r,
+                                                               Jacobian *jacobian) const
+    {
+        using std::sqrt;
+        const Vector3 offset = tool.p - x_;
+        const Vector3 in_plane = offset - d_ * d_.dot(offset);
+        const T radial = sqrt(in_plane.squaredNorm());
+        r << d_.dot(offset), radial - s_;
+        if constexpr (with_jacobian)
         {
-            const Vector3 offset = x_ - p;
-            const Eigen::Matrix<T, 3, 3> projector = identity - d * d.transpose();
-            r = projector * offset;
-            if constexpr (with_jacobian)
-            {
-                for (int i = 0; i < n; ++i)
-                {
-                    Vector3 dp, dd;
-                    rates(i, dp, dd);
-                    jacobian->col(i) = -projector * dp - (dd * d.transpose() + d * dd.transpose()) * offset;
-                }
-            }
+            forEachJoint(tool, [&](int i, const Vector3 &dp, const Vector3 &) {
+                const Vector3 in_plane_rate = dp - d_ * d_.dot(dp);
+                (*jacobian)(0, i) = d_.dot(dp);
+                (*jacobian)(1, i) = valueOf(radial) > 0 ? T(in_plane.dot(in_plane_rate) / radial) : T(0);
+            });
         }
-        else if constexpr (is<Line, Line>)
+    }
+
+    template <class T, int N, class Tool, class Target>
+    template <bool with_jacobian>
+    void SingleManipulatorTarget<T, N, Tool, Target>::residual(detail::ToolOnTarget<Point<T>, Plane<T>>, const MovedTool &tool, Residual &r,
+                                                               Jacobian *jacobian) const
+    {
+        r(0) = d_.dot(tool.p) - s_;
+        if constexpr (with_jacobian)
         {
-            r.template head<3>() = d - d_;
-            r.template tail<3>() = p.cross(d) - x_.cross(d_);
-            if constexpr (with_jacobian)
-            {
-                for (int i = 0; i < n; ++i)
-                {
-                    Vector3 dp, dd;
-                    rates(i, dp, dd);
-                    jacobian->col(i).template head<3>() = dd;
-                    jacobian->col(i).template tail<3>() = dp.cross(d) + p.cross(dd);
-                }
-            }
+            forEachJoint(tool, [&](int i, const Vector3 &dp, const Vector3 &) { (*jacobian)(0, i) = d_.dot(dp); });
         }
-        else if constexpr (is<Plane, Plane>)
+    }
+
+    template <class T, int N, class Tool, class Target>
+    template <bool with_jacobian>
+    void SingleManipulatorTarget<T, N, Tool, Target>::residual(detail::ToolOnTarget<Point<T>, Sphere<T>>, const MovedTool &tool, Residual &r,
+                                                               Jacobian *jacobian) const
+    {
+        using std::sqrt;
+        const Vector3 offset = tool.p - x_;
+        const T distance = sqrt(offset.squaredNorm());
+        r(0) = distance - s_;
+        if constexpr (with_jacobian)
         {
-            r.template head<3>() = d - d_;
-            r(3) = d.dot(p) - s_;
-            if constexpr (with_jacobian)
-            {
-                for (int i = 0; i < n; ++i)
-                {
-                    Vector3 dp, dd;
-                    rates(i, dp, dd);
-                    jacobian->col(i).template head<3>() = dd;
-                    (*jacobian)(3, i) = dd.dot(p) + d.dot(dp);
-                }
-            }
+            forEachJoint(tool, [&](int i, const Vector3 &dp, const Vector3 &) {
+                (*jacobian)(0, i) = valueOf(distance) > 0 ? T(offset.dot(dp) / distance) : T(0);
+            });
         }
-        else if constexpr (is<Line, Plane>)
+    }
+
+    template <class T, int N, class Tool, class Target>
+    template <bool with_jacobian>
+    void SingleManipulatorTarget<T, N, Tool, Target>::residual(detail::ToolOnTarget<Line<T>, Point<T>>, const MovedTool &tool, Residual &r,
+                                                               Jacobian *jacobian) const
+    {
+        const Vector3 &d = tool.d;
+        const Vector3 offset = x_ - tool.p;
+        const Eigen::Matrix<T, 3, 3> identity = Eigen::Matrix<T, 3, 3>::Identity();
+        const Eigen::Matrix<T, 3, 3> projector = identity - d * d.transpose();
+        r = projector * offset;
+        if constexpr (with_jacobian)
         {
-            r << d_.dot(d), d_.dot(p) - s_;
-            if constexpr (with_jacobian)
-            {
-                for (int i = 0; i < n; ++i)
-                {
-                    Vector3 dp, dd;
-                    rates(i, dp, dd);
-                    (*jacobian)(0, i) = d_.dot(dd);
-                    (*jacobian)(1, i) = d_.dot(dp);
-                }
-            }
+            forEachJoint(tool, [&](int i, const Vector3 &dp, const Vector3 &dd) {
+                jacobian->col(i) = -projector * dp - (dd * d.transpose() + d * dd.transpose()) * offset;
+            });
+        }
+    }
+
+    template <class T, int N, class Tool, class Target>
+    template <bool with_jacobian>
+    void SingleManipulatorTarget<T, N, Tool, Target>::residual(detail::ToolOnTarget<Line<T>, Line<T>>, const MovedTool &tool, Residual &r,
+                                                               Jacobian *jacobian) const
+    {
+        const Vector3 &p = tool.p;
+        const Vector3 &d = tool.d;
+        r.template head<3>() = d - d_;
+        r.template tail<3>() = p.cross(d) - x_.cross(d_);
+        if constexpr (with_jacobian)
+        {
+            forEachJoint(tool, [&](int i, const Vector3 &dp, const Vector3 &dd) {
+                jacobian->col(i).template head<3>() = dd;
+                jacobian->col(i).template tail<3>() = dp.cross(d) + p.cross(dd);
+            });
+        }
+    }
+
+    template <class T, int N, class Tool, class Target>
+    template <bool with_jacobian>
+    void SingleManipulatorTarget<T, N, Tool, Target>::residual(detail::ToolOnTarget<Plane<T>, Plane<T>>, const MovedTool &tool, Residual &r,
+                                                               Jacobian *jacobian) const
+    {
+        const Vector3 &p = tool.p;
+        const Vector3 &d = tool.d;
+        r.template head<3>() = d - d_;
+        r(3) = d.dot(p) - s_;
+        if constexpr (with_jacobian)
+        {
+            forEachJoint(tool, [&](int i, const Vector3 &dp, const Vector3 &dd) {
+                jacobian->col(i).template head<3>() = dd;
+                (*jacobian)(3, i) = dd.dot(p) + d.dot(dp);
+            });
+        }
+    }
+
+    template <class T, int N, class Tool, class Target>
+    template <bool with_jacobian>
+    void SingleManipulatorTarget<T, N, Tool, Target>::residual(detail::ToolOnTarget<Line<T>, Plane<T>>, const MovedTool &tool, Residual &r,
+                                                               Jacobian *jacobian) const
+    {
+        r << d_.dot(tool.d), d_.dot(tool.p) - s_;
+        if constexpr (with_jacobian)
+        {
+            forEachJoint(tool, [&](int i, const Vector3 &dp, const Vector3 &dd) {
+                (*jacobian)(0, i) = d_.dot(dd);
+                (*jacobian)(1, i) = d_.dot(dp);
+            });
         }
     }
 
