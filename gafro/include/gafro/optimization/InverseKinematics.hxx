@@ -95,204 +95,369 @@ namespace gafro
             return true;
         }
 
+        /// How a trial step ends: rejected (the damping grew; try again), accepted, or ended (the start's result is final).
+        enum class StepOutcome
+        {
+            rejected,
+            accepted,
+            ended
+        };
+
+        /// One start of the bounded Levenberg-Marquardt iteration: the problem, the iterate (result.q) with its
+        /// residual r and Jacobian j, the damping, and the work arrays, sized once per start (for a run-time size
+        /// the iterations then allocate no more).
+        template <class T, int N, class Cost>
+        struct LevenbergMarquardtStart
+        {
+            using Vector = Eigen::Matrix<T, N, 1>;
+            using Matrix = Eigen::Matrix<T, N, N>;
+
+            LevenbergMarquardtStart(const Cost &c, const Vector &lower_limits, const Vector &upper_limits, const InverseKinematicsOptions<T> &o, int size);
+
+            /// Evaluates the start q; false (the result invalid) when its residual or Jacobian is not finite.
+            bool evaluateStart(const Vector &q);
+            /// Whether 0.5 |r|^2 is above 0.5 far_residual^2, with another start following or not.
+            [[nodiscard]] bool farFromTarget() const;
+            /// Whether |r| is within the tolerance.
+            [[nodiscard]] bool withinTolerance() const;
+            /// The progress test at the end of each window: true when a far start has not halved the cost over it.
+            bool madeNoProgress(bool far);
+            /// Gradient J^T r, Gauss-Newton Hessian J^T J, and which joints are free (not held at a limit).
+            void linearise();
+            /// One trial: the damped step within the box, the candidate's residual, acceptance or more damping.
+            StepOutcome tryStep(bool far);
+            /// damped = the Hessian with Levenberg damping on its diagonal.
+            void dampHessian();
+            /// The step on the free joints within the box; false when the damped system does not factor.
+            bool solveStepInBox();
+            /// Solves the damped system for the joints not active, the active ones keeping their step; false when it does not factor.
+            bool solveActiveSystem();
+            /// Shortens the step to max_step, then fixes at its limit each joint the step takes out of the box; whether any was.
+            bool clampStepToBox();
+            /// Takes the candidate (its residual's value candidate_value); ended when its Jacobian is not finite or the cost is flat.
+            StepOutcome accept(const T &candidate_value);
+            /// Nielsen's damping update from the gain ratio of the actual to the predicted decrease.
+            void updateDamping(const T &candidate_value);
+            /// Raises the damping after a rejected candidate; ended (stalled) when it passes its bound.
+            StepOutcome reject(bool far);
+            /// Marks the result invalid input (residual infinity) and ends the start.
+            StepOutcome endInvalid();
+            /// The result after the last iteration: converged when within the tolerance, and its residual |r|.
+            void finish();
+
+            const Cost &cost;
+            const Vector &lower;
+            const Vector &upper;
+            const InverseKinematicsOptions<T> &options;
+            const int n;
+            InverseKinematicsResult<T, N> result;
+            typename Cost::Residual r;
+            typename Cost::Jacobian j;
+            T value = T(0);
+            T damping;
+            T growth = T(2);  // Nielsen: the damping grows by 2, 4, 8, ... over consecutive rejections
+            const T regularisation = T(Tolerance<T>::regularisation());
+            T window_value = T(0);
+            Vector gradient, step, rhs, candidate;
+            Matrix hessian, damped, system;
+            Eigen::Matrix<bool, N, 1> free, active;
+            CholeskyWorkspace<T, N> cholesky;
+            typename Cost::Residual rc;
+            typename Cost::Jacobian jc;
+        };
+
+        template <class T, int N, class Cost>
+        LevenbergMarquardtStart<T, N, Cost>::LevenbergMarquardtStart(const Cost &c, const Vector &lower_limits, const Vector &upper_limits,
+                                                                     const InverseKinematicsOptions<T> &o, int size)
+          : cost(c), lower(lower_limits), upper(upper_limits), options(o), n(size), damping(o.initial_damping), gradient(size), step(size), rhs(size),
+            candidate(size), hessian(size, size), damped(size, size), system(size, size), free(size), active(size), cholesky(size)
+        {}
+
+        template <class T, int N, class Cost>
+        bool LevenbergMarquardtStart<T, N, Cost>::evaluateStart(const Vector &q)
+        {
+            result.q = q;
+            cost.getErrorAndJacobian(result.q, r, j);
+            if (!r.allFinite() || !j.allFinite())
+            {
+                endInvalid();
+                return false;
+            }
+            value = r.squaredNorm();
+            result.status = InverseKinematicsStatus::iteration_limit;
+            window_value = value;
+            return true;
+        }
+
+        template <class T, int N, class Cost>
+        bool LevenbergMarquardtStart<T, N, Cost>::farFromTarget() const
+        {
+            return valueOf(value) > valueOf(T(options.far_residual * options.far_residual));
+        }
+
+        template <class T, int N, class Cost>
+        bool LevenbergMarquardtStart<T, N, Cost>::withinTolerance() const
+        {
+            using std::sqrt;
+            return valueOf(T(sqrt(value))) <= valueOf(options.tolerance);
+        }
+
+        template <class T, int N, class Cost>
+        bool LevenbergMarquardtStart<T, N, Cost>::madeNoProgress(bool far)
+        {
+            if (options.progress_window > 0 && result.iterations > 0 && result.iterations % options.progress_window == 0)
+            {
+                if (far && valueOf(value) > valueOf(T(T(0.5) * window_value)))
+                {
+                    return true;
+                }
+                window_value = value;
+            }
+            return false;
+        }
+
+        template <class T, int N, class Cost>
+        void LevenbergMarquardtStart<T, N, Cost>::linearise()
+        {
+            gradient.noalias() = j.transpose() * r;
+            hessian.noalias() = j.transpose() * j;
+            // Joints held at a limit: their descent direction -gradient points out of the box.
+            for (int i = 0; i < n; ++i)
+            {
+                const bool at_lower = valueOf(T(result.q(i) - lower(i))) <= valueOf(regularisation) && valueOf(gradient(i)) > 0;
+                const bool at_upper = valueOf(T(upper(i) - result.q(i))) <= valueOf(regularisation) && valueOf(gradient(i)) < 0;
+                free(i) = !(at_lower || at_upper);
+            }
+        }
+
+        template <class T, int N, class Cost>
+        StepOutcome LevenbergMarquardtStart<T, N, Cost>::tryStep(bool far)
+        {
+            dampHessian();
+            if (!solveStepInBox())
+            {
+                return endInvalid();
+            }
+            candidate = (result.q + step).cwiseMax(lower).cwiseMin(upper);
+            // Residual and Jacobian together: most steps are accepted, and one kinematics pass serves both.
+            cost.getErrorAndJacobian(candidate, rc, jc);
+            const T candidate_value = rc.squaredNorm();
+            if (rc.allFinite() && valueOf(candidate_value) < valueOf(value))
+            {
+                return accept(candidate_value);
+            }
+            return reject(far);
+        }
+
+        template <class T, int N, class Cost>
+        void LevenbergMarquardtStart<T, N, Cost>::dampHessian()
+        {
+            // Levenberg damping, uniform over the joints and relative to the Hessian's largest diagonal entry:
+            // redundant directions, which the residual hardly sees, are damped like the others, so the
+            // steps stay short in joint space (Marquardt's diagonal scaling makes them long there).
+            damped = hessian;
+            const T largest = hessian.diagonal().maxCoeff();
+            for (int i = 0; i < n; ++i)
+            {
+                damped(i, i) += damping * largest + regularisation;
+            }
+        }
+
+        template <class T, int N, class Cost>
+        bool LevenbergMarquardtStart<T, N, Cost>::solveStepInBox()
+        {
+            // Damped Gauss-Newton step on the free joints. A joint the step would take out of the box is
+            // fixed at its limit and the others are solved again: at most N rounds.
+            active = free.unaryExpr([](bool f) { return !f; });
+            step.setZero();
+            for (int round = 0; round <= n; ++round)
+            {
+                if (!solveActiveSystem())
+                {
+                    return false;
+                }
+                if (!clampStepToBox())
+                {
+                    break;
+                }
+            }
+            return true;
+        }
+
+        template <class T, int N, class Cost>
+        bool LevenbergMarquardtStart<T, N, Cost>::solveActiveSystem()
+        {
+            system = damped;
+            // rhs = -gradient - damped (step on the active joints), the step being zero elsewhere.
+            rhs = -gradient;
+            for (int i = 0; i < n; ++i)
+            {
+                if (active(i))
+                {
+                    rhs.noalias() -= damped.col(i) * step(i);
+                }
+            }
+            for (int i = 0; i < n; ++i)
+            {
+                if (active(i))
+                {
+                    system.row(i).setZero();
+                    system.col(i).setZero();
+                    system(i, i) = T(1);
+                    rhs(i) = step(i);
+                }
+            }
+            // Symmetric positive definite (damped, active rows unit) unless the input holds NaN.
+            if (!choleskySolveInPlace(system, rhs, cholesky))
+            {
+                return false;
+            }
+            step = rhs;
+            return true;
+        }
+
+        template <class T, int N, class Cost>
+        bool LevenbergMarquardtStart<T, N, Cost>::clampStepToBox()
+        {
+            const T longest = step.cwiseAbs().maxCoeff();
+            if (valueOf(longest) > valueOf(options.max_step))
+            {
+                step *= options.max_step / longest;
+            }
+            bool clamped = false;
+            for (int i = 0; i < n; ++i)
+            {
+                if (!active(i) && valueOf(T(result.q(i) + step(i))) > valueOf(upper(i)))
+                {
+                    step(i) = upper(i) - result.q(i);
+                    active(i) = clamped = true;
+                }
+                else if (!active(i) && valueOf(T(result.q(i) + step(i))) < valueOf(lower(i)))
+                {
+                    step(i) = lower(i) - result.q(i);
+                    active(i) = clamped = true;
+                }
+            }
+            return clamped;
+        }
+
+        template <class T, int N, class Cost>
+        StepOutcome LevenbergMarquardtStart<T, N, Cost>::accept(const T &candidate_value)
+        {
+            using std::sqrt;
+            if (!jc.allFinite())
+            {
+                return endInvalid();
+            }
+            updateDamping(candidate_value);
+            growth = T(2);
+            result.q = candidate;
+            r.swap(rc);
+            j.swap(jc);
+            // Far from the target a step that barely decreases the cost is at a minimum above the tolerance
+            // (an unreachable target): min_relative_decrease_far there, min_relative_decrease near it.
+            const bool far_now = farFromTarget();
+            const T flat_fraction = far_now ? options.min_relative_decrease_far : options.min_relative_decrease;
+            const bool flat = valueOf(T(value - candidate_value)) < valueOf(T(flat_fraction * value));
+            value = candidate_value;
+            if (flat && valueOf(T(sqrt(value))) > valueOf(options.tolerance))
+            {
+                result.status = InverseKinematicsStatus::stalled;
+                ++result.iterations;
+                result.residual = sqrt(value);
+                return StepOutcome::ended;
+            }
+            return StepOutcome::accepted;
+        }
+
+        template <class T, int N, class Cost>
+        void LevenbergMarquardtStart<T, N, Cost>::updateDamping(const T &candidate_value)
+        {
+            T curvature = T(0);  // step^T hessian step, without a temporary
+            for (int i = 0; i < n; ++i)
+            {
+                curvature += step(i) * hessian.col(i).dot(step);
+            }
+            const T predicted = -(T(2) * step.dot(gradient) + curvature);
+            const T rho = valueOf(predicted) > 0 ? T((value - candidate_value) / predicted) : T(1);
+            const T x = T(2) * rho - T(1);
+            damping *= std::max(1.0 / 3.0, double(valueOf(T(T(1) - x * x * x))));
+            damping = std::max(valueOf(damping), valueOf(regularisation));
+        }
+
+        template <class T, int N, class Cost>
+        StepOutcome LevenbergMarquardtStart<T, N, Cost>::reject(bool far)
+        {
+            using std::sqrt;
+            damping *= growth;
+            growth *= T(2);
+            if (valueOf(damping) > valueOf(far ? options.max_damping_far : options.max_damping))
+            {
+                result.status = InverseKinematicsStatus::stalled;
+                result.residual = sqrt(value);
+                return StepOutcome::ended;
+            }
+            return StepOutcome::rejected;
+        }
+
+        template <class T, int N, class Cost>
+        StepOutcome LevenbergMarquardtStart<T, N, Cost>::endInvalid()
+        {
+            result.status = InverseKinematicsStatus::invalid_input;
+            result.residual = std::numeric_limits<T>::infinity();
+            return StepOutcome::ended;
+        }
+
+        template <class T, int N, class Cost>
+        void LevenbergMarquardtStart<T, N, Cost>::finish()
+        {
+            using std::sqrt;
+            if (withinTolerance())
+            {
+                result.status = InverseKinematicsStatus::converged;
+            }
+            result.residual = sqrt(value);
+        }
+
+        /// One start of the solver from start within [lower, upper]: iterations of linearisation and trial steps
+        /// until convergence, a stall, invalid input or max_iterations.
         template <class T, int N, class Cost>
         InverseKinematicsResult<T, N> solveFrom(const Cost &cost, const Eigen::Matrix<T, N, 1> &start, const Eigen::Matrix<T, N, 1> &lower,
                                                 const Eigen::Matrix<T, N, 1> &upper, const InverseKinematicsOptions<T> &options,
                                                 bool another_start_follows)
         {
-            using std::isfinite;
-            using std::sqrt;
-            using Vector = Eigen::Matrix<T, N, 1>;
-            using Matrix = Eigen::Matrix<T, N, N>;
-            const int n = static_cast<int>(start.size());
-            InverseKinematicsResult<T, N> result;
-            result.q = start;
-            typename Cost::Residual r;
-            typename Cost::Jacobian j;
-            cost.getErrorAndJacobian(result.q, r, j);
-            if (!r.allFinite() || !j.allFinite())
+            LevenbergMarquardtStart<T, N, Cost> s(cost, lower, upper, options, static_cast<int>(start.size()));
+            if (!s.evaluateStart(start))
             {
-                result.status = InverseKinematicsStatus::invalid_input;
-                result.residual = std::numeric_limits<T>::infinity();
-                return result;
+                return std::move(s.result);
             }
-            T value = r.squaredNorm();
-            T damping = options.initial_damping;
-            T growth = T(2);  // Nielsen: the damping grows by 2, 4, 8, ... over consecutive rejections
-            const T regularisation = T(Tolerance<T>::regularisation());
-            result.status = InverseKinematicsStatus::iteration_limit;
-            T window_value = value;
-            // The work arrays, sized once per start (for a run-time size the iterations then allocate no more).
-            Vector gradient(n), step(n), rhs(n), candidate(n);
-            Matrix hessian(n, n), damped(n, n), system(n, n);
-            Eigen::Matrix<bool, N, 1> free(n), active(n);
-            CholeskyWorkspace<T, N> cholesky(n);
-            typename Cost::Residual rc;
-            typename Cost::Jacobian jc;
-            for (result.iterations = 0; result.iterations < options.max_iterations; ++result.iterations)
+            for (s.result.iterations = 0; s.result.iterations < options.max_iterations; ++s.result.iterations)
             {
                 // Giving up early pays only when another start follows; the last start runs to its end.
-                const bool far = another_start_follows && valueOf(value) > valueOf(T(options.far_residual * options.far_residual));
-                if (options.progress_window > 0 && result.iterations > 0 && result.iterations % options.progress_window == 0)
+                const bool far = another_start_follows && s.farFromTarget();
+                if (s.madeNoProgress(far))
                 {
-                    if (far && valueOf(value) > valueOf(T(T(0.5) * window_value)))
-                    {
-                        result.status = InverseKinematicsStatus::stalled;
-                        break;
-                    }
-                    window_value = value;
-                }
-                if (valueOf(T(sqrt(value))) <= valueOf(options.tolerance))
-                {
-                    result.status = InverseKinematicsStatus::converged;
+                    s.result.status = InverseKinematicsStatus::stalled;
                     break;
                 }
-                gradient.noalias() = j.transpose() * r;
-                hessian.noalias() = j.transpose() * j;
-                // Joints held at a limit: their descent direction -gradient points out of the box.
-                for (int i = 0; i < n; ++i)
+                if (s.withinTolerance())
                 {
-                    const bool at_lower = valueOf(T(result.q(i) - lower(i))) <= valueOf(regularisation) && valueOf(gradient(i)) > 0;
-                    const bool at_upper = valueOf(T(upper(i) - result.q(i))) <= valueOf(regularisation) && valueOf(gradient(i)) < 0;
-                    free(i) = !(at_lower || at_upper);
+                    s.result.status = InverseKinematicsStatus::converged;
+                    break;
                 }
-                bool accepted = false;
-                while (!accepted)
+                s.linearise();
+                StepOutcome outcome = StepOutcome::rejected;
+                while (outcome == StepOutcome::rejected)
                 {
-                    // Damped Gauss-Newton step on the free joints. A joint the step would take out of the box is
-                    // fixed at its limit and the others are solved again: at most N rounds.
-                    // Levenberg damping, uniform over the joints and relative to the Hessian's largest diagonal entry:
-                    // redundant directions, which the residual hardly sees, are damped like the others, so the
-                    // steps stay short in joint space (Marquardt's diagonal scaling makes them long there).
-                    damped = hessian;
-                    const T largest = hessian.diagonal().maxCoeff();
-                    for (int i = 0; i < n; ++i)
-                    {
-                        damped(i, i) += damping * largest + regularisation;
-                    }
-                    active = free.unaryExpr([](bool f) { return !f; });
-                    step.setZero();
-                    bool factored = true;
-                    for (int round = 0; round <= n; ++round)
-                    {
-                        system = damped;
-                        // rhs = -gradient - damped (step on the active joints), the step being zero elsewhere.
-                        rhs = -gradient;
-                        for (int i = 0; i < n; ++i)
-                        {
-                            if (active(i))
-                            {
-                                rhs.noalias() -= damped.col(i) * step(i);
-                            }
-                        }
-                        for (int i = 0; i < n; ++i)
-                        {
-                            if (active(i))
-                            {
-                                system.row(i).setZero();
-                                system.col(i).setZero();
-                                system(i, i) = T(1);
-                                rhs(i) = step(i);
-                            }
-                        }
-                        // Symmetric positive definite (damped, active rows unit) unless the input holds NaN.
-                        factored = choleskySolveInPlace(system, rhs, cholesky);
-                        if (!factored)
-                        {
-                            break;
-                        }
-                        step = rhs;
-                        const T longest = step.cwiseAbs().maxCoeff();
-                        if (valueOf(longest) > valueOf(options.max_step))
-                        {
-                            step *= options.max_step / longest;
-                        }
-                        bool clamped = false;
-                        for (int i = 0; i < n; ++i)
-                        {
-                            if (!active(i) && valueOf(T(result.q(i) + step(i))) > valueOf(upper(i)))
-                            {
-                                step(i) = upper(i) - result.q(i);
-                                active(i) = clamped = true;
-                            }
-                            else if (!active(i) && valueOf(T(result.q(i) + step(i))) < valueOf(lower(i)))
-                            {
-                                step(i) = lower(i) - result.q(i);
-                                active(i) = clamped = true;
-                            }
-                        }
-                        if (!clamped)
-                        {
-                            break;
-                        }
-                    }
-                    if (!factored)
-                    {
-                        result.status = InverseKinematicsStatus::invalid_input;
-                        result.residual = std::numeric_limits<T>::infinity();
-                        return result;
-                    }
-                    candidate = (result.q + step).cwiseMax(lower).cwiseMin(upper);
-                    // Residual and Jacobian together: most steps are accepted, and one kinematics pass serves both.
-                    cost.getErrorAndJacobian(candidate, rc, jc);
-                    const T candidate_value = rc.squaredNorm();
-                    if (rc.allFinite() && valueOf(candidate_value) < valueOf(value))
-                    {
-                        if (!jc.allFinite())
-                        {
-                            result.status = InverseKinematicsStatus::invalid_input;
-                            result.residual = std::numeric_limits<T>::infinity();
-                            return result;
-                        }
-                        // Gain ratio of the actual to the predicted decrease (Nielsen's damping update).
-                        T curvature = T(0);  // step^T hessian step, without a temporary
-                        for (int i = 0; i < n; ++i)
-                        {
-                            curvature += step(i) * hessian.col(i).dot(step);
-                        }
-                        const T predicted = -(T(2) * step.dot(gradient) + curvature);
-                        const T rho = valueOf(predicted) > 0 ? T((value - candidate_value) / predicted) : T(1);
-                        const T x = T(2) * rho - T(1);
-                        damping *= std::max(1.0 / 3.0, double(valueOf(T(T(1) - x * x * x))));
-                        damping = std::max(valueOf(damping), valueOf(regularisation));
-                        growth = T(2);
-                        result.q = candidate;
-                        r.swap(rc);
-                        j.swap(jc);
-                        // Far from the target a step that barely decreases the cost is at a minimum above the tolerance
-                        // (an unreachable target): min_relative_decrease_far there, min_relative_decrease near it.
-                        const bool far_now = valueOf(value) > valueOf(T(options.far_residual * options.far_residual));
-                        const T flat_fraction = far_now ? options.min_relative_decrease_far : options.min_relative_decrease;
-                        const bool flat = valueOf(T(value - candidate_value)) < valueOf(T(flat_fraction * value));
-                        value = candidate_value;
-                        accepted = true;
-                        if (flat && valueOf(T(sqrt(value))) > valueOf(options.tolerance))
-                        {
-                            result.status = InverseKinematicsStatus::stalled;
-                            ++result.iterations;
-                            result.residual = sqrt(value);
-                            return result;
-                        }
-                    }
-                    else
-                    {
-                        damping *= growth;
-                        growth *= T(2);
-                        if (valueOf(damping) > valueOf(far ? options.max_damping_far : options.max_damping))
-                        {
-                            result.status = InverseKinematicsStatus::stalled;
-                            result.residual = sqrt(value);
-                            return result;
-                        }
-                    }
+                    outcome = s.tryStep(far);
+                }
+                if (outcome == StepOutcome::ended)
+                {
+                    return std::move(s.result);
                 }
             }
-            if (valueOf(T(sqrt(value))) <= valueOf(options.tolerance))
-            {
-                result.status = InverseKinematicsStatus::converged;
-            }
-            result.residual = sqrt(value);
-            return result;
+            s.finish();
+            return std::move(s.result);
         }
 
         /// The result for input the solver rejects: status invalid_input, residual infinity, and a q within the
