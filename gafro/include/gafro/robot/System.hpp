@@ -176,7 +176,18 @@ namespace gafro
             T offset = T(0);
         };
 
+        /// Checks every joint (connection, motion, mimic) and records each child link's parent joint in parent_joint.
         void validateJoints(std::map<std::string, std::string> &parent_joint) const;
+        /// Throws the SystemError "joint 'name': problem" for the joint.
+        [[noreturn]] static void failJoint(const Joint<T> &joint, const std::string &problem);
+        /// Checks a joint's parent and child links: both set, existing, distinct, and the child without another parent joint.
+        void validateConnection(const Joint<T> &joint, const std::map<std::string, std::string> &parent_joint) const;
+        /// Checks a moving joint's axis (non-zero, finite) and limits (lower <= upper, velocity and effort >= 0).
+        void validateMotion(const Joint<T> &joint) const;
+        /// Checks a follower's mimic: a finite multiplier and offset, a master joint that exists.
+        void validateMimic(const Joint<T> &joint) const;
+        /// Checks each link's inertia, slight violations accepted unless the inertia policy is strict.
+        void validateInertias() const;
         void findRoot(const std::map<std::string, std::string> &parent_joint);
         void buildBodies();
         void resolveFollowers();

@@ -41,6 +41,13 @@ namespace gafro
             }
             return names;
         }
+
+        /// "; nearest: a, b" with the names nearest to one that does not exist, or nothing when none is near.
+        inline std::string nearestNote(const std::string &name, const std::vector<std::string> &names)
+        {
+            const std::vector<std::string> nearest = nearestNames(name, names);
+            return nearest.empty() ? std::string() : "; nearest: " + joinNames(nearest);
+        }
     }  // namespace detail
 
     template <class T>
@@ -109,6 +116,17 @@ namespace gafro
         }
         std::map<std::string, std::string> parent_joint;  // child link -> joint
         validateJoints(parent_joint);
+        validateInertias();
+        findRoot(parent_joint);
+        buildBodies();
+        resolveFollowers();
+        model_.prepare();
+        finalized_ = true;
+    }
+
+    template <class T>
+    void System<T>::validateInertias() const
+    {
         for (const Link<T> &l : links_)
         {
             try
@@ -120,96 +138,107 @@ namespace gafro
                 throw SystemError(e.what(), SystemError::Element::link, l.getName());
             }
         }
-        findRoot(parent_joint);
-        buildBodies();
-        resolveFollowers();
-        model_.prepare();
-        finalized_ = true;
     }
 
     template <class T>
     void System<T>::validateJoints(std::map<std::string, std::string> &parent_joint) const
     {
-        // For a link name that does not exist: the nearest ones, as "; nearest: a, b", or nothing.
-        const auto nearestLinks = [this](const std::string &name) {
-            const std::vector<std::string> nearest = nearestNames(name, detail::namesOf(links_));
-            return nearest.empty() ? std::string() : "; nearest: " + joinNames(nearest);
-        };
         // Joints: existing parent and child, moving joints with non-zero finite axes (setAxis normalised
         // them) and ordered limits.
         for (const Joint<T> &j : joints_)
         {
-            const std::string where = "joint '" + j.getName() + "'";
-            const auto fail = [&j, &where](const std::string &problem) { throw SystemError(where + ": " + problem, SystemError::Element::joint, j.getName()); };
-            if (j.getParentLink().empty() || j.getChildLink().empty())
-            {
-                fail("parent and child links must both be set");
-            }
-            if (!link_index_.count(j.getParentLink()))
-            {
-                fail("its parent link '" + j.getParentLink() + "' does not exist" + nearestLinks(j.getParentLink()));
-            }
-            if (!link_index_.count(j.getChildLink()))
-            {
-                fail("its child link '" + j.getChildLink() + "' does not exist" + nearestLinks(j.getChildLink()));
-            }
-            if (j.getParentLink() == j.getChildLink())
-            {
-                fail("it connects link '" + j.getParentLink() + "' to itself");
-            }
-            if (parent_joint.count(j.getChildLink()))
-            {
-                fail("link '" + j.getChildLink() + "' is already the child of joint '" + parent_joint[j.getChildLink()] + "' (a link has one parent joint)");
-            }
+            validateConnection(j, parent_joint);
             parent_joint[j.getChildLink()] = j.getName();
             if (!j.isMoving())
             {
                 continue;
             }
-            const auto &a = j.getAxis();
-            using std::isfinite;
-            const auto x = valueOf(a.x()), y = valueOf(a.y()), z = valueOf(a.z());
-            if (!isfinite(x) || !isfinite(y) || !isfinite(z) || (x == 0 && y == 0 && z == 0))
-            {
-                std::ostringstream s;
-                s << "the axis must be a non-zero finite vector, got (" << x << ", " << y << ", " << z << ")";
-                fail(s.str());
-            }
-            const JointLimits<T> &l = j.getLimits();
-            if (!(valueOf(l.lower) <= valueOf(l.upper)))
-            {
-                std::ostringstream s;
-                s << "lower limit " << valueOf(l.lower) << " is above upper limit " << valueOf(l.upper);
-                fail(s.str());
-            }
-            for (const auto &[name, value] : { std::pair<const char *, T>{ "velocity", l.velocity }, std::pair<const char *, T>{ "effort", l.effort } })
-            {
-                if (!(valueOf(value) >= 0))
-                {
-                    std::ostringstream s;
-                    s << name << " limit must be >= 0 (infinite when there is none), got " << valueOf(value);
-                    fail(s.str());
-                }
-            }
+            validateMotion(j);
             if (j.isFollower())
             {
-                const JointMimic<T> &m = *j.getMimic();
-                if (!isfinite(valueOf(m.multiplier)) || !isfinite(valueOf(m.offset)))
-                {
-                    std::ostringstream s;
-                    s << "its mimic of joint '" << m.joint << "' needs a finite multiplier and offset, got " << valueOf(m.multiplier) << " and "
-                      << valueOf(m.offset);
-                    fail(s.str());
-                }
-                if (!joint_index_.count(m.joint))
-                {
-                    fail("it mimics joint '" + m.joint + "', which does not exist" +
-                         [&] {
-                             const std::vector<std::string> nearest = nearestNames(m.joint, detail::namesOf(joints_));
-                             return nearest.empty() ? std::string() : "; nearest: " + joinNames(nearest);
-                         }());
-                }
+                validateMimic(j);
             }
+        }
+    }
+
+    template <class T>
+    void System<T>::failJoint(const Joint<T> &joint, const std::string &problem)
+    {
+        const std::string where = "joint '" + joint.getName() + "'";
+        throw SystemError(where + ": " + problem, SystemError::Element::joint, joint.getName());
+    }
+
+    template <class T>
+    void System<T>::validateConnection(const Joint<T> &j, const std::map<std::string, std::string> &parent_joint) const
+    {
+        if (j.getParentLink().empty() || j.getChildLink().empty())
+        {
+            failJoint(j, "parent and child links must both be set");
+        }
+        if (!link_index_.count(j.getParentLink()))
+        {
+            failJoint(j, "its parent link '" + j.getParentLink() + "' does not exist" + detail::nearestNote(j.getParentLink(), detail::namesOf(links_)));
+        }
+        if (!link_index_.count(j.getChildLink()))
+        {
+            failJoint(j, "its child link '" + j.getChildLink() + "' does not exist" + detail::nearestNote(j.getChildLink(), detail::namesOf(links_)));
+        }
+        if (j.getParentLink() == j.getChildLink())
+        {
+            failJoint(j, "it connects link '" + j.getParentLink() + "' to itself");
+        }
+        if (parent_joint.count(j.getChildLink()))
+        {
+            failJoint(j, "link '" + j.getChildLink() + "' is already the child of joint '" + parent_joint.at(j.getChildLink()) +
+                           "' (a link has one parent joint)");
+        }
+    }
+
+    template <class T>
+    void System<T>::validateMotion(const Joint<T> &j) const
+    {
+        const auto &a = j.getAxis();
+        using std::isfinite;
+        const auto x = valueOf(a.x()), y = valueOf(a.y()), z = valueOf(a.z());
+        if (!isfinite(x) || !isfinite(y) || !isfinite(z) || (x == 0 && y == 0 && z == 0))
+        {
+            std::ostringstream s;
+            s << "the axis must be a non-zero finite vector, got (" << x << ", " << y << ", " << z << ")";
+            failJoint(j, s.str());
+        }
+        const JointLimits<T> &l = j.getLimits();
+        if (!(valueOf(l.lower) <= valueOf(l.upper)))
+        {
+            std::ostringstream s;
+            s << "lower limit " << valueOf(l.lower) << " is above upper limit " << valueOf(l.upper);
+            failJoint(j, s.str());
+        }
+        for (const auto &[name, value] : { std::pair<const char *, T>{ "velocity", l.velocity }, std::pair<const char *, T>{ "effort", l.effort } })
+        {
+            if (!(valueOf(value) >= 0))
+            {
+                std::ostringstream s;
+                s << name << " limit must be >= 0 (infinite when there is none), got " << valueOf(value);
+                failJoint(j, s.str());
+            }
+        }
+    }
+
+    template <class T>
+    void System<T>::validateMimic(const Joint<T> &j) const
+    {
+        using std::isfinite;
+        const JointMimic<T> &m = *j.getMimic();
+        if (!isfinite(valueOf(m.multiplier)) || !isfinite(valueOf(m.offset)))
+        {
+            std::ostringstream s;
+            s << "its mimic of joint '" << m.joint << "' needs a finite multiplier and offset, got " << valueOf(m.multiplier) << " and "
+              << valueOf(m.offset);
+            failJoint(j, s.str());
+        }
+        if (!joint_index_.count(m.joint))
+        {
+            failJoint(j, "it mimics joint '" + m.joint + "', which does not exist" + detail::nearestNote(m.joint, detail::namesOf(joints_)));
         }
     }
 
