@@ -430,51 +430,35 @@ namespace gafro::detail
         }
     };
 
+    /// The per-body arrays of the articulated-body algorithm (RigidBodyModel::forwardDynamics), in base coordinates.
     template <class T, int N>
-    auto RigidBodyModel<T, N>::forwardDynamics(const Vector &q, const Vector &dq, const Vector &tau, const Eigen::Matrix<T, 3, 1> &gravity,
-                                               const BodyArray<Vector6<T>, N> *external) const -> Vector
+    struct ArticulatedBodyWorkspace
     {
-        // The articulated-body algorithm in base coordinates, about the base origin (Featherstone, Rigid Body
-        // Dynamics Algorithms, 7.3, as Pinocchio runs it): a child's articulated inertia adds to its parent's
-        // with no change of coordinates, which saves the 6x6 congruence per body that body coordinates need.
+        BodyArray<Eigen::Matrix<T, 3, 3>, N> rotation;
+        BodyArray<Eigen::Matrix<T, 3, 1>, N> position;
+        BodyArray<Pair3<T>, N> s, v, c, pa, ua, a;
+        BodyArray<BlockInertia<T>, N> ia;
+        BodyArray<T, N> d, u;
+        BodyArray<SpatialTransform<T>, N> transforms;
+    };
+
+    /// ABA, root to leaves: each body's pose, motion subspace s, velocity v, velocity-product acceleration c, rigid
+    /// inertia about the base origin (ia) and bias force pa (external wrenches taken off).
+    template <class T, int N>
+    GAFRO_ALWAYS_INLINE void articulatedVelocities(const RigidBodyModel<T, N> &model, const Eigen::Matrix<T, N, 1> &dq,
+                                                   const BodyArray<Vector6<T>, N> *external, ArticulatedBodyWorkspace<T, N> &w)
+    {
         using Vector3 = Eigen::Matrix<T, 3, 1>;
         using Matrix3 = Eigen::Matrix<T, 3, 3>;
-        const int n = size();
-        struct Workspace
-        {
-            BodyArray<Matrix3, N> rotation;
-            BodyArray<Vector3, N> position;
-            BodyArray<Pair3<T>, N> s, v, c, pa, ua, a;
-            BodyArray<BlockInertia<T>, N> ia;
-            BodyArray<T, N> d, u;
-            BodyArray<SpatialTransform<T>, N> transforms;
-        };
-        Workspace stack;
-        Workspace &w = algorithmWorkspace<N>(stack, n, [](auto &shared, int size) {
-            shared.rotation.resize(size);
-            shared.position.resize(size);
-            for (auto *x : { &shared.s, &shared.v, &shared.c, &shared.pa, &shared.ua, &shared.a })
-            {
-                x->resize(size);
-            }
-            shared.ia.resize(size);
-            shared.d.resize(size);
-            shared.u.resize(size);
-            shared.transforms.resize(size);
-        });
+        const int n = model.size();
         auto &rotation = w.rotation;
         auto &position = w.position;
-        auto &s = w.s, &v = w.v, &c = w.c, &pa = w.pa, &ua = w.ua, &a = w.a;
+        auto &s = w.s, &v = w.v, &c = w.c, &pa = w.pa;
         auto &ia = w.ia;
-        auto &d = w.d, &u = w.u;
         auto &transforms = w.transforms;
         for (int i = 0; i < n; ++i)
         {
-            transforms[i] = jointTransform(i, q(i));  // all first: see inverseDynamics
-        }
-        for (int i = 0; i < n; ++i)
-        {
-            const Body<T> &b = bodies[i];
+            const Body<T> &b = model.bodies[i];
             const SpatialTransform<T> &x = transforms[i];
             if (b.parent < 0)
             {
@@ -518,15 +502,27 @@ namespace gafro::detail
                 pa[i].bottom -= f;
             }
         }
+    }
+
+    /// ABA, leaves to root: U = IA s, D = s^T U and u = tau - s^T pA per body, each articulated inertia and bias
+    /// force passed on to the parent; throws SingularMassMatrixError at a pivot D that vanishes.
+    template <class T, int N>
+    GAFRO_ALWAYS_INLINE void articulatedInertias(const RigidBodyModel<T, N> &model, const Eigen::Matrix<T, N, 1> &tau, ArticulatedBodyWorkspace<T, N> &w)
+    {
+        using Vector3 = Eigen::Matrix<T, 3, 1>;
+        const int n = model.size();
+        auto &s = w.s, &c = w.c, &pa = w.pa, &ua = w.ua;
+        auto &ia = w.ia;
+        auto &d = w.d, &u = w.u;
         for (int i = n - 1; i >= 0; --i)
         {
-            const Body<T> &b = bodies[i];
+            const Body<T> &b = model.bodies[i];
             // U = IA S, D = S^T U, u = tau - S^T pA.
             ua[i] = ia[i] * s[i];
             d[i] = dot(s[i], ua[i]);
-            if (!(valueOf(d[i]) > valueOf(singular_pivot))) [[unlikely]]
+            if (!(valueOf(d[i]) > valueOf(model.singular_pivot))) [[unlikely]]
             {
-                throwSingularBody(bodies, i);
+                throwSingularBody(model.bodies, i);
             }
             u[i] = tau(i) - dot(s[i], pa[i]);
             if (b.parent >= 0)
@@ -547,11 +543,23 @@ namespace gafro::detail
                 pa[b.parent].bottom += pa[i].bottom + ic.bottom + bottom * u[i];
             }
         }
-        Vector ddq(n);
+    }
+
+    /// ABA, root to leaves: the joint accelerations ddq and the body accelerations a, gravity as a fictitious base
+    /// acceleration.
+    template <class T, int N>
+    GAFRO_ALWAYS_INLINE Eigen::Matrix<T, N, 1> articulatedAccelerations(const RigidBodyModel<T, N> &model, const Eigen::Matrix<T, 3, 1> &gravity,
+                                                                       ArticulatedBodyWorkspace<T, N> &w)
+    {
+        using Vector3 = Eigen::Matrix<T, 3, 1>;
+        const int n = model.size();
+        auto &s = w.s, &c = w.c, &ua = w.ua, &a = w.a;
+        auto &d = w.d, &u = w.u;
+        Eigen::Matrix<T, N, 1> ddq(n);
         const Pair3<T> base = { Vector3::Zero(), -gravity };  // gravity as a fictitious base acceleration
         for (int i = 0; i < n; ++i)
         {
-            const Body<T> &b = bodies[i];
+            const Body<T> &b = model.bodies[i];
             const Pair3<T> &parent = b.parent < 0 ? base : a[b.parent];
             Pair3<T> ai = { parent.top + c[i].top, parent.bottom + c[i].bottom };
             ddq(i) = (u[i] - dot(ua[i], ai)) / d[i];
@@ -560,6 +568,36 @@ namespace gafro::detail
             a[i] = ai;
         }
         return ddq;
+    }
+
+    template <class T, int N>
+    auto RigidBodyModel<T, N>::forwardDynamics(const Vector &q, const Vector &dq, const Vector &tau, const Eigen::Matrix<T, 3, 1> &gravity,
+                                               const BodyArray<Vector6<T>, N> *external) const -> Vector
+    {
+        // The articulated-body algorithm in base coordinates, about the base origin (Featherstone, Rigid Body
+        // Dynamics Algorithms, 7.3, as Pinocchio runs it): a child's articulated inertia adds to its parent's
+        // with no change of coordinates, which saves the 6x6 congruence per body that body coordinates need.
+        const int n = size();
+        ArticulatedBodyWorkspace<T, N> stack;
+        ArticulatedBodyWorkspace<T, N> &w = algorithmWorkspace<N>(stack, n, [](auto &shared, int size) {
+            shared.rotation.resize(size);
+            shared.position.resize(size);
+            for (auto *x : { &shared.s, &shared.v, &shared.c, &shared.pa, &shared.ua, &shared.a })
+            {
+                x->resize(size);
+            }
+            shared.ia.resize(size);
+            shared.d.resize(size);
+            shared.u.resize(size);
+            shared.transforms.resize(size);
+        });
+        for (int i = 0; i < n; ++i)
+        {
+            w.transforms[i] = jointTransform(i, q(i));  // all first: see inverseDynamics
+        }
+        articulatedVelocities<T, N>(*this, dq, external, w);
+        articulatedInertias<T, N>(*this, tau, w);
+        return articulatedAccelerations<T, N>(*this, gravity, w);
     }
 
     template <class T, int N>
