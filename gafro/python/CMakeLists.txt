@@ -42,18 +42,39 @@ if(GAFRO_HAS_URDF)
   target_link_libraries(_gafro PRIVATE gafro::urdf)
 endif()
 
+# The bindings' benchmark (benchmark/benchmark_bindings.py) times the same computations in plain C++: the extension
+# gafro._gafro_benchmark, built beside the module and not installed, so that the shipped module holds no benchmark
+# code. Its timings have the computations' flags, its glue the bindings' (below).
+add_library(_gafro_benchmark_timings OBJECT src/benchmark_timings.cpp)
+target_link_libraries(_gafro_benchmark_timings PRIVATE gafro::gafro)
+add_library(_gafro_benchmark_bindings OBJECT src/benchmark_module.cpp)
+target_link_libraries(_gafro_benchmark_bindings PRIVATE pybind11::module gafro::gafro)
+set_target_properties(_gafro_benchmark_timings _gafro_benchmark_bindings PROPERTIES
+  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+pybind11_add_module(_gafro_benchmark MODULE NO_EXTRAS $<TARGET_OBJECTS:_gafro_benchmark_timings> $<TARGET_OBJECTS:_gafro_benchmark_bindings>)
+target_link_libraries(_gafro_benchmark PRIVATE gafro::gafro)
+
 # Flags. The computations (manipulators, inverse kinematics) have the build type's flags, and -O3 -DNDEBUG when no build
 # type is chosen (a plain `cmake -S gafro -B build`). The binding units hold glue code, where size matters more than
-# speed: -Os except in Debug builds (pybind11's OPT_SIZE). The flags are recorded for the benchmark (gafro._benchmark.flags).
+# speed: -Os except in Debug builds (pybind11's OPT_SIZE). The benchmark's timings are computations, its module glue.
+# The flags are recorded for the benchmark (gafro._gafro_benchmark.flags).
+set(GAFRO_PYTHON_COMPUTATION_TARGETS _gafro_models _gafro_benchmark_timings)
+set(GAFRO_PYTHON_GLUE_TARGETS _gafro_bindings _gafro_benchmark_bindings)
 get_property(GAFRO_PYTHON_MULTI_CONFIG GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GAFRO_PYTHON_BUILD_TYPE)
 if(NOT GAFRO_PYTHON_MULTI_CONFIG AND NOT CMAKE_BUILD_TYPE)
-  target_compile_options(_gafro_models PRIVATE -O3 -DNDEBUG)
-  target_compile_options(_gafro_bindings PRIVATE -Os -DNDEBUG)
+  foreach(target IN LISTS GAFRO_PYTHON_COMPUTATION_TARGETS)
+    target_compile_options(${target} PRIVATE -O3 -DNDEBUG)
+  endforeach()
+  foreach(target IN LISTS GAFRO_PYTHON_GLUE_TARGETS)
+    target_compile_options(${target} PRIVATE -Os -DNDEBUG)
+  endforeach()
   set(GAFRO_PYTHON_MODEL_FLAGS "${CMAKE_CXX_FLAGS} -O3 -DNDEBUG (no build type: the module's default)")
   set(GAFRO_PYTHON_GLUE_FLAGS "${CMAKE_CXX_FLAGS} -Os -DNDEBUG")
 else()
-  target_compile_options(_gafro_bindings PRIVATE $<$<NOT:$<CONFIG:Debug>>:-Os>)
+  foreach(target IN LISTS GAFRO_PYTHON_GLUE_TARGETS)
+    target_compile_options(${target} PRIVATE $<$<NOT:$<CONFIG:Debug>>:-Os>)
+  endforeach()
   set(GAFRO_PYTHON_MODEL_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${GAFRO_PYTHON_BUILD_TYPE}} (build type ${CMAKE_BUILD_TYPE})")
   if(GAFRO_PYTHON_BUILD_TYPE STREQUAL "DEBUG")
     set(GAFRO_PYTHON_GLUE_FLAGS "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_DEBUG}")
@@ -66,10 +87,11 @@ string(STRIP "${GAFRO_PYTHON_GLUE_FLAGS}" GAFRO_PYTHON_GLUE_FLAGS)
 set(GAFRO_PYTHON_FLAG_TEXT "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}; computations: ${GAFRO_PYTHON_MODEL_FLAGS}; bindings: ${GAFRO_PYTHON_GLUE_FLAGS}")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/generated/gafro_python_flags.hpp"
   "// Written at configure time: the flags the module was built with.\n#define GAFRO_PYTHON_FLAGS \"${GAFRO_PYTHON_FLAG_TEXT}\"\n")
-target_include_directories(_gafro_bindings PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+target_include_directories(_gafro_benchmark_bindings PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GAFRO_PYTHON_BUILD_TYPE_UPPER)
 if(NOT GAFRO_PYTHON_BUILD_TYPE_UPPER MATCHES "DEBUG|RELWITHDEBINFO")
   pybind11_strip(_gafro)
+  pybind11_strip(_gafro_benchmark)
 endif()
 
 # Where the package directory is built and installed.
@@ -82,7 +104,7 @@ else()
     "Where `cmake --install` puts the Python package gafro, relative to the prefix")
 endif()
 set(GAFRO_PYTHON_PACKAGE_DIR "${GAFRO_PYTHON_PATH}/gafro")
-set_target_properties(_gafro PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${GAFRO_PYTHON_PACKAGE_DIR}")
+set_target_properties(_gafro _gafro_benchmark PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${GAFRO_PYTHON_PACKAGE_DIR}")
 configure_file(gafro/__init__.py "${GAFRO_PYTHON_PACKAGE_DIR}/__init__.py" COPYONLY)
 
 # Installed, the package finds the installed robot files relative to itself.
@@ -91,6 +113,7 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/installation/_installation.py"
   "# Written at configure time for the installed package: the robot files relative to this directory.\n"
   "robot_directory = \"${GAFRO_PYTHON_ROBOT_DIRECTORY}\"\n")
 # OPTIONAL: an installation of the headers alone (cmake --install before any build) does not need the module built.
+# The benchmark's module _gafro_benchmark stays in the build tree.
 install(TARGETS _gafro LIBRARY DESTINATION "${GAFRO_PYTHON_INSTALL_DIR}/gafro" OPTIONAL)
 install(FILES gafro/__init__.py "${CMAKE_CURRENT_BINARY_DIR}/installation/_installation.py" DESTINATION "${GAFRO_PYTHON_INSTALL_DIR}/gafro")
 

@@ -10,7 +10,6 @@ import os as _os
 
 from . import _gafro
 from ._gafro import *  # noqa: F401,F403
-from ._gafro import _benchmark  # noqa: F401
 from ._gafro import SystemError, RobotFileError  # noqa: F401,A004
 
 # `from gafro import *` leaves Python's own SystemError alone.

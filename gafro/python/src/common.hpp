@@ -224,6 +224,5 @@ namespace gafro_python
     void bindRobot(py::module_ &m);
     void bindManipulator(py::module_ &m);
     void bindOptimization(py::module_ &m);
-    void bindBenchmark(py::module_ &m);
 
 }  // namespace gafro_python

@@ -182,12 +182,4 @@ namespace gafro_python
     std::unique_ptr<AnyManipulator> makeFrankaEmikaRobot(const std::string &end_effector_joint);
     std::unique_ptr<AnyManipulator> makeUR5(const std::string &end_effector_joint);
 
-    /// The C++ side of the bindings' benchmark (gafro._benchmark; defined beside the Panda's instantiation): plain C++
-    /// loops, without Python, virtual calls or array conversions, timed `repeats` times; the best time per sample in ns.
-    double benchmarkMotorProduct(int count, int repeats);
-    /// getEEMotor of the Panda over n joint vectors (and toTransformationMatrix when `matrices`).
-    double benchmarkFrankaForwardKinematics(const double *q, Eigen::Index n, int repeats, bool matrices);
-    /// computeJointTorques of the Panda over n joint states.
-    double benchmarkFrankaInverseDynamics(const double *q, const double *dq, const double *ddq, Eigen::Index n, int repeats);
-
 }  // namespace gafro_python

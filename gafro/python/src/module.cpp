@@ -1,13 +1,10 @@
 // The extension module gafro._gafro: the exceptions, each part of the bindings, and the argument checks and
 // conversions every part uses.
 #include "common.hpp"
-#include "manipulator.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <unordered_map>
-
-#include <gafro_python_flags.hpp>
 
 namespace gafro_python
 {
@@ -237,45 +234,6 @@ namespace gafro_python
         throw py::value_error(std::string(argument) + ": expected a blade bitmask (0 to 31) or name ('e12'), got " + describe(value));
     }
 
-    void bindBenchmark(py::module_ &m)
-    {
-        auto b = m.def_submodule("_benchmark", "C++ timings for the bindings' benchmark, compiled with the module's flags.");
-        b.attr("flags") = GAFRO_PYTHON_FLAGS;
-        const auto rows = [](py::handle value, const char *argument) {
-            auto array = toArray(value, argument);
-            requireShape(array, { -1, 7 }, argument);
-            return array;
-        };
-        b.def(
-          "motorProduct",
-          [](int count, int repeats) {
-              py::gil_scoped_release release;
-              return benchmarkMotorProduct(count, repeats);
-          },
-          py::arg("count") = 100000, py::arg("repeats") = 5, "ns per motor * motor (a chain of products).");
-        b.def(
-          "frankaForwardKinematics",
-          [rows](py::object q, int repeats, bool matrices) {
-              const auto Q = rows(q, "Q");
-              py::gil_scoped_release release;
-              return benchmarkFrankaForwardKinematics(Q.data(), Q.shape(0), repeats, matrices);
-          },
-          py::arg("Q"), py::arg("repeats") = 5, py::arg("matrices") = false,
-          "ns per getEEMotor of the Panda over the rows of Q (matrices: and toTransformationMatrix).");
-        b.def(
-          "frankaInverseDynamics",
-          [rows](py::object q, py::object dq, py::object ddq, int repeats) {
-              const auto Q = rows(q, "Q"), DQ = rows(dq, "DQ"), DDQ = rows(ddq, "DDQ");
-              if (DQ.shape(0) != Q.shape(0) || DDQ.shape(0) != Q.shape(0))
-              {
-                  throw py::value_error("frankaInverseDynamics: Q, DQ and DDQ must have the same number of rows");
-              }
-              py::gil_scoped_release release;
-              return benchmarkFrankaInverseDynamics(Q.data(), DQ.data(), DDQ.data(), Q.shape(0), repeats);
-          },
-          py::arg("Q"), py::arg("DQ"), py::arg("DDQ"), py::arg("repeats") = 5, "ns per computeJointTorques (RNEA) of the Panda over the rows.");
-    }
-
 }  // namespace gafro_python
 
 PYBIND11_MODULE(_gafro, m)
@@ -324,5 +282,4 @@ PYBIND11_MODULE(_gafro, m)
     gafro_python::bindRobot(m);
     gafro_python::bindManipulator(m);
     gafro_python::bindOptimization(m);
-    gafro_python::bindBenchmark(m);
 }
