@@ -2,18 +2,17 @@
 
 The C++ library's classes and functions under their C++ names (Point, Motor, System, Manipulator,
 FrankaEmikaRobot, solveInverseKinematics, ...), for double, with numpy arrays in and out. C++ exceptions
-arrive with their message: ValueError for invalid arguments (SystemError is one), RuntimeError otherwise
-(RobotFileError is one).
+arrive with their message: ValueError for invalid arguments (RobotSystemError, C++'s gafro::SystemError, is one),
+RuntimeError otherwise (RobotFileError is one). No name of the package shadows a Python builtin.
 """
 
 import os as _os
 
 from . import _gafro
 from ._gafro import *  # noqa: F401,F403
-from ._gafro import SystemError, RobotFileError  # noqa: F401,A004
+from ._gafro import RobotFileError  # noqa: F401
 
-# `from gafro import *` leaves Python's own SystemError alone.
-__all__ = [name for name in dir(_gafro) if not name.startswith("_") and name != "SystemError"]
+__all__ = [name for name in dir(_gafro) if not name.startswith("_")]
 
 
 

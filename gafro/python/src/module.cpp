@@ -265,7 +265,8 @@ PYBIND11_MODULE(_gafro, m)
         }
     });
     // Registered after the translator above, so tried before it: the robot errors have Python classes of their own.
-    py::register_exception<gafro::SystemError>(m, "SystemError", PyExc_ValueError).attr("__doc__") =
+    // gafro::SystemError is RobotSystemError in Python, where SystemError is a builtin (the interpreter's internal error).
+    py::register_exception<gafro::SystemError>(m, "RobotSystemError", PyExc_ValueError).attr("__doc__") =
       "A ValueError raised by System.finalize for an invalid system, and by a System for a name it does not have; the message "
       "names the element and the problem.";
     py::register_exception<gafro::RobotFileError>(m, "RobotFileError", PyExc_RuntimeError).attr("__doc__") =

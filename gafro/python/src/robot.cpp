@@ -242,13 +242,13 @@ namespace gafro_python
                    "Registers the chain from the root to the joint named `tip_joint` under `name` (after finalize()).");
         system.def("finalize", &System::finalize,
                    "Validates the system (unique names, existing links, one root, no cycle, physical inertias, non-zero axes, lower <= upper "
-                   "limits) and prepares the algorithms; SystemError (a ValueError) naming the element and the problem.");
+                   "limits) and prepares the algorithms; RobotSystemError (a ValueError) naming the element and the problem.");
         system.def(
           "withJointsFixed",
           [](const System &s, const std::vector<std::string> &joints, py::object q) { return s.withJointsFixed(joints, toVectorX(q, s.getDoF(), "q")); },
           py::arg("joints"), py::arg("q"),
           "A finalized copy with the named moving joints fixed at their positions for q (followers of a fixed joint fixed with it). "
-          "joints: a list of names; q: joint positions, shape (dof,); SystemError for a joint that does not exist or does not move.");
+          "joints: a list of names; q: joint positions, shape (dof,); RobotSystemError for a joint that does not exist or does not move.");
         m.def(
           "holdingJointsOffChain",
           [](py::object s, const std::string &end_effector_joint) {
@@ -504,7 +504,7 @@ namespace gafro_python
                 }),
                 py::arg("system"), py::arg("end_effector_joint"),
                 "The chain of `system` (a System or a Manipulator; finalized if it is not) to the joint named `end_effector_joint`; "
-                "SystemError for an unknown joint, ValueError when the chain has no moving joint, or moving joints are off it "
+                "RobotSystemError for an unknown joint, ValueError when the chain has no moving joint, or moving joints are off it "
                 "(gafro.holdingJointsOffChain fixes them).");
         defineSystemInterface(cls, [](const Self &s) -> const gafro::System<double> & { return s.impl->system(); });
         cls.def(

@@ -44,10 +44,10 @@ namespace gafro_python
           "getJoints", [get](const Self &s) { return get(s).getJoints(); }, "Copies of the joints, in the system's order.");
         cls.def(
           "getLink", [get](const Self &s, const std::string &name) { return get(s).getLink(name); }, py::arg("name"),
-          "A copy of the link named `name`; SystemError when there is none.");
+          "A copy of the link named `name`; RobotSystemError when there is none.");
         cls.def(
           "getJoint", [get](const Self &s, const std::string &name) { return get(s).getJoint(name); }, py::arg("name"),
-          "A copy of the joint named `name`; SystemError when there is none.");
+          "A copy of the joint named `name`; RobotSystemError when there is none.");
         cls.def(
           "hasLink", [get](const Self &s, const std::string &name) { return get(s).hasLink(name); }, py::arg("name"),
           "Whether the system has a link named `name`.");

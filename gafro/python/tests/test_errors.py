@@ -1,5 +1,5 @@
 """Every error path arrives as a Python exception with C++'s message: ValueError for invalid arguments (wrong shapes
-and dtypes naming the argument, degenerate primitives, non-rigid matrices, unknown names: SystemError is a
+and dtypes naming the argument, degenerate primitives, non-rigid matrices, unknown names: RobotSystemError is a
 ValueError), RuntimeError otherwise (RobotFileError for bad robot files); never a crash."""
 
 import os
@@ -16,7 +16,7 @@ def q0(panda):
 
 
 def test_exception_classes():
-    assert issubclass(gafro.SystemError, ValueError)
+    assert issubclass(gafro.RobotSystemError, ValueError)
     assert issubclass(gafro.RobotFileError, RuntimeError)
     assert "SystemError" not in gafro.__all__  # a star import leaves Python's SystemError alone
 
@@ -201,15 +201,15 @@ def test_non_rigid_matrices(panda, matrix):
 
 
 def test_unknown_names(panda, q0):
-    with pytest.raises(gafro.SystemError, match=r"no joint 'panda_hand_tcp_joit'; nearest: panda_hand_tcp_joint"):
+    with pytest.raises(gafro.RobotSystemError, match=r"no joint 'panda_hand_tcp_joit'; nearest: panda_hand_tcp_joint"):
         gafro.FrankaEmikaRobot("panda_hand_tcp_joit")
-    with pytest.raises(gafro.SystemError, match=r"^System::getLink: no link 'nolink'"):
+    with pytest.raises(gafro.RobotSystemError, match=r"^System::getLink: no link 'nolink'"):
         panda.computeLinkMotor("nolink", q0)
-    with pytest.raises(gafro.SystemError, match=r"^System::getJoint: no joint 'x'"):
+    with pytest.raises(gafro.RobotSystemError, match=r"^System::getJoint: no joint 'x'"):
         panda.getJoint("x")
-    with pytest.raises(gafro.SystemError, match=r"no chain 'arm'"):
+    with pytest.raises(gafro.RobotSystemError, match=r"no chain 'arm'"):
         panda.getKinematicChain("arm")
-    with pytest.raises(gafro.SystemError, match=r"no joint 'tool'"):
+    with pytest.raises(gafro.RobotSystemError, match=r"no joint 'tool'"):
         gafro.Manipulator(panda, "tool")
     with pytest.raises(ValueError, match=r"^Manipulator::getJointMotor: joint index 7 is not in \[0, 7\)$"):
         panda.getJointMotor(7, q0)
@@ -261,17 +261,17 @@ def test_invalid_systems():
     system = gafro.System("s")
     system.addLink(gafro.Link("a"))
     system.addLink(gafro.Link("b"))
-    with pytest.raises(gafro.SystemError, match=r"several root links \('a', 'b'\); a system is one tree"):
+    with pytest.raises(gafro.RobotSystemError, match=r"several root links \('a', 'b'\); a system is one tree"):
         system.finalize()
-    with pytest.raises(gafro.SystemError, match=r"call finalize\(\) on system 's' first"):
+    with pytest.raises(gafro.RobotSystemError, match=r"call finalize\(\) on system 's' first"):
         system.getDoF()
-    with pytest.raises(gafro.SystemError, match=r"a link named 'a' exists already"):
+    with pytest.raises(gafro.RobotSystemError, match=r"a link named 'a' exists already"):
         system.addLink(gafro.Link("a"))
     bad = gafro.Link("heavy")
     bad.setInertia(gafro.Inertia(-1.0, [0, 0, 0], np.eye(3)))
     broken = gafro.System("broken")
     broken.addLink(bad)
-    with pytest.raises(gafro.SystemError, match="heavy"):
+    with pytest.raises(gafro.RobotSystemError, match="heavy"):
         broken.finalize()
     with pytest.raises(ValueError, match=r"^body: mass must be a finite number >= 0, got -1"):
         gafro.Inertia(-1.0, [0, 0, 0], np.eye(3)).validate("body")

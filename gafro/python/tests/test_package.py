@@ -1,6 +1,7 @@
-"""What the package exports: the shipped module holds no benchmark code (the benchmark's C++ timings are the extension
-gafro._gafro_benchmark, built beside it and not installed)."""
+"""What the package exports: no name that shadows a Python builtin, and no benchmark code in the shipped module (the
+benchmark's C++ timings are the extension gafro._gafro_benchmark, built beside it and not installed)."""
 
+import builtins
 import importlib
 import os
 
@@ -8,6 +9,15 @@ import numpy as np
 import pytest
 
 import gafro
+
+
+def test_no_exported_name_shadows_a_builtin():
+    # The module's own dunders (__doc__, __name__, ...) are every module's; any other common name would shadow a
+    # builtin under `from gafro import *` (gafro::SystemError of C++ is gafro.RobotSystemError for that reason).
+    builtin_names = {name for name in dir(builtins) if not (name.startswith("__") and name.endswith("__"))}
+    assert not set(dir(gafro)) & builtin_names
+    assert not set(gafro.__all__) & builtin_names
+    assert issubclass(gafro.RobotSystemError, ValueError) and not hasattr(gafro, "SystemError")
 
 
 def test_the_benchmark_is_no_part_of_the_shipped_module():
