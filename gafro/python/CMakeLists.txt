@@ -32,7 +32,7 @@ if(GAFRO_HAS_URDF)
 endif()
 set_target_properties(_gafro_bindings PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 # The headers of pybind11 and gafro are parsed once for all binding units.
-target_precompile_headers(_gafro_bindings PRIVATE <pybind11/numpy.h> <pybind11/pybind11.h> <pybind11/stl.h> <gafro/optimization.hpp>)
+target_precompile_headers(_gafro_bindings PRIVATE <pybind11/eigen.h> <pybind11/numpy.h> <pybind11/pybind11.h> <pybind11/stl.h> <gafro/optimization.hpp>)
 
 # The computations' objects come first on the link line: a template function that both they (-O3) and the glue (-Os)
 # instantiate is then linked from them (the linker keeps the first copy), and the kinematics run at C++ speed.

@@ -1,8 +1,13 @@
 // The shared part of the Python module's translation units: the scalar type, the conversions between Python
 // values and Eigen, the checks that turn a wrong argument into a ValueError naming it, and the functions each
 // translation unit defines. Only double is bound.
+//
+// pybind11/eigen.h converts between numpy arrays and Eigen values; every unit that passes Eigen values to or from
+// Python includes it (through this header), so that all see the same conversions. Arguments are checked first
+// (toArray, requireShape: the messages name the argument and its expected and actual shape), then converted.
 #pragma once
 
+#include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -48,73 +53,38 @@ namespace gafro_python
     Eigen::Matrix<double, R, C> toEigen(py::handle value, const char *argument)
     {
         const auto array = toArray(value, argument);
-        Eigen::Matrix<double, R, C> out;
         if constexpr (C == 1)
         {
             requireShape(array, { R }, argument);
-            for (int i = 0; i < R; ++i)
-            {
-                out(i) = array.data()[i];
-            }
         }
         else
         {
             requireShape(array, { R, C }, argument);
-            for (int i = 0; i < R; ++i)
-            {
-                for (int j = 0; j < C; ++j)
-                {
-                    out(i, j) = array.data()[i * C + j];
-                }
-            }
         }
-        return out;
+        // The shape fits (checked above, with the message that names the argument): pybind11/eigen.h copies the values.
+        return array.cast<Eigen::Matrix<double, R, C>>();
     }
 
     /// A vector of the given size (-1: any size).
     Eigen::VectorXd toVectorX(py::handle value, Eigen::Index size, const char *argument);
 
     // ------------------------------------------------------------------------------------------------
-    // Results: new arrays (row-major, as numpy users index them)
+    // Results: pybind11/eigen.h returns an Eigen value as a new numpy array that owns a copy of it
 
+    /// A result in the layout of numpy's arrays: a vector as it is (a 1-D array of shape (n,)), a matrix row-major (a
+    /// C-ordered 2-D array, as numpy creates them), evaluated from any expression. Eigen's column-major default would
+    /// return Fortran-ordered arrays; a row vector would become 1-D, so it is refused.
     template <class D>
-    py::array_t<double> toNumpy(const Eigen::MatrixBase<D> &m)
+    auto numpyOrder(const Eigen::MatrixBase<D> &m)
     {
+        static_assert(D::RowsAtCompileTime != 1 || D::ColsAtCompileTime == 1, "numpyOrder: a row vector would be returned as a 1-D array");
         if constexpr (D::ColsAtCompileTime == 1)
         {
-            py::array_t<double> out(static_cast<py::ssize_t>(m.rows()));
-            double *data = out.mutable_data();
-            for (Eigen::Index i = 0; i < m.rows(); ++i)
-            {
-                data[i] = m(i);
-            }
-            return out;
+            return Eigen::Matrix<double, D::RowsAtCompileTime, 1>(m);
         }
         else
         {
-            py::array_t<double> out({ static_cast<py::ssize_t>(m.rows()), static_cast<py::ssize_t>(m.cols()) });
-            double *data = out.mutable_data();
-            for (Eigen::Index i = 0; i < m.rows(); ++i)
-            {
-                for (Eigen::Index j = 0; j < m.cols(); ++j)
-                {
-                    data[i * m.cols() + j] = m(i, j);
-                }
-            }
-            return out;
-        }
-    }
-
-    /// Writes a matrix row-major into `out`.
-    template <class D>
-    void writeRowMajor(const Eigen::MatrixBase<D> &m, double *out)
-    {
-        for (Eigen::Index i = 0; i < m.rows(); ++i)
-        {
-            for (Eigen::Index j = 0; j < m.cols(); ++j)
-            {
-                out[i * m.cols() + j] = m(i, j);
-            }
+            return Eigen::Matrix<double, D::RowsAtCompileTime, D::ColsAtCompileTime, Eigen::RowMajor>(m);
         }
     }
 

@@ -127,7 +127,7 @@ namespace gafro_python
     {
         const auto array = toArray(value, argument);
         requireShape(array, { static_cast<py::ssize_t>(size) }, argument);
-        return Eigen::Map<const Eigen::VectorXd>(array.data(), array.shape(0));
+        return array.cast<Eigen::VectorXd>();
     }
 
     std::string number(double value)

@@ -241,7 +241,7 @@ namespace gafro_python
                                                      "The result of solveInverseKinematics: status, q, iterations, residual, restarts.");
         result.def_readonly("status", &InverseKinematicsSolution::status, "How the solve ended, an InverseKinematicsStatus.");
         result.def_property_readonly(
-          "q", [](const InverseKinematicsSolution &s) { return toNumpy(s.q); },
+          "q", [](const InverseKinematicsSolution &s) { return numpyOrder(s.q); },
           "The joint vector, shape (dof,) (within the limits, never NaN).");
         result.def_readonly("iterations", &InverseKinematicsSolution::iterations, "Iterations of all starts together.");
         result.def_readonly("residual", &InverseKinematicsSolution::residual,
@@ -256,7 +256,7 @@ namespace gafro_python
           "status", [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.status.size()), b.status.data()); },
           "The statuses as integers: int(InverseKinematicsStatus.converged), ...");
         batch.def_property_readonly(
-          "q", [](const InverseKinematicsBatch &b) { return toNumpy(b.q); }, "The joint vectors, one row per problem: shape (n, dof).");
+          "q", [](const InverseKinematicsBatch &b) { return numpyOrder(b.q); }, "The joint vectors, one row per problem: shape (n, dof).");
         batch.def_property_readonly(
           "iterations", [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.iterations.size()), b.iterations.data()); },
           "The iterations of each problem (all starts together), shape (n,).");
@@ -312,7 +312,7 @@ namespace gafro_python
               requireShape(a, { t.manipulator->dof() }, "q");
               Eigen::VectorXd error;
               t.manipulator->primitiveError(t.tool, t.target, a.data(), error, nullptr);
-              return toNumpy(error);
+              return numpyOrder(error);
           },
           py::arg("q"),
           "The residual r at q (joint positions, shape (dof,)), shape (residual_size,): a Euclidean quantity (metres, or a direction "
@@ -325,7 +325,7 @@ namespace gafro_python
               Eigen::VectorXd error;
               Eigen::MatrixXd jacobian;
               t.manipulator->primitiveError(t.tool, t.target, a.data(), error, &jacobian);
-              return toNumpy(jacobian);
+              return numpyOrder(jacobian);
           },
           py::arg("q"), "d(residual)/dq at q (shape (dof,)), analytic: shape (residual_size, dof).");
         target.def(

@@ -77,7 +77,7 @@ namespace gafro_python
                     }),
                     py::arg("vector"), "From a 3-vector (x, y, z), shape (3,), or from a multivector with these blades.");
             cls.def(
-              "toEigen", [](const X &x) { return toNumpy(x.toEigen()); }, "The 3-vector (x, y, z), shape (3,).");
+              "toEigen", [](const X &x) { return numpyOrder(x.toEigen()); }, "The 3-vector (x, y, z), shape (3,).");
         }
     }  // namespace
 
@@ -103,7 +103,7 @@ namespace gafro_python
                   py::arg("position"), "From a Euclidean position, shape (3,) (metres), or from a grade-1 multivector.");
         point.def("weight", &Point::weight, "The e0 coefficient.");
         point.def(
-          "getEuclideanPoint", [](const Point &p) { return toNumpy(p.getEuclideanPoint()); },
+          "getEuclideanPoint", [](const Point &p) { return numpyOrder(p.getEuclideanPoint()); },
           "The Euclidean position (e1, e2, e3) / weight, shape (3,); ValueError for a point at infinity.");
         point.def("withUnitWeight", &Point::withUnitWeight, "The point divided by its weight; ValueError for a point at infinity.");
         point.def("euclideanScale", &Point::euclideanScale,
@@ -126,7 +126,7 @@ namespace gafro_python
           "getPoints", [](const PointPair &pp) { return py::make_tuple(pp.getPoints().first, pp.getPoints().second); },
           "The two points, each of unit weight (for P1 ^ P2 the first is P1); ValueError when degenerate or imaginary.");
         pair.def(
-          "getCenter", [](const PointPair &pp) { return toNumpy(pp.getCenter()); }, "The midpoint of the two points, shape (3,).");
+          "getCenter", [](const PointPair &pp) { return numpyOrder(pp.getCenter()); }, "The midpoint of the two points, shape (3,).");
         pair.def("getSquaredRadius", &PointPair::getSquaredRadius,
                  "PP^2 / (ei _| PP)^2: half the distance of the points squared; negative for an imaginary pair.");
         pair.def("getRadius", &PointPair::getRadius, "Half the distance of the points (metres); ValueError for an imaginary pair.");
@@ -149,13 +149,13 @@ namespace gafro_python
           py::arg("point"), py::arg("direction"),
           "The unit-weight line through a point along a direction (normalised; not zero). point, direction: shape (3,).");
         line.def(
-          "getDirection", [](const Line &l) { return toNumpy(l.getDirection()); },
+          "getDirection", [](const Line &l) { return numpyOrder(l.getDirection()); },
           "The unit direction from the first point towards the second, shape (3,); ValueError when degenerate.");
         line.def(
-          "getMoment", [](const Line &l) { return toNumpy(l.getMoment()); },
+          "getMoment", [](const Line &l) { return numpyOrder(l.getMoment()); },
           "The moment a x d of the unit-direction line for any point a on it (Pluecker coordinates), shape (3,).");
         line.def(
-          "getClosestPointToOrigin", [](const Line &l) { return toNumpy(l.getClosestPointToOrigin()); },
+          "getClosestPointToOrigin", [](const Line &l) { return numpyOrder(l.getClosestPointToOrigin()); },
           "The point of the line closest to the origin, d x m, shape (3,).");
 
         auto circle = defineMultivectorClass<Circle>(m, "Circle",
@@ -182,12 +182,12 @@ namespace gafro_python
           "The circle of centre `center` (shape (3,)) in the plane through it with the normal `normal` (shape (3,), normalised; not "
           "zero), oriented by the right-hand rule about the normal, of squared radius `squared_radius` (negative: an imaginary circle).");
         circle.def(
-          "getCenter", [](const Circle &c) { return toNumpy(c.getCenter()); }, "The centre, shape (3,); ValueError for a flat circle (collinear points).");
+          "getCenter", [](const Circle &c) { return numpyOrder(c.getCenter()); }, "The centre, shape (3,); ValueError for a flat circle (collinear points).");
         circle.def("getSquaredRadius", &Circle::getSquaredRadius, "The signed squared radius (negative for an imaginary circle).");
         circle.def("getRadius", &Circle::getRadius, "The radius (metres); ValueError for a flat or imaginary circle.");
         circle.def("getPlane", &Circle::getPlane, "The carrier plane C ^ ei.");
         circle.def(
-          "getNormal", [](const Circle &c) { return toNumpy(c.getNormal()); },
+          "getNormal", [](const Circle &c) { return numpyOrder(c.getNormal()); },
           "The unit normal of the circle's plane, its orientation, shape (3,): Circle(p1, p2, p3) has the normal of (p2 - p1) x (p3 - p1).");
 
         auto plane = defineMultivectorClass<Plane>(m, "Plane",
@@ -210,7 +210,7 @@ namespace gafro_python
           "The plane {x : n.x = distance} for a unit normal n (shape (3,)) and a distance (metres).");
         plane.def("getDual", &Plane::getDual, "The dual E* = -w (n + delta ei), a grade-1 element with the blades of a Point.");
         plane.def(
-          "getNormal", [](const Plane &p) { return toNumpy(p.getNormal()); },
+          "getNormal", [](const Plane &p) { return numpyOrder(p.getNormal()); },
           "The unit normal, along (x2 - x1) x (x3 - x1) for the plane through x1, x2, x3, shape (3,); ValueError when degenerate.");
         plane.def("getDistance", &Plane::getDistance, "The signed distance from the origin along the normal (metres).");
 
@@ -239,7 +239,7 @@ namespace gafro_python
           "express.");
         sphere.def("getDual", &Sphere::getDual, "The dual sphere S*, a grade-1 element (the blades of a Point).");
         sphere.def(
-          "getCenter", [](const Sphere &s) { return toNumpy(s.getCenter()); }, "The centre, shape (3,); ValueError for a flat sphere (coplanar points).");
+          "getCenter", [](const Sphere &s) { return numpyOrder(s.getCenter()); }, "The centre, shape (3,); ValueError for a flat sphere (coplanar points).");
         sphere.def("getSquaredRadius", &Sphere::getSquaredRadius, "The signed squared radius (negative for an imaginary sphere).");
         sphere.def("getRadius", &Sphere::getRadius, "The radius (metres); ValueError for a flat or imaginary sphere.");
     }

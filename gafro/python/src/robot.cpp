@@ -83,17 +83,17 @@ namespace gafro_python
                     "centre of mass in body axes, shape (3, 3) (kg m^2).");
         inertia.def("mass", &Inertia::mass, "The mass (kg).");
         inertia.def(
-          "centerOfMass", [](const Inertia &i) { return toNumpy(i.centerOfMass()); }, "The centre of mass c in the body frame, shape (3,) (metres).");
+          "centerOfMass", [](const Inertia &i) { return numpyOrder(i.centerOfMass()); }, "The centre of mass c in the body frame, shape (3,) (metres).");
         inertia.def(
-          "tensorAboutCenterOfMass", [](const Inertia &i) { return toNumpy(i.tensorAboutCenterOfMass()); },
+          "tensorAboutCenterOfMass", [](const Inertia &i) { return numpyOrder(i.tensorAboutCenterOfMass()); },
           "The inertia tensor I_c about the centre of mass, in body axes, shape (3, 3) (kg m^2).");
         inertia.def(
-          "tensorAboutOrigin", [](const Inertia &i) { return toNumpy(i.tensorAboutOrigin()); },
+          "tensorAboutOrigin", [](const Inertia &i) { return numpyOrder(i.tensorAboutOrigin()); },
           "The tensor about the frame origin, I_c + m (|c|^2 1 - c c^T), shape (3, 3).");
         inertia.def("transformed", &Inertia::transformed, py::arg("pose"),
                     "The same body described in the frame in which `pose` (a Motor) is this body frame's pose.");
         inertia.def(
-          "spatialMatrix", [](const Inertia &i) { return toNumpy(i.spatialMatrix()); },
+          "spatialMatrix", [](const Inertia &i) { return numpyOrder(i.spatialMatrix()); },
           "The spatial inertia about the frame origin, acting on (angular, linear) velocities, shape (6, 6).");
         inertia.def("validate", &Inertia::validate, py::arg("owner"), py::arg("accept_slight") = false,
                     "ValueError naming `owner` (a str) when the mass is negative or not finite, the tensor not symmetric, not positive "
@@ -155,7 +155,7 @@ namespace gafro_python
           "Sets the axis in the joint frame, shape (3,), stored normalised (a zero or non-finite axis is stored as given, and "
           "System.finalize rejects it).");
         joint.def(
-          "getAxis", [](const Joint &j) { return toNumpy(j.getAxis()); }, "The unit axis in the joint frame, shape (3,).");
+          "getAxis", [](const Joint &j) { return numpyOrder(j.getAxis()); }, "The unit axis in the joint frame, shape (3,).");
         joint.def("setLimits", &Joint::setLimits, py::arg("limits"), "Sets the JointLimits.");
         joint.def("getLimits", &Joint::getLimits, "The JointLimits.");
         joint.def(
@@ -264,7 +264,7 @@ namespace gafro_python
           "computeJointTorques",
           [](const System &s, py::object q, py::object dq, py::object ddq, py::object gravity, py::object wrenches) {
               const auto n = s.getDoF();
-              return toNumpy(s.computeJointTorques(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(ddq, n, "ddq"), toGravity(gravity),
+              return numpyOrder(s.computeJointTorques(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(ddq, n, "ddq"), toGravity(gravity),
                                                    toWrenches(wrenches)));
           },
           py::arg("q"), py::arg("dq"), py::arg("ddq"), py::arg("gravity") = py::none(), py::arg("wrenches") = py::none(),
@@ -275,14 +275,14 @@ namespace gafro_python
           "computeJointAccelerations",
           [](const System &s, py::object q, py::object dq, py::object tau, py::object gravity, py::object wrenches) {
               const auto n = s.getDoF();
-              return toNumpy(s.computeJointAccelerations(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(tau, n, "tau"),
+              return numpyOrder(s.computeJointAccelerations(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(tau, n, "tau"),
                                                          toGravity(gravity), toWrenches(wrenches)));
           },
           py::arg("q"), py::arg("dq"), py::arg("tau"), py::arg("gravity") = py::none(), py::arg("wrenches") = py::none(),
           "Forward dynamics (articulated-body algorithm): the joint accelerations, shape (dof,). q, dq, tau: shape (dof,); gravity "
           "and wrenches as for computeJointTorques. SingularMassMatrixError when a joint moves a body without inertia.");
         system.def(
-          "getMassMatrix", [](const System &s, py::object q) { return toNumpy(s.getMassMatrix(toVectorX(q, s.getDoF(), "q"))); }, py::arg("q"),
+          "getMassMatrix", [](const System &s, py::object q) { return numpyOrder(s.getMassMatrix(toVectorX(q, s.getDoF(), "q"))); }, py::arg("q"),
           "The joint-space inertia matrix (CRBA), shape (dof, dof). q: joint positions, shape (dof,).");
         system.def(
           "computeJointTorquesBatch",
@@ -317,7 +317,8 @@ namespace gafro_python
               py::gil_scoped_release release;
               for (py::ssize_t k = 0; k < n; ++k)
               {
-                  writeRowMajor(s.getMassMatrix(Eigen::Map<const Eigen::VectorXd>(Q.data() + k * dof, dof)), o + k * dof * dof);
+                  Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(o + k * dof * dof, dof, dof) =
+                    s.getMassMatrix(Eigen::Map<const Eigen::VectorXd>(Q.data() + k * dof, dof));
               }
               return out;
           },
@@ -512,10 +513,10 @@ namespace gafro_python
         cls.def(
           "getEEJoint", [](const Self &s) { return s.impl->endEffectorJoint(); }, "The name of the end-effector joint.");
         cls.def(
-          "getJointLimitsMin", [](const Self &s) { return toNumpy(Eigen::Map<const Eigen::VectorXd>(s.impl->limitsMin(), s.impl->dof())); },
+          "getJointLimitsMin", [](const Self &s) { return numpyOrder(Eigen::Map<const Eigen::VectorXd>(s.impl->limitsMin(), s.impl->dof())); },
           "The lower position limits of the joints, shape (dof,) (radians or metres; -inf where there is none).");
         cls.def(
-          "getJointLimitsMax", [](const Self &s) { return toNumpy(Eigen::Map<const Eigen::VectorXd>(s.impl->limitsMax(), s.impl->dof())); },
+          "getJointLimitsMax", [](const Self &s) { return numpyOrder(Eigen::Map<const Eigen::VectorXd>(s.impl->limitsMax(), s.impl->dof())); },
           "The upper position limits of the joints, shape (dof,) (radians or metres; inf where there is none).");
         cls.def(
           "getRandomConfiguration",
@@ -595,8 +596,10 @@ namespace gafro_python
                       throw py::value_error("computeJointTorques: give end_effector_wrench or wrenches, not both");
                   }
                   const auto n = m.dof();
-                  return toNumpy(m.system().computeJointTorques(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(ddq, n, "ddq"),
-                                                                toGravity(gravity), toWrenches(wrenches)));
+                  const Eigen::VectorXd tau = m.system().computeJointTorques(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(ddq, n, "ddq"),
+                                                                             toGravity(gravity), toWrenches(wrenches));
+                  // A new array on either path; here pybind11/eigen.h makes it of the System's result.
+                  return py::cast(numpyOrder(tau));
               }
               const auto a = joints(m, q, "q"), b = joints(m, dq, "dq"), c = joints(m, ddq, "ddq");
               gafro::Wrench<double> storage;
@@ -623,8 +626,10 @@ namespace gafro_python
                       throw py::value_error("computeJointAccelerations: give end_effector_wrench or wrenches, not both");
                   }
                   const auto n = m.dof();
-                  return toNumpy(m.system().computeJointAccelerations(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(tau, n, "tau"),
-                                                                      toGravity(gravity), toWrenches(wrenches)));
+                  const Eigen::VectorXd ddq = m.system().computeJointAccelerations(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"),
+                                                                                   toVectorX(tau, n, "tau"), toGravity(gravity), toWrenches(wrenches));
+                  // A new array on either path; here pybind11/eigen.h makes it of the System's result.
+                  return py::cast(numpyOrder(ddq));
               }
               const auto a = joints(m, q, "q"), b = joints(m, dq, "dq"), c = joints(m, tau, "tau");
               gafro::Wrench<double> storage;

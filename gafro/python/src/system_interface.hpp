@@ -25,13 +25,13 @@ namespace gafro_python
           "getMovingJointPositions",
           [get](const Self &s, py::object q) {
               const auto &system = get(s);
-              return toNumpy(system.getMovingJointPositions(toVectorX(q, system.getDoF(), "q")));
+              return numpyOrder(system.getMovingJointPositions(toVectorX(q, system.getDoF(), "q")));
           },
           py::arg("q"),
           "The positions of every moving joint (followers at multiplier * q_master + offset) for the independent q (shape (dof,)), in "
           "the order of getMovingJointNames().");
         cls.def(
-          "getCouplingMatrix", [get](const Self &s) { return toNumpy(get(s).getCouplingMatrix()); },
+          "getCouplingMatrix", [get](const Self &s) { return numpyOrder(get(s).getCouplingMatrix()); },
           "G, shape (len(getMovingJointNames()), dof): the velocities of all moving joints are G dq.");
         cls.def(
           "hasFollowers", [get](const Self &s) { return get(s).hasFollowers(); }, "Whether some moving joint follows another (mimic).");

@@ -173,11 +173,11 @@ namespace gafro_python
           "quaternion",
           [](const Rotor &r) {
               const Eigen::Quaterniond q = r.quaternion();
-              return toNumpy(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()));
+              return numpyOrder(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z()));
           },
           "The quaternion (w, x, y, z).");
         rotor.def(
-          "toRotationMatrix", [](const Rotor &r) { return toNumpy(r.toRotationMatrix()); }, "The rotation matrix, shape (3, 3).");
+          "toRotationMatrix", [](const Rotor &r) { return numpyOrder(r.toRotationMatrix()); }, "The rotation matrix, shape (3, 3).");
 
         // Translator
         auto translator = defineMultivectorClass<Translator>(m, "Translator", "T = 1 - 0.5 t ei: the translation by +t.", &translatorRepresentation);
@@ -204,7 +204,7 @@ namespace gafro_python
           "exp(-0.5 t ei) = 1 - 0.5 t ei. generator: a Translator.Generator or the translation t, shape (3,) (metres).");
         translator.def("log", &Translator::log, "The translation t, as a Translator.Generator.");
         translator.def(
-          "getTranslation", [](const Translator &t) { return toNumpy(t.getTranslation()); }, "The translation t, shape (3,) (metres).");
+          "getTranslation", [](const Translator &t) { return numpyOrder(t.getTranslation()); }, "The translation t, shape (3,) (metres).");
 
         // Motor
         auto motor = defineMultivectorClass<Motor>(m, "Motor",
@@ -239,9 +239,9 @@ namespace gafro_python
         motor.def("getRotor", &Motor::getRotor, "The rotor R of M = T R.");
         motor.def("getTranslator", &Motor::getTranslator, "The translator T of M = T R.");
         motor.def(
-          "getTranslation", [](const Motor &mo) { return toNumpy(mo.getTranslation()); }, "The translation, shape (3,) (metres).");
+          "getTranslation", [](const Motor &mo) { return numpyOrder(mo.getTranslation()); }, "The translation, shape (3,) (metres).");
         motor.def(
-          "toTransformationMatrix", [](const Motor &mo) { return toNumpy(mo.toTransformationMatrix()); },
+          "toTransformationMatrix", [](const Motor &mo) { return numpyOrder(mo.toTransformationMatrix()); },
           "The homogeneous transformation matrix, shape (4, 4).");
         motor.def_static(
           "exp", [](py::object generator) { return Motor::exp(toGenerator<Motor::Generator>(generator, "generator")); }, py::arg("generator"),
@@ -249,17 +249,17 @@ namespace gafro_python
           "motion of the twist with angular part (g23, -g13, g12) (radians) and linear part (g1i, g2i, g3i) (metres).");
         motor.def("log", &Motor::log, "The generator g with exp(g) = M (rotation angle in [0, pi]); ValueError when M is no motion.");
         motor.def_static(
-          "expJacobian", [](py::object generator) { return toNumpy(Motor::expJacobian(toGenerator<Motor::Generator>(generator, "generator"))); },
+          "expJacobian", [](py::object generator) { return numpyOrder(Motor::expJacobian(toGenerator<Motor::Generator>(generator, "generator"))); },
           py::arg("generator"),
           "The right Jacobian J of exp, shape (6, 6): exp(g + d) = exp(g) * exp(J d) to first order in d. generator: a Motor.Generator or "
           "shape (6,).");
         motor.def(
-          "logJacobian", [](const Motor &mo) { return toNumpy(mo.logJacobian()); },
+          "logJacobian", [](const Motor &mo) { return numpyOrder(mo.logJacobian()); },
           "The Jacobian J of log under right perturbation, shape (6, 6): log(M * exp(d)) = log(M) + J d to first order; the inverse of "
           "expJacobian(log()).");
         // Motor.logJacobian(generator), C++'s static overload, called on the class.
         motor.def(
-          "logJacobian", [](const Motor::Generator &g) { return toNumpy(Motor::logJacobian(g)); },
+          "logJacobian", [](const Motor::Generator &g) { return numpyOrder(Motor::logJacobian(g)); },
           "Motor.logJacobian(generator): the same from a motor's log() (a Motor.Generator), when the caller has it already; shape (6, 6).");
         motor.def("projected", &Motor::projected,
                   "The unit motor nearest to this one (M ~M = 1: the rotor part scaled to unit norm, the dual part projected); ValueError "
@@ -309,13 +309,13 @@ namespace gafro_python
           "fromEigen", [](py::object wv) { return Twist::fromEigen(toEigen<6>(wv, "angular_linear")); }, py::arg("angular_linear"),
           "From (w, v), angular first, shape (6,).");
         twist.def(
-          "angular", [](const Twist &t) { return toNumpy(t.angular()); }, "The angular velocity w, shape (3,).");
+          "angular", [](const Twist &t) { return numpyOrder(t.angular()); }, "The angular velocity w, shape (3,).");
         twist.def(
-          "linear", [](const Twist &t) { return toNumpy(t.linear()); }, "The linear velocity v of the point at the frame origin, shape (3,).");
+          "linear", [](const Twist &t) { return numpyOrder(t.linear()); }, "The linear velocity v of the point at the frame origin, shape (3,).");
         twist.def(
-          "toEigen", [](const Twist &t) { return toNumpy(t.toEigen()); }, "(w, v), angular first, shape (6,).");
+          "toEigen", [](const Twist &t) { return numpyOrder(t.toEigen()); }, "(w, v), angular first, shape (6,).");
         twist.def(
-          "toLinearAngular", [](const Twist &t) { return toNumpy(t.toLinearAngular()); },
+          "toLinearAngular", [](const Twist &t) { return numpyOrder(t.toLinearAngular()); },
           "(v, w), shape (6,): the order of KDL::Twist and geometry_msgs/Twist.");
 
         auto wrench = defineMultivectorClass<Wrench>(m, "Wrench",
@@ -330,13 +330,13 @@ namespace gafro_python
           "fromEigen", [](py::object nf) { return Wrench::fromEigen(toEigen<6>(nf, "torque_force")); }, py::arg("torque_force"),
           "From (n, f), torque first, shape (6,).");
         wrench.def(
-          "torque", [](const Wrench &w) { return toNumpy(w.torque()); }, "The torque n about the frame origin, shape (3,).");
+          "torque", [](const Wrench &w) { return numpyOrder(w.torque()); }, "The torque n about the frame origin, shape (3,).");
         wrench.def(
-          "force", [](const Wrench &w) { return toNumpy(w.force()); }, "The force f, shape (3,).");
+          "force", [](const Wrench &w) { return numpyOrder(w.force()); }, "The force f, shape (3,).");
         wrench.def(
-          "toEigen", [](const Wrench &w) { return toNumpy(w.toEigen()); }, "(n, f), torque first, shape (6,).");
+          "toEigen", [](const Wrench &w) { return numpyOrder(w.toEigen()); }, "(n, f), torque first, shape (6,).");
         wrench.def(
-          "toLinearAngular", [](const Wrench &w) { return toNumpy(w.toLinearAngular()); },
+          "toLinearAngular", [](const Wrench &w) { return numpyOrder(w.toLinearAngular()); },
           "(f, n), shape (6,): the order of KDL::Wrench and geometry_msgs/Wrench.");
         wrench.def("expressedIn", &Wrench::expressedIn, py::arg("frame"),
                    "The same wrench expressed in the frame whose pose (a Motor, in the current frame) is `frame`: the torque is taken "
@@ -346,11 +346,11 @@ namespace gafro_python
         py::class_<Screw> screw(m, "ScrewLayout",
                                 "The layout (e12, e13, e23, e1i, e2i, e3i) of screws: angular w as (wz, -wy, wx), then linear v.");
         screw.def_static(
-          "dual", [](py::object v) { return toNumpy(Screw::dual(toEigen<3>(v, "v"))); }, py::arg("v"),
+          "dual", [](py::object v) { return numpyOrder(Screw::dual(toEigen<3>(v, "v"))); }, py::arg("v"),
           "(e12, e13, e23) of a 3-vector, or the 3-vector of (e12, e13, e23): (v2, -v1, v0). v: shape (3,); returns shape (3,).");
         screw.def_static(
           "coefficients",
-          [](py::object angular, py::object linear) { return toNumpy(Screw::coefficients(toEigen<3>(angular, "angular"), toEigen<3>(linear, "linear"))); },
+          [](py::object angular, py::object linear) { return numpyOrder(Screw::coefficients(toEigen<3>(angular, "angular"), toEigen<3>(linear, "linear"))); },
           py::arg("angular"), py::arg("linear"),
           "The six coefficients (e12, e13, e23, e1i, e2i, e3i), shape (6,), of the screw with angular part w and linear part v (each "
           "shape (3,)).");
@@ -362,7 +362,8 @@ namespace gafro_python
               const double *g = a.data();
               if (n == 0)
               {
-                  return toNumpy(Eigen::Vector3d(g[2], -g[1], g[0]));
+                  const double w[3] = { g[2], -g[1], g[0] };
+                  return py::array_t<double>(3, w);
               }
               py::array_t<double> out({ py::ssize_t(3), n });
               for (py::ssize_t j = 0; j < n; ++j)
@@ -382,7 +383,7 @@ namespace gafro_python
               const double *g = a.data();
               if (n == 0)
               {
-                  return toNumpy(Eigen::Vector3d(g[3], g[4], g[5]));
+                  return py::array_t<double>(3, g + 3);
               }
               py::array_t<double> out({ py::ssize_t(3), n });
               for (py::ssize_t j = 0; j < n; ++j)
