@@ -11,12 +11,23 @@ set(GAFRO_PYTHON_MODEL_SOURCES
   src/manipulator_ur5_panda.cpp
   src/inverse_kinematics_run_time_size.cpp
   src/inverse_kinematics_ur5_panda.cpp)
+# The binding units, one area each (bindings.hpp lists them in the order module.cpp binds them).
 set(GAFRO_PYTHON_BINDING_SOURCES
   src/module.cpp
+  src/conversions.cpp
+  src/errors.cpp
   src/algebra.cpp
+  src/multivector_interface.cpp
   src/primitives.cpp
   src/versors.cpp
-  src/robot.cpp
+  src/screws.cpp
+  src/incidence.cpp
+  src/system_structure.cpp
+  src/system_dynamics.cpp
+  src/robot_files.cpp
+  src/manipulator_class.cpp
+  src/manipulator_kinematics.cpp
+  src/manipulator_dynamics.cpp
   src/optimization.cpp)
 
 add_library(_gafro_models OBJECT ${GAFRO_PYTHON_MODEL_SOURCES})

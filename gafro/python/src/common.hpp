@@ -1,6 +1,6 @@
 // The shared part of the Python module's translation units: the scalar type, the conversions between Python
-// values and Eigen, the checks that turn a wrong argument into a ValueError naming it, and the functions each
-// translation unit defines. Only double is bound.
+// values and Eigen, the checks that turn a wrong argument into a ValueError naming it, and the interface of the
+// algebra types (bindings.hpp lists the areas). Only double is bound.
 //
 // pybind11/eigen.h converts between numpy arrays and Eigen values; every unit that passes Eigen values to or from
 // Python includes it (through this header), so that all see the same conversions. Arguments are checked first
@@ -152,9 +152,9 @@ namespace gafro_python
     /// The value as a general multivector when it is one of the bound algebra types; else empty.
     std::optional<Full> asFull(py::handle value);
 
-    /// Defines the interface every algebra class shares (compiled once, in algebra.cpp): vector() (a numpy view),
-    /// fromVector, bladeList, get/set and indexing by blade, reverse, inverse, dual, grade, norms, normalized,
-    /// the products with every other bound type and with numbers, repr, str and pickling.
+    /// Defines the interface every algebra class shares (compiled once, in multivector_interface.cpp): vector() (a
+    /// numpy view), fromVector, bladeList, get/set and indexing by blade, reverse, inverse, dual, grade, norms,
+    /// normalized, the products with every other bound type and with numbers, repr, str and pickling.
     void defineMultivectorInterface(py::handle cls, const AlgebraType &type);
 
     /// Defines apply(X) = V X ~V for every bound X on a versor class (through the general multivector; the types
@@ -183,16 +183,5 @@ namespace gafro_python
     Full dualOf(const Full &x);
     /// The part of grade g (0 to 5).
     Full gradePart(const Full &x, int g);
-
-    // ------------------------------------------------------------------------------------------------
-    // The translation units
-
-    void bindAlgebra(py::module_ &m);
-    void bindPrimitives(py::module_ &m);
-    void bindVersors(py::module_ &m);
-    void bindIncidence(py::module_ &m);
-    void bindRobot(py::module_ &m);
-    void bindManipulator(py::module_ &m);
-    void bindOptimization(py::module_ &m);
 
 }  // namespace gafro_python

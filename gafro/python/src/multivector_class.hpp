@@ -67,4 +67,22 @@ namespace gafro_python
         return fallback(value);
     }
 
+    /// A generator argument (versors.cpp, screws.cpp): the generator type itself, a multivector with its blades, or its
+    /// coefficients as an array.
+    template <class G>
+    G toGenerator(py::handle value, const char *argument)
+    {
+        if (py::isinstance<G>(value))
+        {
+            return py::cast<const G &>(value);
+        }
+        if (const auto full = asFull(value))
+        {
+            return fromFull<G>(*full, argument);
+        }
+        G g;
+        g.vector() = toEigen<G::size>(value, argument);
+        return g;
+    }
+
 }  // namespace gafro_python

@@ -1,5 +1,5 @@
 // The read-only interface of a System, shared by the Python classes System and Manipulator (a Manipulator is a
-// System in C++; in Python it offers the same calls).
+// System in C++; in Python it offers the same calls), and the conversions of arguments the robot areas share.
 #pragma once
 
 #include "common.hpp"
@@ -7,9 +7,9 @@
 
 namespace gafro_python
 {
-    /// Defines the System calls on `cls`; `get(self)` gives the System.
+    /// The System's structure on `cls`: names, joints, links, flags and chains; `get(self)` gives the System.
     template <class Cls, class Get>
-    void defineSystemInterface(Cls &cls, Get get)
+    void defineSystemQueries(Cls &cls, Get get)
     {
         using Self = typename Cls::type;
         cls.def(
@@ -21,18 +21,6 @@ namespace gafro_python
         cls.def(
           "getMovingJointNames", [get](const Self &s) { return get(s).getMovingJointNames(); },
           "Every moving joint, followers (mimic joints) included: the order of getMovingJointPositions.");
-        cls.def(
-          "getMovingJointPositions",
-          [get](const Self &s, py::object q) {
-              const auto &system = get(s);
-              return numpyOrder(system.getMovingJointPositions(toVectorX(q, system.getDoF(), "q")));
-          },
-          py::arg("q"),
-          "The positions of every moving joint (followers at multiplier * q_master + offset) for the independent q (shape (dof,)), in "
-          "the order of getMovingJointNames().");
-        cls.def(
-          "getCouplingMatrix", [get](const Self &s) { return numpyOrder(get(s).getCouplingMatrix()); },
-          "G, shape (len(getMovingJointNames()), dof): the velocities of all moving joints are G dq.");
         cls.def(
           "hasFollowers", [get](const Self &s) { return get(s).hasFollowers(); }, "Whether some moving joint follows another (mimic).");
         cls.def(
@@ -61,6 +49,26 @@ namespace gafro_python
         cls.def(
           "getKinematicChain", [get](const Self &s, const std::string &name) { return get(s).getKinematicChain(name); }, py::arg("name"),
           "The KinematicChain registered under `name` (addKinematicChain).");
+    }
+
+    /// The System's kinematics on `cls`: the positions of all moving joints, the coupling of followers, the poses of
+    /// links; `get(self)` gives the System.
+    template <class Cls, class Get>
+    void defineSystemKinematics(Cls &cls, Get get)
+    {
+        using Self = typename Cls::type;
+        cls.def(
+          "getMovingJointPositions",
+          [get](const Self &s, py::object q) {
+              const auto &system = get(s);
+              return numpyOrder(system.getMovingJointPositions(toVectorX(q, system.getDoF(), "q")));
+          },
+          py::arg("q"),
+          "The positions of every moving joint (followers at multiplier * q_master + offset) for the independent q (shape (dof,)), in "
+          "the order of getMovingJointNames().");
+        cls.def(
+          "getCouplingMatrix", [get](const Self &s) { return numpyOrder(get(s).getCouplingMatrix()); },
+          "G, shape (len(getMovingJointNames()), dof): the velocities of all moving joints are G dq.");
         cls.def(
           "computeLinkMotor",
           [get](const Self &s, const std::string &link, py::object q) {
@@ -85,6 +93,14 @@ namespace gafro_python
           py::arg("link"),
           "(body, pose): the moving body the link named `link` belongs to (an int; -1: the fixed base) and its pose (a Motor) in that "
           "body's frame.");
+    }
+
+    /// Defines the System calls on `cls` (a System's or a Manipulator's class); `get(self)` gives the System.
+    template <class Cls, class Get>
+    void defineSystemInterface(Cls &cls, Get get)
+    {
+        defineSystemQueries(cls, get);
+        defineSystemKinematics(cls, get);
     }
 
     /// A System, or the System of a Manipulator; a TypeError naming `argument` otherwise.
@@ -150,6 +166,35 @@ namespace gafro_python
             return Eigen::Vector3d(0, 0, -9.81);
         }
         return toEigen<3>(gravity, "gravity");
+    }
+
+    /// A joint vector of the manipulator's size, as an array that stays alive while its data is used.
+    inline py::array_t<double, py::array::c_style> jointArgument(const AnyManipulator &m, py::handle value, const char *argument)
+    {
+        auto array = toArray(value, argument);
+        requireShape(array, { m.dof() }, argument);
+        return array;
+    }
+
+    /// A new (rows, cols) array for a result the manipulator writes.
+    inline py::array_t<double> matrixResult(py::ssize_t rows, py::ssize_t cols)
+    {
+        return py::array_t<double>({ rows, cols });
+    }
+
+    /// A batch function over rows of Q: `shape` is the shape of one result, `f(q, n, out)` fills them.
+    template <class F>
+    py::array_t<double> manipulatorBatch(const AnyManipulator &m, py::handle q, std::vector<py::ssize_t> shape, F f)
+    {
+        const auto Q = toBatch(q, m.dof(), "Q");
+        shape.insert(shape.begin(), Q.shape(0));
+        py::array_t<double> out(shape);
+        double *o = out.mutable_data();
+        {
+            py::gil_scoped_release release;
+            f(Q.data(), static_cast<Eigen::Index>(Q.shape(0)), o);
+        }
+        return out;
     }
 
 }  // namespace gafro_python
