@@ -47,7 +47,7 @@ def main():
     numpy_robot = NumpyRobot(panda.getSystem(), panda.getEEJoint())
 
     # The numpy implementations compute what gafro computes.
-    fk_difference = np.abs(numpy_robot.forward_kinematics(Q[:100]) - panda.getEEMotors(Q[:100])).max()
+    fk_difference = np.abs(numpy_robot.forward_kinematics(Q[:100]) - panda.getEEMotorBatch(Q[:100])).max()
     rnea_difference = np.abs(numpy_robot.inverse_dynamics(Q[:100], DQ[:100], DDQ[:100]) - panda.computeJointTorquesBatch(Q[:100], DQ[:100], DDQ[:100])).max()
 
     rows = []
@@ -68,13 +68,13 @@ def main():
     rows.append(("Franka FK, getEEMotor(q) (one call)", python_fk, cpp_fk, numpy_fk, "<= 2 us"))
 
     batches = max(1, 200000 // n)
-    python_batch_fk = best(lambda: panda.getEEMotors(Q), batches, repeat) / n
+    python_batch_fk = best(lambda: panda.getEEMotorBatch(Q), batches, repeat) / n
     cpp_batch_fk = _gafro_benchmark.frankaForwardKinematics(Q, repeat, True) / ns
     numpy_batch_fk = best(lambda: numpy_robot.forward_kinematics(Q), 3, repeat) / n
-    rows.append((f"Franka FK batch, getEEMotors(Q) (per sample of {n}, 4x4 out)", python_batch_fk, cpp_batch_fk, numpy_batch_fk, ">= 0.8 x C++"))
+    rows.append((f"Franka FK batch, getEEMotorBatch(Q) (per sample of {n}, 4x4 out)", python_batch_fk, cpp_batch_fk, numpy_batch_fk, ">= 0.8 x C++"))
 
-    python_coefficients = best(lambda: panda.getEEMotorCoefficients(Q), batches, repeat) / n
-    rows.append((f"Franka FK batch, getEEMotorCoefficients(Q) (per sample, 8 out)", python_coefficients, cpp_fk, numpy_batch_fk, ""))
+    python_coefficients = best(lambda: panda.getEEMotorCoefficientsBatch(Q), batches, repeat) / n
+    rows.append((f"Franka FK batch, getEEMotorCoefficientsBatch(Q) (per sample, 8 out)", python_coefficients, cpp_fk, numpy_batch_fk, ""))
 
     python_rnea = best(lambda: panda.computeJointTorquesBatch(Q, DQ, DDQ), max(1, batches // 2), repeat) / n
     cpp_rnea = _gafro_benchmark.frankaInverseDynamics(Q, DQ, DDQ, repeat) / ns

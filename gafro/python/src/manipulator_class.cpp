@@ -33,7 +33,8 @@ namespace gafro_python
     {
         py::class_<Self> cls(m, "Manipulator",
                              "A System whose moving joints form one chain from the root to an end-effector joint (any number of joints). Joint "
-                             "vectors are numpy arrays of shape (dof,); the batch functions take (n, dof) arrays.");
+                             "vectors are numpy arrays of shape (dof,); the batch functions (<single-sample name>Batch) take (n, dof) "
+                             "arrays.");
         cls.def(py::init([](py::object system, const std::string &end_effector_joint) {
                     return Self{ makeManipulator(toSystem(system, "system"), end_effector_joint) };
                 }),

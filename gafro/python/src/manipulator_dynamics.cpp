@@ -145,7 +145,7 @@ namespace gafro_python
               "ABA for each row of Q, DQ, TAU (shape (n, dof) each), without end-effector wrench: the accelerations, shape (n, dof). "
               "gravity: shape (3,), None for (0, 0, -9.81).");
             cls.def(
-              "getMassMatrices",
+              "getMassMatrixBatch",
               [](const Self &s, py::object q) {
                   const AnyManipulator &m = *s.impl;
                   return manipulatorBatch(m, q, { m.dof(), m.dof() }, [&m](const double *Q, Eigen::Index n, double *o) { m.massMatrices(Q, n, o); });

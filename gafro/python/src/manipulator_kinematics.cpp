@@ -82,7 +82,7 @@ namespace gafro_python
         void defineKinematicsBatches(py::class_<Self> &cls)
         {
             cls.def(
-              "getEEMotors",
+              "getEEMotorBatch",
               [](const Self &s, py::object q) {
                   const AnyManipulator &m = *s.impl;
                   return manipulatorBatch(m, q, { 4, 4 }, [&m](const double *Q, Eigen::Index n, double *o) { m.eeMotors(Q, n, o); });
@@ -90,7 +90,7 @@ namespace gafro_python
               py::arg("Q"),
               "The end-effector poses for each row of Q (joint positions, shape (n, dof)) as homogeneous matrices: shape (n, 4, 4).");
             cls.def(
-              "getEEMotorCoefficients",
+              "getEEMotorCoefficientsBatch",
               [](const Self &s, py::object q) {
                   const AnyManipulator &m = *s.impl;
                   return manipulatorBatch(m, q, { 8 }, [&m](const double *Q, Eigen::Index n, double *o) { m.eeMotorCoefficients(Q, n, o); });
@@ -99,16 +99,16 @@ namespace gafro_python
               "The end-effector motors for each row of Q (joint positions, shape (n, dof)) as coefficients in Motor.bladeList() order: "
               "shape (n, 8).");
             cls.def(
-              "getJacobians", [](const Self &s, py::object q, gafro::ReferenceFrame frame) { return jacobiansOf(*s.impl, q, frame); }, py::arg("Q"),
+              "getJacobianBatch", [](const Self &s, py::object q, gafro::ReferenceFrame frame) { return jacobiansOf(*s.impl, q, frame); }, py::arg("Q"),
               py::arg("frame"), "getJacobian(q, frame) for each row q of Q (shape (n, dof)): shape (n, 6, dof).");
             cls.def(
-              "getEEGeometricJacobians", [](const Self &s, py::object q) { return jacobiansOf(*s.impl, q, gafro::ReferenceFrame::world); },
+              "getEEGeometricJacobianBatch", [](const Self &s, py::object q) { return jacobiansOf(*s.impl, q, gafro::ReferenceFrame::world); },
               py::arg("Q"), "getEEGeometricJacobian for each row of Q (shape (n, dof)): shape (n, 6, dof).");
             cls.def(
-              "getEEFrameJacobians", [](const Self &s, py::object q) { return jacobiansOf(*s.impl, q, gafro::ReferenceFrame::local); }, py::arg("Q"),
+              "getEEFrameJacobianBatch", [](const Self &s, py::object q) { return jacobiansOf(*s.impl, q, gafro::ReferenceFrame::local); }, py::arg("Q"),
               "getEEFrameJacobian for each row of Q (shape (n, dof)): shape (n, 6, dof).");
             cls.def(
-              "getEEAnalyticJacobians",
+              "getEEAnalyticJacobianBatch",
               [](const Self &s, py::object q) {
                   const AnyManipulator &m = *s.impl;
                   return manipulatorBatch(m, q, { 8, m.dof() }, [&m](const double *Q, Eigen::Index n, double *o) { m.analyticJacobians(Q, n, o); });

@@ -4,7 +4,8 @@
 
 PYBIND11_MODULE(_gafro, m)
 {
-    m.doc() = "gafro: conformal geometric algebra for robotics. The C++ library's names, with numpy arrays in and out.";
+    m.doc() = "gafro: conformal geometric algebra for robotics. The C++ library's names, with numpy arrays in and out; a "
+              "function that maps a batch of inputs (one per row) to a batch of results is named <single-sample name>Batch.";
 
     gafro_python::bindErrors(m);
 

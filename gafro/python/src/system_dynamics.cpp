@@ -87,7 +87,7 @@ namespace gafro_python
               "ABA for each row of Q, DQ, TAU (shape (n, dof) each): the accelerations, shape (n, dof). gravity: shape (3,), None for (0, "
               "0, -9.81).");
             system.def(
-              "getMassMatrices",
+              "getMassMatrixBatch",
               [](const System &s, py::object q) {
                   const auto dof = static_cast<py::ssize_t>(s.getDoF());
                   const auto Q = toBatch(q, dof, "Q");

@@ -149,7 +149,7 @@ def test_primitive_jacobians_are_the_derivatives_of_the_residuals(panda):
 
 def test_batches_of_pose_problems_agree_with_single_solves(panda):
     Q = panda.getRandomConfigurations(12, 41)
-    targets = panda.getEEMotors(Q)
+    targets = panda.getEEMotorBatch(Q)
     starts = panda.getRandomConfigurations(12, 42)
     batch = gafro.solveInverseKinematicsBatch(panda, targets, starts)
     assert len(batch) == 12 and batch.q.shape == (12, 7)
@@ -159,7 +159,7 @@ def test_batches_of_pose_problems_agree_with_single_solves(panda):
         np.testing.assert_array_equal(batch.q[k], single.q)
         assert batch.status[k] == int(single.status) and batch.iterations[k] == single.iterations
         assert batch.residual[k] == single.residual and batch.restarts[k] == single.restarts
-    np.testing.assert_allclose(panda.getEEMotors(batch.q), targets, atol=1e-8)
+    np.testing.assert_allclose(panda.getEEMotorBatch(batch.q), targets, atol=1e-8)
     # One start for all, and targets as a list of motors.
     shared = gafro.solveInverseKinematicsBatch(panda, [gafro.Motor(t) for t in targets[:3]], starts[0])
     assert shared.converged().all()

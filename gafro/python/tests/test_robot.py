@@ -99,13 +99,13 @@ def test_batches_agree_with_single_calls(panda, rng):
     assert Q.shape == (20, 7)
     lower, upper = panda.getJointLimitsMin(), panda.getJointLimitsMax()
     assert np.all(Q >= lower) and np.all(Q <= upper)
-    motors = panda.getEEMotors(Q)
-    coefficients = panda.getEEMotorCoefficients(Q)
-    jacobians = {frame: panda.getJacobians(Q, frame) for frame in (RF.world, RF.local, RF.local_world_aligned)}
-    analytic = panda.getEEAnalyticJacobians(Q)
+    motors = panda.getEEMotorBatch(Q)
+    coefficients = panda.getEEMotorCoefficientsBatch(Q)
+    jacobians = {frame: panda.getJacobianBatch(Q, frame) for frame in (RF.world, RF.local, RF.local_world_aligned)}
+    analytic = panda.getEEAnalyticJacobianBatch(Q)
     torques = panda.computeJointTorquesBatch(Q, DQ, DDQ)
     accelerations = panda.computeJointAccelerationsBatch(Q, DQ, torques)
-    masses = panda.getMassMatrices(Q)
+    masses = panda.getMassMatrixBatch(Q)
     assert motors.shape == (20, 4, 4) and jacobians[RF.world].shape == (20, 6, 7) and masses.shape == (20, 7, 7)
     for k in range(20):
         q = Q[k]
@@ -117,17 +117,17 @@ def test_batches_agree_with_single_calls(panda, rng):
         np.testing.assert_array_equal(torques[k], panda.computeJointTorques(q, DQ[k], DDQ[k]))
         np.testing.assert_array_equal(masses[k], panda.getMassMatrix(q))
     np.testing.assert_allclose(accelerations, DDQ, atol=1e-9)
-    np.testing.assert_array_equal(panda.getEEGeometricJacobians(Q), jacobians[RF.world])
-    np.testing.assert_array_equal(panda.getEEFrameJacobians(Q), jacobians[RF.local])
+    np.testing.assert_array_equal(panda.getEEGeometricJacobianBatch(Q), jacobians[RF.world])
+    np.testing.assert_array_equal(panda.getEEFrameJacobianBatch(Q), jacobians[RF.local])
     # Any numeric dtype, and no rows at all.
-    np.testing.assert_array_equal(panda.getEEMotors(Q.astype(np.float32)), panda.getEEMotors(Q.astype(np.float32).astype(float)))
-    assert panda.getEEMotors(np.zeros((0, 7))).shape == (0, 4, 4)
-    np.testing.assert_array_equal(panda.getEEMotors(np.asfortranarray(Q)), motors)
+    np.testing.assert_array_equal(panda.getEEMotorBatch(Q.astype(np.float32)), panda.getEEMotorBatch(Q.astype(np.float32).astype(float)))
+    assert panda.getEEMotorBatch(np.zeros((0, 7))).shape == (0, 4, 4)
+    np.testing.assert_array_equal(panda.getEEMotorBatch(np.asfortranarray(Q)), motors)
     # The System's dynamic-size batches give the same numbers.
     system = panda.getSystem()
     np.testing.assert_allclose(system.computeJointTorquesBatch(Q, DQ, DDQ), torques, atol=1e-10)
     np.testing.assert_allclose(system.computeJointAccelerationsBatch(Q, DQ, torques), DDQ, atol=1e-9)
-    np.testing.assert_allclose(system.getMassMatrices(Q), masses, atol=1e-12)
+    np.testing.assert_allclose(system.getMassMatrixBatch(Q), masses, atol=1e-12)
 
 
 def test_system_and_manipulator_from_the_shipped_file(panda):
@@ -170,7 +170,7 @@ def test_urdf_loader_gives_the_same_robot(panda):
 def test_ur5(ur5):
     assert ur5.getDoF() == 6 and ur5.getEEJoint() == "wrist_3_joint"
     Q = ur5.getRandomConfigurations(5, 1)
-    np.testing.assert_array_equal(ur5.getEEMotors(Q)[3], ur5.getEEMotor(Q[3]).toTransformationMatrix())
+    np.testing.assert_array_equal(ur5.getEEMotorBatch(Q)[3], ur5.getEEMotor(Q[3]).toTransformationMatrix())
     q = Q[0]
     pose = lambda x: ur5.getEEMotor(x).toTransformationMatrix()  # noqa: E731
     np.testing.assert_allclose(
@@ -249,7 +249,7 @@ def test_manipulators_of_every_size(dof):
     assert arm.getEEMotor(q).getRotor().angle() == pytest.approx(angles[-1])
     Q = np.tile(q, (3, 1))
     np.testing.assert_allclose(arm.computeJointTorquesBatch(Q, Q, Q)[2], arm.computeJointTorques(q, q, q), atol=1e-12)
-    assert arm.getJacobians(Q, RF.world).shape == (3, 6, dof)
+    assert arm.getJacobianBatch(Q, RF.world).shape == (3, 6, dof)
     result = gafro.solveInverseKinematics(arm, arm.getEEMotor(q), np.zeros(dof))
     assert result.converged(), result
     np.testing.assert_allclose(arm.getEEMotor(result.q).toTransformationMatrix(), arm.getEEMotor(q).toTransformationMatrix(), atol=1e-8)
@@ -279,7 +279,7 @@ def test_batches_against_numpy_forward_kinematics_and_rnea(panda, rng):
     robot = reference.NumpyRobot(panda.getSystem(), panda.getEEJoint())
     Q = panda.getRandomConfigurations(50, 51)
     DQ, DDQ = rng.uniform(-1, 1, (50, 7)), rng.uniform(-1, 1, (50, 7))
-    np.testing.assert_allclose(panda.getEEMotors(Q), robot.forward_kinematics(Q), atol=1e-12)
+    np.testing.assert_allclose(panda.getEEMotorBatch(Q), robot.forward_kinematics(Q), atol=1e-12)
     np.testing.assert_allclose(panda.computeJointTorquesBatch(Q, DQ, DDQ), robot.inverse_dynamics(Q, DQ, DDQ), atol=1e-10)
     np.testing.assert_allclose(
         panda.computeJointTorquesBatch(Q, DQ, DDQ, gravity=[0.0, 9.81, 0.0]), robot.inverse_dynamics(Q, DQ, DDQ, gravity=(0.0, 9.81, 0.0)), atol=1e-10
