@@ -3,8 +3,12 @@ docstring of its own beyond the signature lines pybind11 writes (every overload 
 and types its arguments (no `arg0`, no `handle`; `object` is allowed where an argument takes several kinds of values,
 and the docstring then says which)."""
 
+import importlib
+import os
 import pydoc
 import re
+
+import pytest
 
 import gafro
 from gafro import _gafro
@@ -51,15 +55,15 @@ def classes(scope, prefix):
             yield from classes(value, prefix + name + ".")
 
 
-def bound_items():
-    """(qualified name, kind, object) of every class, function, method and property of gafro._gafro."""
+def bound_items(module=_gafro):
+    """(qualified name, kind, object) of every class, function, method and property of a module (gafro._gafro)."""
     items = []
-    for name, value in sorted(vars(_gafro).items()):
+    for name, value in sorted(vars(module).items()):
         if name.startswith("_"):
             continue
         if is_pybind11_function(value):
             items.append((name, "function", value))
-    for qualified, cls in classes(_gafro, ""):
+    for qualified, cls in classes(module, ""):
         items.append((qualified, "class", cls))
         if is_enum(cls) or issubclass(cls, BaseException):
             continue
@@ -134,3 +138,41 @@ def test_help_of_motor_reads_like_the_header():
     text = pydoc.render_doc(gafro.Motor, renderer=pydoc.plaintext)
     assert "rigid motion" in text and "__mul__(self: gafro._gafro.Motor, other: gafro._gafro.Motor)" in text
     assert not UNNAMED_OR_UNTYPED.search(text), [line for line in text.split("\n") if UNNAMED_OR_UNTYPED.search(line)]
+
+
+def test_the_walk_finds_the_batch_functions_and_the_exceptions():
+    items = {name: kind for name, kind, _ in bound_items()}
+    for name in ["getEEMotorBatch", "getEEMotorCoefficientsBatch", "getJacobianBatch", "getEEGeometricJacobianBatch",
+                 "getEEFrameJacobianBatch", "getEEAnalyticJacobianBatch", "getMassMatrixBatch", "computeJointTorquesBatch",
+                 "computeJointAccelerationsBatch"]:
+        assert items["Manipulator." + name] == "method", name
+    assert items["System.getMassMatrixBatch"] == items["System.computeJointTorquesBatch"] == "method"
+    assert items["RobotSystemError"] == items["RobotFileError"] == items["SingularMassMatrixError"] == "class"
+
+
+def test_the_batch_naming_rule_is_documented():
+    assert "<single-sample name>Batch" in _gafro.__doc__
+    assert "suffix Batch" in gafro.__doc__ and "DeprecationWarning" in gafro.__doc__
+
+
+def test_the_deprecated_names_say_what_replaces_them():
+    aliases = [(cls, name, value) for cls in (gafro.Manipulator, gafro.System) for name, value in vars(cls).items()
+               if type(value).__name__ == "function"]
+    assert len(aliases) == 8
+    for cls, name, value in aliases:
+        assert value.__doc__.startswith("Deprecated: ") and value.__name__ == name, (cls, name)
+        replacement = value.__doc__.split()[1].rstrip(",")
+        assert replacement.endswith("Batch") and replacement in vars(cls), (cls, name, replacement)
+
+
+def test_the_benchmark_module_is_documented():
+    # Built beside the module in the build tree (which CTest names); an installed module has none.
+    if os.environ.get("GAFRO_PYTHON_MODULE_DIRECTORY"):
+        benchmark = importlib.import_module("gafro._gafro_benchmark")
+    else:
+        benchmark = pytest.importorskip("gafro._gafro_benchmark")
+    items = bound_items(benchmark)
+    assert {name for name, _, _ in items} == {"motorProduct", "frankaForwardKinematics", "frankaInverseDynamics"}
+    assert benchmark.__doc__.strip()
+    assert not [entry for item in items for entry in undocumented(*item)]
+    assert not [entry for item in items for entry in unreadable(*item)]
