@@ -1,4 +1,4 @@
-# Generated from panda.urdf by urdf_to_yaml (gafro_ros).
+# Generated from panda.urdf and panda.srdf by urdf_to_yaml (gafro_ros).
 name: panda
 links:
   - name: panda_link0
@@ -268,3 +268,5 @@ joints:
     parent: panda_link8
     child: panda_hand
     origin: {xyz: [0, 0, 0], rpy: [0, 0, -0.785398163397448]}
+configurations:
+  ready: {panda_joint1: 0, panda_joint2: -0.785398163397448, panda_joint3: 0, panda_joint4: -2.356194490192345, panda_joint5: 0, panda_joint6: 1.5707963267948966, panda_joint7: 0.785398163397448}

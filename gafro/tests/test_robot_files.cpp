@@ -3,6 +3,7 @@
 // normalised joint axes; unknown names in calls.
 #include <gafro/gafro.hpp>
 #include <gafro/robot/SystemLoader.hxx>
+#include <gafro/robot/SystemWriter.hxx>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -117,6 +118,30 @@ TEST(RobotFileCorpus, TheArmOfTheCorpusLoads)
     EXPECT_DOUBLE_EQ(system.getLink("upper").getInertia().mass(), 1.5);
     EXPECT_DOUBLE_EQ(system.getJoint("shoulder").getLimits().effort, 10.0);
     EXPECT_DOUBLE_EQ(system.getLink("upper").getVisuals().at(0).parameters.at("radius").at(0), 0.05);
+}
+
+// Named configurations (an SRDF's group states): read, written back, and every mistake at its line.
+TEST(RobotFileCorpus, NamedConfigurationsAreReadCheckedAndWritten)
+{
+    const std::string with = arm + "configurations:\n  up: {shoulder: 1.25}\n  home: {}\n";
+    const System<double> system = loadSystemFromString<double>(with, "configured.yaml");
+    EXPECT_EQ(system.getNamedConfigurationNames(), (std::vector<std::string>{ "home", "up" }));
+    EXPECT_DOUBLE_EQ(system.getNamedConfiguration("up")(0), 1.25);
+    // A joint the configuration does not give is at 0 clamped into its limits [-2, 2].
+    EXPECT_DOUBLE_EQ(system.getNamedConfiguration("home")(0), 0.0);
+    EXPECT_NE(systemErrorOf([&] { (void)system.getNamedConfiguration("uo"); }).find("no configuration 'uo'; nearest: up"), std::string::npos);
+    const System<double> again = loadSystemFromString<double>(toRobotFile(system), "written.yaml");
+    EXPECT_EQ(again.getNamedConfigurations(), system.getNamedConfigurations());
+    // A float system converted from the file keeps them.
+    EXPECT_FLOAT_EQ(loadSystemFromString<float>(with, "configured.yaml").getNamedConfiguration("up")(0), 1.25f);
+
+    expectError(arm + "configurations:\n  up: {elbow: 1}  # <-\n", "unknown.yaml", { "configuration 'up': no joint 'elbow'; the joints are: shoulder" });
+    expectError(arm + "configurations:\n  up: {shoulder: 3}  # <-\n", "range.yaml",
+                { "configuration 'up': joint 'shoulder' at 3 is outside its limits [-2, 2]" });
+    expectError(arm + "configurations:\n  up: {shoulder: one}  # <-\n", "number.yaml", { "expected a number, got 'one'" });
+    expectError(arm + "configurations:\n  up: {shoulder: 1}\n  up: {shoulder: 0}  # <-\n", "twice.yaml", { "configuration 'up' is defined twice" });
+    expectError(arm + "configurations:\n  up: {shoulder: 1, shoulder: 0}  # <-\n", "joint_twice.yaml", { "joint 'shoulder' is given twice" });
+    expectError(arm + "configurations: [up]  # <-\n", "list.yaml", { "key 'configurations': expected a map from names to maps {joint: position}" });
 }
 
 // The four silent changes of the issue: each key is unknown, named with its line and the nearest valid key.

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <regex>
 #include <gafro/robot/SystemWriter.hxx>
 #include <gafro/urdf.hpp>
@@ -294,3 +295,38 @@ TEST(UrdfLoader, SoftLimitsOfTheSafetyControllerAreTheLimitsWhenAsked)
 #include "../../fuzz/harnesses/replay.hpp"
 
 GAFRO_FUZZ_REPLAY_TEST(TheUrdfLoaderKeepsItsContractOnTheCorpusAndEveryRegression, "urdf_loader")
+
+// The group states of an SRDF become named configurations; franka_ros's "ready" is in the shipped files.
+TEST(UrdfLoader, SrdfGroupStatesAreNamedConfigurations)
+{
+    System<double> panda = loadSystemFromUrdf<double>(robotDirectory() + "/panda.urdf");
+    addNamedConfigurationsFromSrdf(panda, robotDirectory() + "/panda.srdf");
+    // panda_moveit_config's ready state: -pi/4, -3 pi/4, pi/2 and pi/4 on joints 2, 4, 6 and 7.
+    const double pi = std::numbers::pi;
+    Eigen::VectorXd ready = Eigen::VectorXd::Zero(panda.getDoF());
+    ready.head(7) << 0, -pi / 4, 0, -3 * pi / 4, 0, pi / 2, pi / 4;
+    EXPECT_LT((panda.getNamedConfiguration("ready") - ready).cwiseAbs().maxCoeff(), 1e-15);
+    // Through the YAML file (written with 15 digits where that is the value within 4 units in the last place).
+    const FrankaEmikaRobot<double> robot;
+    EXPECT_LT((robot.getNamedConfiguration("ready") - ready.head(7)).cwiseAbs().maxCoeff(), 1e-15);
+
+    const std::string head = "<robot name=\"panda\">\n  <group_state name=\"ready\" group=\"arm\">\n";
+    const auto error = [&](const std::string &xml) {
+        try
+        {
+            addNamedConfigurationsFromSrdfString(panda, xml, "bad.srdf");
+        }
+        catch (const RobotFileError &e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(error(head + "    <joint name=\"panda_joint9\" value=\"0\"/>\n  </group_state>\n</robot>").rfind("bad.srdf:3: System::setNamedConfiguration: configuration 'ready': no joint 'panda_joint9'", 0), 0u);
+    EXPECT_EQ(error(head + "    <joint name=\"panda_joint4\" value=\"0\"/>\n  </group_state>\n</robot>").rfind("bad.srdf:3: ", 0), 0u);
+    EXPECT_NE(error(head + "    <joint name=\"panda_joint4\" value=\"0\"/>\n  </group_state>\n</robot>").find("joint 'panda_joint4' at 0 is outside its limits [-3.1416, -0.4]"), std::string::npos);
+    EXPECT_NE(error(head + "    <joint name=\"panda_finger_joint2\" value=\"0\"/>\n  </group_state>\n</robot>").find("follows joint 'panda_finger_joint1'"), std::string::npos);
+    EXPECT_EQ(error(head + "    <joint name=\"panda_joint1\" value=\"x\"/>\n  </group_state>\n</robot>").rfind("bad.srdf:3: group state 'ready': expected", 0), 0u);
+    EXPECT_EQ(error("<robot><group_state name=\"a\">").rfind("bad.srdf:1: not well-formed XML", 0), 0u);
+    EXPECT_EQ(error("<model/>").rfind("bad.srdf:1: expected the root element <robot> of an SRDF, got <model>", 0), 0u);
+}

@@ -6,7 +6,7 @@ RevoluteJoint, ContinuousJoint, PrismaticJoint) names its parent and child link 
 that places it in the parent link frame; a revolute joint turns about its axis in that frame: the child link
 sits at frame * Rotor(axis, q). finalize() validates the tree (existing links, one parent joint per link, one
 root, valid inertias, ordered limits) and prepares the kinematics and dynamics, or raises a
-gafro.SystemError (a ValueError) naming the problem.
+gafro.RobotSystemError (a ValueError) naming the problem.
 """
 
 import math
@@ -77,7 +77,7 @@ unattached = make_arm()
 unattached.addLink(Link("camera"))
 try:
     unattached.finalize()
-except gafro.SystemError as error:
+except gafro.RobotSystemError as error:
     print(f"\na system with an unattached link: SystemError: {error}")
 else:
     sys.exit("finalize() accepted a system of two trees")

@@ -9,10 +9,9 @@ tool centre point (panda_hand_tcp_joint, 0.1034 m beyond the hand). Besides the 
   computeJointAccelerations(q, dq, tau, gravity, wrench)   forward dynamics (articulated-body algorithm)
 The optional wrench F (end_effector_wrench=) is applied by the environment to the end effector, in the
 end-effector frame about its origin. Each has a batch form for many configurations at once, rows of an
-(n, 7) array: getEEMotors, getJacobians, getMassMatrices, computeJointTorquesBatch, ...
+(n, 7) array: getEEMotorBatch, getJacobianBatch, getMassMatrixBatch, computeJointTorquesBatch, ...
 """
 
-import math
 
 import numpy as np
 from gafro import FrankaEmikaRobot, Wrench
@@ -23,8 +22,8 @@ robot = FrankaEmikaRobot()
 gravity = [0, 0, -9.81]
 zero = np.zeros(7)
 
-# The "ready" configuration of the Panda.
-q = np.array([0, -0.25, 0, -0.75, 0, 0.5, 0.25]) * math.pi
+# The "ready" configuration of the Panda, a named configuration of its robot file (from franka_ros).
+q = robot.getNamedConfiguration("ready")
 print(f"q = {fmt(q)}")
 
 # Kinematics: the tool centre point, pointing down, and the Jacobian of its twist.
@@ -32,7 +31,7 @@ print(f"tool centre point pose:\n{fmt(robot.getEEMotor(q).toTransformationMatrix
 print(f"geometric Jacobian (world), rows e12, e13, e23, e1i, e2i, e3i:\n{fmt(robot.getEEGeometricJacobian(q))}")
 # The poses of many configurations in one call: where the TCP can be.
 Q = robot.getRandomConfigurations(1000, 1)
-tcp = robot.getEEMotors(Q)[:, :3, 3]
+tcp = robot.getEEMotorBatch(Q)[:, :3, 3]
 print(f"1000 random configurations: the TCP at most {fmt(np.linalg.norm(tcp, axis=1).max())} m from the base origin")
 
 # The mass matrix: symmetric and positive definite.

@@ -39,10 +39,10 @@ print(f"end-effector pose at the solution:\n{fmt(PANDA.getEEMotor(result.q).toTr
 print(f"residual log(~T M(q)) at the solution: {fmt(residual(result.q))}")
 
 # Many poses in one call: the poses of 100 random configurations, an (n, 4, 4) array, each solved from "ready".
-targets = PANDA.getEEMotors(PANDA.getRandomConfigurations(100, 8))
+targets = PANDA.getEEMotorBatch(PANDA.getRandomConfigurations(100, 8))
 batch = solveInverseKinematicsBatch(PANDA, targets, READY)
 reached = np.count_nonzero(batch.converged())
-error = np.abs(PANDA.getEEMotors(batch.q) - targets).max()
+error = np.abs(PANDA.getEEMotorBatch(batch.q) - targets).max()
 print(f"\nbatch of {len(targets)} poses from the same start, {batch.iterations.min()} to {batch.iterations.max()} "
       f"iterations each: {reached} of {len(targets)} reached")
 print(f"largest difference of the reached and the target matrices: {fmt(error)}")

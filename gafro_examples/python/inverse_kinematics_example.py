@@ -23,7 +23,6 @@ configuration. It prints the task, the solver's result and the tool at the solut
 the solver converged.
 """
 
-import math
 
 import numpy as np
 import gafro
@@ -35,8 +34,8 @@ PANDA = gafro.FrankaEmikaRobot()
 # The configuration whose end-effector pose places the targets.
 REFERENCE = PANDA.getRandomConfiguration(7)
 
-# The Panda's "ready" configuration, where every solve starts.
-READY = np.array([0, -0.25, 0, -0.75, 0, 0.5, 0.25]) * math.pi
+# The Panda's "ready" configuration (a named configuration of its robot file), where every solve starts.
+READY = PANDA.getNamedConfiguration("ready")
 
 
 def solve_from_ready(target, residual):

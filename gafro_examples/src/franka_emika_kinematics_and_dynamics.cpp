@@ -15,7 +15,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <iostream>
-#include <numbers>
 
 using namespace gafro;
 using examples::str;
@@ -25,12 +24,11 @@ int main()
     using Robot = FrankaEmikaRobot<double>;
     using Vector7 = Robot::Vector;
     const Robot robot;
-    const double pi = std::numbers::pi;
     const Eigen::Vector3d gravity(0.0, 0.0, -9.81);
     const Vector7 zero = Vector7::Zero();
 
-    // The "ready" configuration of the Panda.
-    const Vector7 q = (Vector7() << 0.0, -0.25 * pi, 0.0, -0.75 * pi, 0.0, 0.5 * pi, 0.25 * pi).finished();
+    // The "ready" configuration of the Panda, a named configuration of its robot file (from franka_ros).
+    const Vector7 q = robot.getNamedConfiguration("ready");
     std::cout << "q = " << str(q) << "\n";
 
     // Kinematics: the tool centre point, pointing down, and the Jacobian of its twist.

@@ -29,7 +29,6 @@
 
 #include <cstdint>
 #include <iostream>
-#include <numbers>
 
 namespace examples
 {
@@ -47,11 +46,10 @@ namespace examples
         return panda().getRandomConfiguration(std::uint64_t(7));
     }
 
-    /// The Panda's "ready" configuration, where every solve starts.
+    /// The Panda's "ready" configuration (a named configuration of its robot file), where every solve starts.
     inline Panda::Vector ready()
     {
-        constexpr double pi = std::numbers::pi;
-        return (Panda::Vector() << 0.0, -0.25 * pi, 0.0, -0.75 * pi, 0.0, 0.5 * pi, 0.25 * pi).finished();
+        return panda().getNamedConfiguration("ready");
     }
 
     /// Solves from the "ready" configuration with the default options and prints the result.

@@ -83,6 +83,12 @@ namespace gafro_python
         {
 #if defined(GAFRO_PYTHON_HAS_URDF)
             m.def(
+              "addNamedConfigurationsFromSrdf",
+              [](gafro::System<double> &system, py::object path) { gafro::addNamedConfigurationsFromSrdf(system, toPath(path, "path")); },
+              py::arg("system"), py::arg("path"),
+              "Adds the group states of an SRDF file (MoveIt's named poses) to a finalized System as named configurations; states of one "
+              "name in several groups are one configuration. RobotFileError with file and line for every problem.");
+            m.def(
               "loadSystemFromUrdf",
               [](py::object path, gafro::InertiaPolicy inertia, bool soft_limits) {
                   return gafro::loadSystemFromUrdf<double>(toPath(path, "path"), fileOptions(inertia, soft_limits));

@@ -49,6 +49,20 @@ namespace gafro_python
         cls.def(
           "getKinematicChain", [get](const Self &s, const std::string &name) { return get(s).getKinematicChain(name); }, py::arg("name"),
           "The KinematicChain registered under `name` (addKinematicChain).");
+        cls.def(
+          "getNamedConfigurationNames", [get](const Self &s) { return get(s).getNamedConfigurationNames(); },
+          "The names of the named configurations (the robot file's `configurations`, an SRDF's group states), sorted.");
+        cls.def(
+          "hasNamedConfiguration", [get](const Self &s, const std::string &name) { return get(s).hasNamedConfiguration(name); }, py::arg("name"),
+          "Whether there is a named configuration `name` (such as 'ready').");
+        cls.def(
+          "getNamedConfiguration", [get](const Self &s, const std::string &name) { return numpyOrder(get(s).getNamedConfiguration(name)); },
+          py::arg("name"),
+          "The joint vector of the named configuration `name`, shape (getDoF(),) in the order of getJointNames(): the joints it gives at "
+          "their positions, the others at 0 clamped into their limits; RobotSystemError naming the nearest name when there is none.");
+        cls.def(
+          "getNamedConfigurations", [get](const Self &s) { return get(s).getNamedConfigurations(); },
+          "Every named configuration as given: a dict {name: {joint: position}}.");
     }
 
     /// The System's kinematics on `cls`: the positions of all moving joints, the coupling of followers, the poses of

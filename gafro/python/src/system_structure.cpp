@@ -212,6 +212,10 @@ namespace gafro_python
             system.def("finalize", &System::finalize,
                        "Validates the system (unique names, existing links, one root, no cycle, physical inertias, non-zero axes, lower <= upper "
                        "limits) and prepares the algorithms; RobotSystemError (a ValueError) naming the element and the problem.");
+            system.def("setNamedConfiguration", &System::setNamedConfiguration, py::arg("name"), py::arg("positions"),
+                       "Names a configuration (after finalize()): positions is a dict {joint: position} of independent moving joints, each "
+                       "within its limits; RobotSystemError naming a joint that does not exist, does not move, follows another or is out of "
+                       "its limits. Setting a name again replaces it.");
             system.def(
               "withJointsFixed",
               [](const System &s, const std::vector<std::string> &joints, py::object q) { return s.withJointsFixed(joints, toVectorX(q, s.getDoF(), "q")); },

@@ -284,3 +284,18 @@ def test_batches_against_numpy_forward_kinematics_and_rnea(panda, rng):
     np.testing.assert_allclose(
         panda.computeJointTorquesBatch(Q, DQ, DDQ, gravity=[0.0, 9.81, 0.0]), robot.inverse_dynamics(Q, DQ, DDQ, gravity=(0.0, 9.81, 0.0)), atol=1e-10
     )
+
+
+def test_named_configurations_come_from_the_robot_file():
+    # franka_ros's ready state (panda_moveit_config): -pi/4, -3 pi/4, pi/2, pi/4 on joints 2, 4, 6 and 7.
+    panda = gafro.FrankaEmikaRobot()
+    assert panda.getNamedConfigurationNames() == ["ready"]
+    ready = np.array([0, -0.25, 0, -0.75, 0, 0.5, 0.25]) * np.pi
+    assert np.abs(panda.getNamedConfiguration("ready") - ready).max() < 1e-15
+    with pytest.raises(gafro.RobotSystemError, match="no configuration 'redy'; nearest: ready"):
+        panda.getNamedConfiguration("redy")
+    system = gafro.loadSystem(os.path.join(gafro.robotDirectory(), "panda.yaml"))
+    system.setNamedConfiguration("bent", {"panda_joint4": -1.0})
+    assert system.getNamedConfiguration("bent")[3] == -1.0
+    with pytest.raises(gafro.RobotSystemError, match="outside its limits"):
+        system.setNamedConfiguration("bad", {"panda_joint4": 0.5})

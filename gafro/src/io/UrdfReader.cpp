@@ -456,4 +456,74 @@ namespace gafro
         return loadSystemFromUrdfString<double>(content.str(), path, options);
     }
 
+    void addNamedConfigurationsFromSrdfString(System<double> &system, const std::string &xml, const std::string &source)
+    {
+        tinyxml2::XMLDocument document;
+        if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+        {
+            detail::failUrdf(source, document.ErrorLineNum(), std::string("not well-formed XML: ") + document.ErrorStr());
+        }
+        const tinyxml2::XMLElement *robot = document.RootElement();
+        if (robot == nullptr || std::string(robot->Name()) != "robot")
+        {
+            detail::failUrdf(source, robot ? robot->GetLineNum() : 1, std::string("expected the root element <robot> of an SRDF, got <") + (robot ? robot->Name() : "") + ">");
+        }
+        // Group states of the same name (one per group: the arm's "ready", the hand's "open") are one configuration.
+        std::map<std::string, std::map<std::string, std::pair<double, int>>> states;
+        for (const tinyxml2::XMLElement *state = robot->FirstChildElement("group_state"); state != nullptr; state = state->NextSiblingElement("group_state"))
+        {
+            const char *name = state->Attribute("name");
+            if (name == nullptr || *name == '\0')
+            {
+                detail::failUrdf(source, state->GetLineNum(), "<group_state> without a name");
+            }
+            for (const tinyxml2::XMLElement *joint = state->FirstChildElement("joint"); joint != nullptr; joint = joint->NextSiblingElement("joint"))
+            {
+                const char *joint_name = joint->Attribute("name");
+                double value = 0;
+                if (joint_name == nullptr || joint->QueryDoubleAttribute("value", &value) != tinyxml2::XML_SUCCESS || !std::isfinite(value))
+                {
+                    detail::failUrdf(source, joint->GetLineNum(), std::string("group state '") + name + "': expected <joint name=\"...\" value=\"number\"/>");
+                }
+                auto &positions = states[name];
+                if (const auto seen = positions.find(joint_name); seen != positions.end() && seen->second.first != value)
+                {
+                    detail::failUrdf(source, joint->GetLineNum(), std::string("group state '") + name + "': joint '" + joint_name + "' is given " +
+                                                                    detail::boundText(seen->second.first) + " at line " + std::to_string(seen->second.second) +
+                                                                    " and " + detail::boundText(value) + " here");
+                }
+                positions[joint_name] = { value, joint->GetLineNum() };
+            }
+        }
+        for (const auto &[name, positions] : states)
+        {
+            std::map<std::string, double> values;
+            for (const auto &[joint, entry] : positions)
+            {
+                values[joint] = entry.first;
+            }
+            try
+            {
+                system.setNamedConfiguration(name, values);
+            }
+            catch (const SystemError &e)
+            {
+                const auto p = positions.find(e.elementName());
+                detail::failUrdf(source, p != positions.end() ? p->second.second : robot->GetLineNum(), e.what());
+            }
+        }
+    }
+
+    void addNamedConfigurationsFromSrdf(System<double> &system, const std::string &path)
+    {
+        std::ifstream file(path);
+        if (!file)
+        {
+            throw RobotFileError(path + ": cannot open the SRDF file");
+        }
+        std::stringstream content;
+        content << file.rdbuf();
+        addNamedConfigurationsFromSrdfString(system, content.str(), path);
+    }
+
 }  // namespace gafro

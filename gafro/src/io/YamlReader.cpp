@@ -153,191 +153,258 @@ namespace gafro
             return mimic;
         }
 
-        template <class T>
-        System<T> readSystem(const YAML::Node &root, const RobotFileReader &r, const RobotFileOptions &options)
+        /// What the reader keeps while it reads one file: the lines of links and joints (for the errors that
+        /// finalize() finds) and the warnings to hand to the system.
+        struct ReadState
         {
+            std::map<std::string, int> link_lines;
+            std::map<std::string, int> joint_lines;
             std::vector<std::string> warnings;
-            const std::string file = "the robot file";
-            const Fields top = r.map(root, 1, file, "a map with the keys 'links' and 'joints'");
-            r.checkKeys(top, { "name", "links", "joints" }, file);
-            const Field *system_name = top.find("name");
-            System<T> system(system_name ? r.text(*system_name, file) : std::string("robot"));
+        };
 
-            // Links, and the line of each for the errors that finalize() finds.
-            const Field &links = r.require(top, "links", file);
-            if (!links.value.IsSequence() || links.value.size() == 0)
+        /// One entry of 'links': name, inertial, visuals.
+        Link<double> readLink(const YAML::Node &l, int line, const std::string &entry, const RobotFileReader &r, const RobotFileOptions &options,
+                              ReadState &state)
+        {
+            const Fields f = r.map(l, line, entry, "a map with the key 'name'");
+            const std::string name = r.text(r.require(f, "name", entry), entry);
+            const std::string where = "link '" + name + "'";
+            r.checkKeys(f, { "name", "inertial", "visual" }, where);
+            if (state.link_lines.count(name))
             {
-                r.fail(RobotFileReader::lineOf(links), "key 'links': expected a list of links (at least one), got " + RobotFileReader::describe(links.value));
+                r.fail(line, where + " is defined twice (first at line " + std::to_string(state.link_lines[name]) + ")");
             }
-            std::map<std::string, int> link_lines, joint_lines;
-            int index = 0;
-            for (const YAML::Node &l : links.value)
+            state.link_lines[name] = line;
+            Link<double> link(name);
+            if (const Field *inertial = f.find("inertial"))
             {
-                const std::string entry = "link " + std::to_string(++index);
-                const int line = RobotFileReader::lineOf(l, links.line);
-                const Fields f = r.map(l, line, entry, "a map with the key 'name'");
-                const std::string name = r.text(r.require(f, "name", entry), entry);
-                const std::string where = "link '" + name + "'";
-                r.checkKeys(f, { "name", "inertial", "visual" }, where);
-                if (link_lines.count(name))
-                {
-                    r.fail(line, where + " is defined twice (first at line " + std::to_string(link_lines[name]) + ")");
-                }
-                Link<T> link(name);
-                if (const Field *inertial = f.find("inertial"))
-                {
-                    link.setInertia(readInertial<T>(*inertial, r, where, options, warnings));
-                }
-                if (const Field *visual = f.find("visual"))
-                {
-                    if (visual->value.IsSequence())
-                    {
-                        int k = 0;
-                        for (const YAML::Node &v : visual->value)
-                        {
-                            link.addVisual(readVisual<T>(v, RobotFileReader::lineOf(v, visual->line), r, "visual " + std::to_string(++k) + " of " + where));
-                        }
-                    }
-                    else
-                    {
-                        link.addVisual(readVisual<T>(visual->value, visual->line, r, "the visual of " + where));
-                    }
-                }
-                link_lines[name] = line;
-                system.addLink(link);
+                link.setInertia(readInertial<double>(*inertial, r, where, options, state.warnings));
             }
-
-            const Field &joints = r.require(top, "joints", file);
-            if (!joints.value.IsSequence())
+            if (const Field *visual = f.find("visual"))
             {
-                r.fail(RobotFileReader::lineOf(joints), "key 'joints': expected a list of joints, got " + RobotFileReader::describe(joints.value));
-            }
-            index = 0;
-            for (const YAML::Node &j : joints.value)
-            {
-                const std::string entry = "joint " + std::to_string(++index);
-                const int line = RobotFileReader::lineOf(j, joints.line);
-                const Fields f = r.map(j, line, entry, "a map with the keys 'name', 'type', 'parent' and 'child'");
-                const std::string name = r.text(r.require(f, "name", entry), entry);
-                const std::string where = "joint '" + name + "'";
-                r.checkKeys(f, { "name", "type", "parent", "child", "origin", "axis", "limits", "mimic" }, where, "origin", originKeys());
-                if (joint_lines.count(name))
+                if (visual->value.IsSequence())
                 {
-                    r.fail(line, where + " is defined twice (first at line " + std::to_string(joint_lines[name]) + ")");
-                }
-                const Field &type_field = r.require(f, "type", where);
-                const std::string type = r.text(type_field, where);
-                static const std::map<std::string, JointType> types = {
-                    { "fixed", JointType::fixed },
-                    { "revolute", JointType::revolute },
-                    { "continuous", JointType::continuous },
-                    { "prismatic", JointType::prismatic },
-                };
-                const auto t = types.find(type);
-                if (t == types.end())
-                {
-                    r.fail(RobotFileReader::lineOf(type_field),
-                           where + ": key 'type': unknown joint type '" + type + "' (expected fixed, revolute, continuous or prismatic)");
-                }
-                Joint<T> joint(name, t->second);
-                joint.setParentLink(r.text(r.require(f, "parent", where), where));
-                joint.setChildLink(r.text(r.require(f, "child", where), where));
-                joint.setFrame(r.origin<T>(f, where));
-
-                // The axis, normalised by setAxis; a fixed joint may keep an axis and limits, read and unused.
-                const Field *axis = f.find("axis");
-                if (axis == nullptr && joint.isMoving())
-                {
-                    r.fail(line, where + ": missing key 'axis' (a " + type + " joint turns about or slides along it)");
-                }
-                if (axis != nullptr)
-                {
-                    const Eigen::Vector3d a = r.numbers<3>(*axis, where, "axis", nullptr);
-                    if (a.isZero(0))
+                    int k = 0;
+                    for (const YAML::Node &v : visual->value)
                     {
-                        r.fail(RobotFileReader::lineOf(*axis), where + ": the axis must be a non-zero finite vector, got (0, 0, 0)");
-                    }
-                    joint.setAxis(Eigen::Matrix<T, 3, 1>(T(a.x()), T(a.y()), T(a.z())));
-                }
-
-                // Limits: revolute and prismatic joints need lower and upper; a missing, empty or partial
-                // 'limits' is one error.
-                const bool bounded = t->second == JointType::revolute || t->second == JointType::prismatic;
-                const std::string needed = " (a " + type + " joint needs limits: {lower: ..., upper: ...}; velocity and effort are optional)";
-                const Field *limits_field = f.find("limits");
-                JointLimits<T> limits;
-                if (limits_field == nullptr)
-                {
-                    if (bounded)
-                    {
-                        r.fail(line, where + ": missing key 'limits'" + needed);
+                        link.addVisual(readVisual<double>(v, RobotFileReader::lineOf(v, visual->line), r, "visual " + std::to_string(++k) + " of " + where));
                     }
                 }
                 else
                 {
-                    const YAML::Node &value = limits_field->value;
-                    if (bounded && !value.IsMap())
-                    {
-                        const std::string got = !value.IsDefined() || value.IsNull() ? "is empty" : value.IsSequence() ? "is a list" : "is '" + value.Scalar() + "'";
-                        r.fail(limits_field->line, where + ": key 'limits' " + got + needed);
-                    }
-                    const std::string limits_where = "the limits of " + where;
-                    const Fields l = r.map(value, limits_field->line, where + ": key 'limits'", "a map with lower, upper, velocity and effort");
-                    r.checkKeys(l, { "lower", "upper", "velocity", "effort" }, limits_where);
-                    const Field *lower = l.find("lower");
-                    const Field *upper = l.find("upper");
-                    if (bounded && (lower == nullptr || upper == nullptr))
-                    {
-                        const std::string missing = lower == nullptr && upper == nullptr ? "has no 'lower' and no 'upper'"
-                                                    : lower == nullptr                   ? "has no 'lower'"
-                                                                                         : "has no 'upper'";
-                        r.fail(limits_field->line, where + ": key 'limits' " + missing + needed);
-                    }
-                    const NumberRange position = positionRange(t->second == JointType::prismatic ? "m" : "rad"), rate = rateRange();
-                    if (lower != nullptr)
-                    {
-                        limits.lower = T(r.number(*lower, limits_where, "lower limit", &position, !bounded));
-                    }
-                    if (upper != nullptr)
-                    {
-                        limits.upper = T(r.number(*upper, limits_where, "upper limit", &position, !bounded));
-                    }
-                    if (const Field *velocity = l.find("velocity"))
-                    {
-                        limits.velocity = T(r.number(*velocity, limits_where, "velocity limit", &rate, true));
-                    }
-                    if (const Field *effort = l.find("effort"))
-                    {
-                        limits.effort = T(r.number(*effort, limits_where, "effort limit", &rate, true));
-                    }
+                    link.addVisual(readVisual<double>(visual->value, visual->line, r, "the visual of " + where));
                 }
-                joint.setLimits(limits);
-                if (const Field *mimic = f.find("mimic"))
-                {
-                    joint.setMimic(readMimic<T>(*mimic, r, where));
-                }
-                joint_lines[name] = line;
-                system.addJoint(joint);
             }
+            return link;
+        }
 
-            // What finalize() finds (a missing link, a cycle, lower above upper) is about a link or a joint:
-            // the line is the one that defines it; about the system as a whole, the line of 'joints'.
-            system.setInertiaPolicy(options.inertia);
+        /// A joint's type, one of the four modelled.
+        JointType readJointType(const Fields &f, const RobotFileReader &r, const std::string &where)
+        {
+            const Field &type_field = r.require(f, "type", where);
+            const std::string type = r.text(type_field, where);
+            static const std::map<std::string, JointType> types = {
+                { "fixed", JointType::fixed },
+                { "revolute", JointType::revolute },
+                { "continuous", JointType::continuous },
+                { "prismatic", JointType::prismatic },
+            };
+            const auto t = types.find(type);
+            if (t == types.end())
+            {
+                r.fail(RobotFileReader::lineOf(type_field), where + ": key 'type': unknown joint type '" + type + "' (expected fixed, revolute, continuous or prismatic)");
+            }
+            return t->second;
+        }
+
+        /// The axis, normalised by setAxis; a fixed joint may keep an axis, read and unused.
+        void readAxis(const Fields &f, int line, const RobotFileReader &r, const std::string &where, Joint<double> &joint)
+        {
+            const Field *axis = f.find("axis");
+            if (axis == nullptr && joint.isMoving())
+            {
+                r.fail(line, where + ": missing key 'axis' (a " + toString(joint.getType()) + " joint turns about or slides along it)");
+            }
+            if (axis != nullptr)
+            {
+                const Eigen::Vector3d a = r.numbers<3>(*axis, where, "axis", nullptr);
+                if (a.isZero(0))
+                {
+                    r.fail(RobotFileReader::lineOf(*axis), where + ": the axis must be a non-zero finite vector, got (0, 0, 0)");
+                }
+                joint.setAxis(a);
+            }
+        }
+
+        /// Limits: revolute and prismatic joints need lower and upper; a missing, empty or partial 'limits' is one
+        /// error. A fixed or continuous joint may have any of them.
+        JointLimits<double> readLimits(const Fields &f, int line, const RobotFileReader &r, const std::string &where, JointType type)
+        {
+            const bool bounded = type == JointType::revolute || type == JointType::prismatic;
+            const std::string needed = std::string(" (a ") + toString(type) + " joint needs limits: {lower: ..., upper: ...}; velocity and effort are optional)";
+            const Field *limits_field = f.find("limits");
+            JointLimits<double> limits;
+            if (limits_field == nullptr)
+            {
+                if (bounded)
+                {
+                    r.fail(line, where + ": missing key 'limits'" + needed);
+                }
+                return limits;
+            }
+            const YAML::Node &value = limits_field->value;
+            if (bounded && !value.IsMap())
+            {
+                const std::string got = !value.IsDefined() || value.IsNull() ? "is empty" : value.IsSequence() ? "is a list" : "is '" + value.Scalar() + "'";
+                r.fail(limits_field->line, where + ": key 'limits' " + got + needed);
+            }
+            const std::string limits_where = "the limits of " + where;
+            const Fields l = r.map(value, limits_field->line, where + ": key 'limits'", "a map with lower, upper, velocity and effort");
+            r.checkKeys(l, { "lower", "upper", "velocity", "effort" }, limits_where);
+            const Field *lower = l.find("lower");
+            const Field *upper = l.find("upper");
+            if (bounded && (lower == nullptr || upper == nullptr))
+            {
+                const std::string missing = lower == nullptr && upper == nullptr ? "has no 'lower' and no 'upper'"
+                                            : lower == nullptr                   ? "has no 'lower'"
+                                                                                 : "has no 'upper'";
+                r.fail(limits_field->line, where + ": key 'limits' " + missing + needed);
+            }
+            const NumberRange position = positionRange(type == JointType::prismatic ? "m" : "rad"), rate = rateRange();
+            const std::pair<const char *, double JointLimits<double>::*> entries[] = {
+                { "lower", &JointLimits<double>::lower }, { "upper", &JointLimits<double>::upper },
+                { "velocity", &JointLimits<double>::velocity }, { "effort", &JointLimits<double>::effort }
+            };
+            for (const auto &[key, member] : entries)
+            {
+                if (const Field *entry = l.find(key))
+                {
+                    const bool is_position = member == &JointLimits<double>::lower || member == &JointLimits<double>::upper;
+                    limits.*member = r.number(*entry, limits_where, std::string(key) + " limit", is_position ? &position : &rate, is_position ? !bounded : true);
+                }
+            }
+            return limits;
+        }
+
+        /// One entry of 'joints': name, type, links, origin, axis, limits, mimic.
+        Joint<double> readJoint(const YAML::Node &j, int line, const std::string &entry, const RobotFileReader &r, ReadState &state)
+        {
+            const Fields f = r.map(j, line, entry, "a map with the keys 'name', 'type', 'parent' and 'child'");
+            const std::string name = r.text(r.require(f, "name", entry), entry);
+            const std::string where = "joint '" + name + "'";
+            r.checkKeys(f, { "name", "type", "parent", "child", "origin", "axis", "limits", "mimic" }, where, "origin", originKeys());
+            if (state.joint_lines.count(name))
+            {
+                r.fail(line, where + " is defined twice (first at line " + std::to_string(state.joint_lines[name]) + ")");
+            }
+            state.joint_lines[name] = line;
+            const JointType type = readJointType(f, r, where);
+            Joint<double> joint(name, type);
+            joint.setParentLink(r.text(r.require(f, "parent", where), where));
+            joint.setChildLink(r.text(r.require(f, "child", where), where));
+            joint.setFrame(r.origin<double>(f, where));
+            readAxis(f, line, r, where, joint);
+            joint.setLimits(readLimits(f, line, r, where, type));
+            if (const Field *mimic = f.find("mimic"))
+            {
+                joint.setMimic(readMimic<double>(*mimic, r, where));
+            }
+            return joint;
+        }
+
+        /// The list under `key` ('links', 'joints'), each entry read by `read(node, line, "link 3")`.
+        template <class Read>
+        void readList(const Fields &top, const char *key, const char *singular, bool at_least_one, const RobotFileReader &r, Read read)
+        {
+            const Field &list = r.require(top, key, "the robot file");
+            if (!list.value.IsSequence() || (at_least_one && list.value.size() == 0))
+            {
+                r.fail(RobotFileReader::lineOf(list), std::string("key '") + key + "': expected a list of " + key + (at_least_one ? " (at least one)" : "") +
+                                                        ", got " + RobotFileReader::describe(list.value));
+            }
+            int index = 0;
+            for (const YAML::Node &node : list.value)
+            {
+                read(node, RobotFileReader::lineOf(node, list.line), std::string(singular) + " " + std::to_string(++index));
+            }
+        }
+
+        /// finalize(), its errors at the line of the link or joint they are about; about the system as a whole, the
+        /// line of 'joints'.
+        void finalizeAtLines(System<double> &system, const ReadState &state, int joints_line, const RobotFileReader &r)
+        {
             try
             {
                 system.finalize();
             }
             catch (const SystemError &e)
             {
-                int line = joints.line;
-                const std::map<std::string, int> &lines = e.element() == SystemError::Element::joint ? joint_lines : link_lines;
+                int line = joints_line;
+                const std::map<std::string, int> &lines = e.element() == SystemError::Element::joint ? state.joint_lines : state.link_lines;
                 if (e.element() != SystemError::Element::system && lines.count(e.elementName()))
                 {
                     line = lines.at(e.elementName());
                 }
                 r.fail(line, e.what());
             }
-            for (std::string &w : warnings)
+        }
+
+        /// 'configurations': named joint positions (SRDF's group states), {name: {joint: position, ...}, ...}. Each
+        /// joint must move independently in the system and each position lie within its limits.
+        void readConfigurations(const Field &field, const RobotFileReader &r, System<double> &system)
+        {
+            const Fields configurations = r.map(field.value, field.line, "key 'configurations'", "a map from names to maps {joint: position}");
+            std::map<std::string, int> seen;
+            for (const Field &c : configurations.entries)
+            {
+                if (!seen.emplace(c.key, c.line).second)
+                {
+                    r.fail(c.line, "configuration '" + c.key + "' is defined twice (first at line " + std::to_string(seen[c.key]) + ")");
+                }
+                const std::string where = "configuration '" + c.key + "'";
+                const Fields positions = r.map(c.value, c.line, where, "a map {joint: position}");
+                std::map<std::string, double> values;
+                for (const Field &p : positions.entries)
+                {
+                    if (values.count(p.key))
+                    {
+                        r.fail(p.line, where + ": joint '" + p.key + "' is given twice");
+                    }
+                    const NumberRange range = positionRange("rad or m");
+                    values[p.key] = r.number(p, where, "the position of joint '" + p.key + "'", &range);
+                }
+                try
+                {
+                    system.setNamedConfiguration(c.key, values);
+                }
+                catch (const SystemError &e)
+                {
+                    const Field *p = e.element() == SystemError::Element::joint ? positions.find(e.elementName()) : nullptr;
+                    r.fail(p != nullptr ? p->line : c.line, e.what());
+                }
+            }
+        }
+
+        System<double> readSystem(const YAML::Node &root, const RobotFileReader &r, const RobotFileOptions &options)
+        {
+            const Fields top = r.map(root, 1, "the robot file", "a map with the keys 'links' and 'joints'");
+            r.checkKeys(top, { "name", "links", "joints", "configurations" }, "the robot file");
+            const Field *system_name = top.find("name");
+            System<double> system(system_name ? r.text(*system_name, "the robot file") : std::string("robot"));
+            ReadState state;
+            readList(top, "links", "link", true, r, [&](const YAML::Node &node, int line, const std::string &entry) {
+                system.addLink(readLink(node, line, entry, r, options, state));
+            });
+            readList(top, "joints", "joint", false, r, [&](const YAML::Node &node, int line, const std::string &entry) {
+                system.addJoint(readJoint(node, line, entry, r, state));
+            });
+            system.setInertiaPolicy(options.inertia);
+            finalizeAtLines(system, state, r.require(top, "joints", "the robot file").line, r);
+            if (const Field *configurations = top.find("configurations"))
+            {
+                readConfigurations(*configurations, r, system);
+            }
+            for (std::string &w : state.warnings)
             {
                 system.addWarning(std::move(w));
             }
@@ -366,7 +433,7 @@ namespace gafro
         }
         try
         {
-            return detail::readSystem<double>(document, reader, options);
+            return detail::readSystem(document, reader, options);
         }
         catch (const YAML::Exception &e)
         {

@@ -253,6 +253,33 @@ namespace gafro
             }
             out << YAML::EndMap;
         }
+
+        /// The named configurations, each {joint: position} in the order of the system's joints.
+        void emitConfigurations(YAML::Emitter &out, const System<double> &system)
+        {
+            if (system.getNamedConfigurations().empty())
+            {
+                return;
+            }
+            out << YAML::Key << "configurations" << YAML::Value << YAML::BeginMap;
+            for (const auto &[name, positions] : system.getNamedConfigurations())
+            {
+                out << YAML::Key;
+                emitName(out, name);
+                out << YAML::Value << YAML::Flow << YAML::BeginMap;
+                for (const std::string &joint : system.getJointNames())
+                {
+                    if (const auto p = positions.find(joint); p != positions.end())
+                    {
+                        out << YAML::Key;
+                        emitName(out, joint);
+                        out << YAML::Value << readableNumber(p->second);
+                    }
+                }
+                out << YAML::EndMap;
+            }
+            out << YAML::EndMap;
+        }
     }  // namespace
 
     template <>
@@ -271,7 +298,9 @@ namespace gafro
         {
             emitJoint(out, joint);
         }
-        out << YAML::EndSeq << YAML::EndMap;
+        out << YAML::EndSeq;
+        emitConfigurations(out, system);
+        out << YAML::EndMap;
         if (!out.good())
         {
             throw RobotFileError("the robot file of '" + system.getName() + "' cannot be written: " + out.GetLastError());

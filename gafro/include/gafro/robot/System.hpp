@@ -126,6 +126,22 @@ namespace gafro
         [[nodiscard]] const std::vector<std::string> &getWarnings() const;
         void addWarning(std::string warning);
 
+        /// Named configurations (SRDF's group states; a robot file's `configurations`): positions of independent
+        /// moving joints, by joint name, under a name such as "ready". After finalize(): each joint must exist, move
+        /// and not follow another (give its master's position), each position lie within the joint's limits;
+        /// otherwise SystemError naming the joint. Setting a name again replaces it.
+        void setNamedConfiguration(const std::string &name, const std::map<std::string, T> &positions);
+        [[nodiscard]] bool hasNamedConfiguration(const std::string &name) const;
+        /// The names, sorted.
+        [[nodiscard]] std::vector<std::string> getNamedConfigurationNames() const;
+        /// The joint vector (getJointNames() order) of a named configuration: the joints it gives at their
+        /// positions, the others at 0 clamped into their limits (as holdingJointsOffChain holds off-chain joints).
+        /// Joints it gives that this system does not move (fixed by withJointsFixed) are left out, so a manipulator
+        /// made of a larger system keeps its configurations. Throws SystemError for an unknown name, naming the nearest.
+        [[nodiscard]] Vector getNamedConfiguration(const std::string &name) const;
+        /// Every named configuration as given ({name: {joint: position}}).
+        [[nodiscard]] const std::map<std::string, std::map<std::string, T>> &getNamedConfigurations() const;
+
         /// A finalized copy in which the named moving joints are fixed joints at their positions for the
         /// independent positions q (a follower at multiplier * q_master + offset); followers of a joint that is
         /// fixed are fixed with it. Throws SystemError naming a joint that does not exist or does not move.
@@ -218,6 +234,7 @@ namespace gafro
         std::vector<Coupling> coupling_;  // per body
         bool has_followers_ = false;
         std::vector<std::string> warnings_;
+        std::map<std::string, std::map<std::string, T>> configurations_;
         InertiaPolicy inertia_policy_ = InertiaPolicy::strict;
         detail::RigidBodyModel<T, Eigen::Dynamic> model_;
         std::vector<int> link_body_;

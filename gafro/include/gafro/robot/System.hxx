@@ -11,6 +11,7 @@
 #include <gafro/robot/System.hpp>
 #include <gafro/robot/algorithm/RigidBodyModel.hxx>
 #include <set>
+#include <algorithm>
 #include <sstream>
 
 namespace gafro
@@ -700,8 +701,90 @@ namespace gafro
         {
             out.addWarning(w);
         }
+        out.configurations_ = configurations_;
         out.finalize();
         return out;
+    }
+
+    template <class T>
+    void System<T>::setNamedConfiguration(const std::string &name, const std::map<std::string, T> &positions)
+    {
+        requireFinalized("System::setNamedConfiguration");
+        if (name.empty())
+        {
+            throw SystemError("System::setNamedConfiguration: a configuration needs a name");
+        }
+        const std::string where = "System::setNamedConfiguration: configuration '" + name + "': ";
+        for (const auto &[joint, position] : positions)
+        {
+            if (!hasJoint(joint))
+            {
+                throw SystemError(where + unknownNameMessage("joint", "joints", joint, detail::namesOf(joints_)), SystemError::Element::joint, joint);
+            }
+            const Joint<T> &j = getJoint(joint);
+            if (!j.isMoving())
+            {
+                throw SystemError(where + "joint '" + joint + "' is " + toString(j.getType()) + ", not a moving joint", SystemError::Element::joint, joint);
+            }
+            if (j.isFollower())
+            {
+                throw SystemError(where + "joint '" + joint + "' follows joint '" + j.getMimic()->joint + "' (a mimic joint): give the position of '" +
+                                    j.getMimic()->joint + "'",
+                                  SystemError::Element::joint, joint);
+            }
+            const auto value = valueOf(position);
+            if (!(value >= valueOf(j.getLimits().lower) && value <= valueOf(j.getLimits().upper)))
+            {
+                std::ostringstream message;
+                message << where << "joint '" << joint << "' at " << value << " is outside its limits [" << valueOf(j.getLimits().lower) << ", "
+                        << valueOf(j.getLimits().upper) << "]";
+                throw SystemError(message.str(), SystemError::Element::joint, joint);
+            }
+        }
+        configurations_[name] = positions;
+    }
+
+    template <class T>
+    bool System<T>::hasNamedConfiguration(const std::string &name) const
+    {
+        return configurations_.count(name) > 0;
+    }
+
+    template <class T>
+    std::vector<std::string> System<T>::getNamedConfigurationNames() const
+    {
+        std::vector<std::string> names;
+        for (const auto &entry : configurations_)
+        {
+            names.push_back(entry.first);
+        }
+        return names;
+    }
+
+    template <class T>
+    auto System<T>::getNamedConfiguration(const std::string &name) const -> Vector
+    {
+        requireFinalized("System::getNamedConfiguration");
+        const auto c = configurations_.find(name);
+        if (c == configurations_.end())
+        {
+            throw SystemError("System::getNamedConfiguration: " + unknownNameMessage("configuration", "configurations", name, getNamedConfigurationNames()));
+        }
+        Vector q(getDoF());
+        for (int i = 0; i < getDoF(); ++i)
+        {
+            const Joint<T> &j = getJoint(joint_names_[static_cast<std::size_t>(i)]);
+            const auto given = c->second.find(j.getName());
+            using std::clamp;
+            q(i) = given != c->second.end() ? given->second : clamp(T(0), j.getLimits().lower, j.getLimits().upper);
+        }
+        return q;
+    }
+
+    template <class T>
+    auto System<T>::getNamedConfigurations() const -> const std::map<std::string, std::map<std::string, T>> &
+    {
+        return configurations_;
     }
 
     template <class T>
@@ -745,6 +828,7 @@ namespace gafro
         {
             out.addWarning(w);
         }
+        out.configurations_ = configurations_;
         out.finalize();
         return out;
     }
@@ -984,6 +1068,15 @@ namespace gafro
         if (finalized_)
         {
             out.finalize();
+            for (const auto &[name, positions] : configurations_)
+            {
+                std::map<std::string, U> converted;
+                for (const auto &[joint, position] : positions)
+                {
+                    converted[joint] = detail::scalarCast<U>(position);
+                }
+                out.setNamedConfiguration(name, converted);
+            }
         }
         return out;
     }

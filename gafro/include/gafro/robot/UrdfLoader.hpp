@@ -32,4 +32,14 @@ namespace gafro
     template <>
     System<double> loadSystemFromUrdfString<double>(const std::string &xml, const std::string &source, const RobotFileOptions &options);
 
+    /// Adds the group states of an SRDF (MoveIt's semantic description: `<group_state name="ready" group="arm">` with
+    /// `<joint name="..." value="..."/>`) to a finalized system as named configurations (System::setNamedConfiguration);
+    /// states of one name in several groups (an arm's and a hand's) are one configuration. Throws RobotFileError naming
+    /// file and line: XML that is not well formed, a root that is not `robot`, a joint without a numeric value, one joint
+    /// given two values, and what setNamedConfiguration refuses (an unknown joint, a fixed or following one, a position
+    /// outside the limits) at the joint's line.
+    void addNamedConfigurationsFromSrdf(System<double> &system, const std::string &path);
+    /// The same from the XML text; `source` names it in messages.
+    void addNamedConfigurationsFromSrdfString(System<double> &system, const std::string &xml, const std::string &source = "<string>");
+
 }  // namespace gafro
