@@ -57,13 +57,13 @@ endif()
 # gafro._gafro_benchmark, built beside the module and not installed, so that the shipped module holds no benchmark
 # code. Its timings have the computations' flags, its glue the bindings' (below).
 add_library(_gafro_benchmark_timings OBJECT src/benchmark_timings.cpp)
-target_link_libraries(_gafro_benchmark_timings PRIVATE gafro::gafro)
+target_link_libraries(_gafro_benchmark_timings PRIVATE gafro::io)
 add_library(_gafro_benchmark_bindings OBJECT src/benchmark_module.cpp)
-target_link_libraries(_gafro_benchmark_bindings PRIVATE pybind11::module gafro::gafro)
+target_link_libraries(_gafro_benchmark_bindings PRIVATE pybind11::module gafro::io)
 set_target_properties(_gafro_benchmark_timings _gafro_benchmark_bindings PROPERTIES
   POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 pybind11_add_module(_gafro_benchmark MODULE NO_EXTRAS $<TARGET_OBJECTS:_gafro_benchmark_timings> $<TARGET_OBJECTS:_gafro_benchmark_bindings>)
-target_link_libraries(_gafro_benchmark PRIVATE gafro::gafro)
+target_link_libraries(_gafro_benchmark PRIVATE gafro::io)
 
 # Flags. The computations (manipulators, inverse kinematics) have the build type's flags, and -O3 -DNDEBUG when no build
 # type is chosen (a plain `cmake -S gafro -B build`). The binding units hold glue code, where size matters more than
