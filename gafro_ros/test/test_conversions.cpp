@@ -5,6 +5,7 @@
 #include <gafro_ros/joint_state.hpp>
 #include <gafro_ros/tf2.hpp>
 #include <gtest/gtest.h>
+#include "geometry_messages.hpp"
 #include <random>
 #include <tf2_ros/buffer.h>
 
@@ -64,22 +65,8 @@ namespace
         return (x - s * y).cwiseAbs().maxCoeff() / x.cwiseAbs().maxCoeff();
     }
 
-    geometry_msgs::Point pointMsg(double x, double y, double z)
-    {
-        geometry_msgs::Point p;
-        p.x = x;
-        p.y = y;
-        p.z = z;
-        return p;
-    }
-    geometry_msgs::Vector3 vectorMsg(double x, double y, double z)
-    {
-        geometry_msgs::Vector3 v;
-        v.x = x;
-        v.y = y;
-        v.z = z;
-        return v;
-    }
+    using gafro_ros_test::pointMsg;
+    using gafro_ros_test::vectorMsg;
 
     /// Expects fromMsg to throw std::invalid_argument whose message contains `field`.
     template <class Primitive, class Message>

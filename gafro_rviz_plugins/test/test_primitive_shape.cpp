@@ -9,6 +9,7 @@
 #include <limits>
 #include <random>
 
+#include "../../gafro_ros/test/geometry_messages.hpp"
 #include "primitive_shape.hpp"
 
 using namespace gafro_rviz_plugins;
@@ -16,23 +17,8 @@ using gafro::Point;
 
 namespace
 {
-    geometry_msgs::Point point(double x, double y, double z)
-    {
-        geometry_msgs::Point p;
-        p.x = x;
-        p.y = y;
-        p.z = z;
-        return p;
-    }
-
-    geometry_msgs::Vector3 vector(double x, double y, double z)
-    {
-        geometry_msgs::Vector3 v;
-        v.x = x;
-        v.y = y;
-        v.z = z;
-        return v;
-    }
+    using gafro_ros_test::pointMsg;
+    using gafro_ros_test::vectorMsg;
 
     template <class M>
     gafro_msgs::Multivector multivector(const M &object, double weight = 1.0)
@@ -64,8 +50,8 @@ namespace
 TEST(ReadTyped, FieldsBecomeShapes)
 {
     gafro_msgs::Circle circle;
-    circle.center = point(1, 2, 3);
-    circle.normal = vector(0, 0, 2);  // normalised on reading
+    circle.center = pointMsg(1, 2, 3);
+    circle.normal = vectorMsg(0, 0, 2);  // normalised on reading
     circle.radius = 0.5;
     const Reading r = read(circle);
     ASSERT_EQ(r.shapes.size(), 1u);
@@ -76,7 +62,7 @@ TEST(ReadTyped, FieldsBecomeShapes)
     EXPECT_EQ(s.radius, 0.5);
 
     gafro_msgs::Plane plane;
-    plane.normal = vector(0, 3, 4);
+    plane.normal = vectorMsg(0, 3, 4);
     plane.distance = 10;
     const Reading rp = read(plane);
     const auto &p = std::get<PlaneShape>(rp.shapes.at(0));
@@ -84,8 +70,8 @@ TEST(ReadTyped, FieldsBecomeShapes)
     EXPECT_DOUBLE_EQ(p.distance, 2.0);  // the same points: (3y + 4z = 10) = (0.6y + 0.8z = 2)
 
     gafro_msgs::Line line;
-    line.point = point(1, 0, 0);
-    line.direction = vector(0, -5, 0);
+    line.point = pointMsg(1, 0, 0);
+    line.direction = vectorMsg(0, -5, 0);
     const Reading rl = read(line);
     const auto &l = std::get<LineShape>(rl.shapes.at(0));
     EXPECT_EQ(l.direction, Vector3(0, -1, 0));
@@ -106,14 +92,14 @@ TEST(ReadTyped, BadMessagesAreProblemsNamingTheField)
     EXPECT_NE(r.problems.at(0).find("gafro_msgs/Sphere.radius is -0.5: an imaginary sphere"), std::string::npos) << r.problems[0];
 
     gafro_msgs::Line line;
-    line.direction = vector(0, 0, 0);
+    line.direction = vectorMsg(0, 0, 0);
     r = read(line);
     EXPECT_TRUE(r.shapes.empty());
     EXPECT_NE(r.problems.at(0).find("gafro_msgs/Line.direction"), std::string::npos) << r.problems[0];
 
     gafro_msgs::PointPair pair;
-    pair.first = point(1, 1, 1);
-    pair.second = point(1, 1, 1);
+    pair.first = pointMsg(1, 1, 1);
+    pair.second = pointMsg(1, 1, 1);
     EXPECT_TRUE(read(pair).shapes.empty());
 
     gafro_msgs::Point p;
