@@ -54,9 +54,10 @@ if(GAFRO_WORKSPACE_DEVEL)
   set(ros_libraries gafro::urdf ${roscpp_LIBRARIES} ${roscpp_serialization_LIBRARIES} ${tf2_LIBRARIES})
 
   gafro_fuzz_target(ros_messages ${root}/gafro_ros/src/conversions.cpp ${root}/gafro_ros/src/joint_state.cpp)
-  gafro_fuzz_target(primitive_list ${root}/gafro_ros/src/primitive_publisher.cpp ${root}/gafro_ros/src/conversions.cpp)
+  gafro_fuzz_target(primitive_list ${root}/gafro_ros/src/primitive_publisher.cpp ${root}/gafro_ros/src/conversions.cpp
+    ${root}/gafro_ros/src/primitives.cpp)
   gafro_fuzz_target(rviz_messages ${root}/gafro_rviz_plugins/src/primitive_shape.cpp ${root}/gafro_rviz_plugins/src/geometry.cpp
-    ${root}/gafro_ros/src/conversions.cpp)
+    ${root}/gafro_ros/src/conversions.cpp ${root}/gafro_ros/src/primitives.cpp)
   foreach(t ros_messages primitive_list rviz_messages)
     target_include_directories(fuzz_${t} PRIVATE ${ros_includes} ${root}/gafro_rviz_plugins/src)
     target_link_libraries(fuzz_${t} PRIVATE ${ros_libraries})

@@ -19,6 +19,7 @@ catkin_package(
 
 add_library(gafro_ros
   src/conversions.cpp
+  src/primitives.cpp
   src/tf2.cpp
   src/joint_state.cpp
   src/robot_description.cpp
