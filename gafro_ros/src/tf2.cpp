@@ -6,14 +6,14 @@ namespace gafro_ros
 {
     namespace
     {
-        template <class Primitive, class Message>
+        template <class Object, class Message>
         Message moved(const Message &message, const gafro::Motor<double> &motor)
         {
-            Primitive primitive;
-            fromMsg(message, primitive);
+            Object object;
+            fromMsg(message, object);
             try
             {
-                return toMsg(motor.apply(primitive));
+                return toMsg(motor.apply(object));
             }
             catch (const std::domain_error &e)
             {
@@ -22,17 +22,22 @@ namespace gafro_ros
             }
         }
 
-        /// The coefficients of the blades of one grade, moved by the motor and written back.
-        template <int... blades>
+        /// The coefficients of the blades of grade g, moved by the motor and written back.
+        template <int g>
         void moveGrade(Eigen::Matrix<double, 32, 1> &all, const gafro::Motor<double> &motor)
         {
-            using Grade = gafro::Multivector<double, blades...>;
+            using Grade = gafro::MultivectorFromMask<double, gafro::gradeMask(g)>;
+            constexpr auto blades = Grade::bladeList();
             typename Grade::Parameters x;
-            int k = 0;
-            ((x(k++) = all(blades)), ...);
+            for (int k = 0; k < Grade::size; ++k)
+            {
+                x(k) = all(blades[static_cast<std::size_t>(k)]);
+            }
             const Grade y = motor.apply(Grade(x));
-            k = 0;
-            ((all(blades) = y.vector()(k++)), ...);
+            for (int k = 0; k < Grade::size; ++k)
+            {
+                all(blades[static_cast<std::size_t>(k)]) = y.vector()(k);
+            }
         }
 
     }  // namespace
@@ -43,17 +48,17 @@ namespace gafro_ros
         std::uint32_t grades = 0;
         for (const std::uint8_t b : multivector.blades)
         {
-            grades |= 1u << __builtin_popcount(b);
+            grades |= 1u << gafro::grade(b);
         }
         // A motor keeps grades: each grade is moved on its own, exactly. Grades 0 and 5 are invariant.
-        moveGrade<1, 2, 4, 8, 16>(all, motor);
-        moveGrade<3, 5, 6, 9, 10, 12, 17, 18, 20, 24>(all, motor);
-        moveGrade<7, 11, 13, 14, 19, 21, 22, 25, 26, 28>(all, motor);
-        moveGrade<15, 23, 27, 29, 30>(all, motor);
+        moveGrade<1>(all, motor);
+        moveGrade<2>(all, motor);
+        moveGrade<3>(all, motor);
+        moveGrade<4>(all, motor);
         gafro_msgs::Multivector out;
         for (int b = 0; b < 32; ++b)
         {
-            if ((grades >> __builtin_popcount(b)) & 1u)
+            if ((grades >> gafro::grade(b)) & 1u)
             {
                 out.blades.push_back(static_cast<std::uint8_t>(b));
                 out.values.push_back(all(b));
@@ -62,38 +67,40 @@ namespace gafro_ros
         return out;
     }
 
+    Primitive transformed(const Primitive &primitive, const gafro::Motor<double> &motor)
+    {
+        return std::visit(
+          [&motor](const auto &object) {
+              using Object = std::decay_t<decltype(object)>;
+              if constexpr (std::is_same_v<Object, gafro_msgs::Multivector>)
+              {
+                  return Primitive(std::in_place_type<Object>, transformed(object, motor));
+              }
+              else
+              {
+                  return Primitive(std::in_place_type<Object>, motor.apply(object));
+              }
+          },
+          primitive);
+    }
+
     gafro_msgs::Primitives transformed(const gafro_msgs::Primitives &primitives, const gafro::Motor<double> &motor)
     {
-        gafro_msgs::Primitives out;
-        for (const auto &x : primitives.points)
+        std::vector<Primitive> list;
+        fromMsg(primitives, list);
+        for (Primitive &primitive : list)
         {
-            out.points.push_back(moved<gafro::Point<double>>(x, motor));
+            primitive = transformed(primitive, motor);
         }
-        for (const auto &x : primitives.point_pairs)
+        try
         {
-            out.point_pairs.push_back(moved<gafro::PointPair<double>>(x, motor));
+            return toMsg(list);
         }
-        for (const auto &x : primitives.lines)
+        catch (const std::domain_error &e)
         {
-            out.lines.push_back(moved<gafro::Line<double>>(x, motor));
+            // A primitive that converts in but not out (two points too close to resolve): bad input.
+            throw std::invalid_argument(e.what());
         }
-        for (const auto &x : primitives.circles)
-        {
-            out.circles.push_back(moved<gafro::Circle<double>>(x, motor));
-        }
-        for (const auto &x : primitives.planes)
-        {
-            out.planes.push_back(moved<gafro::Plane<double>>(x, motor));
-        }
-        for (const auto &x : primitives.spheres)
-        {
-            out.spheres.push_back(moved<gafro::Sphere<double>>(x, motor));
-        }
-        for (const auto &x : primitives.multivectors)
-        {
-            out.multivectors.push_back(transformed(x, motor));
-        }
-        return out;
     }
 }  // namespace gafro_ros
 

@@ -10,6 +10,7 @@
 #include <gafro_msgs/PointStamped.h>
 #include <gafro_msgs/PrimitivesStamped.h>
 #include <gafro_msgs/SphereStamped.h>
+#include <gafro_ros/primitives.hpp>
 #include <geometry_msgs/TransformStamped.h>
 #include <tf2/convert.h>
 
@@ -45,4 +46,6 @@ namespace gafro_ros
     /// The unstamped messages moved by a motor, as doTransform does it.
     gafro_msgs::Primitives transformed(const gafro_msgs::Primitives &primitives, const gafro::Motor<double> &motor);
     gafro_msgs::Multivector transformed(const gafro_msgs::Multivector &multivector, const gafro::Motor<double> &motor);
+    /// A primitive moved by a motor (Motor::apply; a multivector grade by grade, as above).
+    Primitive transformed(const Primitive &primitive, const gafro::Motor<double> &motor);
 }  // namespace gafro_ros
