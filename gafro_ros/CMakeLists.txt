@@ -7,7 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 # gafro_msgs brings the extras that make Debian's ROS message headers compile as C++20.
 find_package(catkin REQUIRED COMPONENTS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs visualization_msgs tf2 tf2_ros
-  interactive_markers)
+  tf2_eigen interactive_markers)
 if(NOT TARGET gafro::urdf)
   message(FATAL_ERROR "gafro_ros: gafro was built without its URDF loader (install liburdfdom-dev and libtinyxml2-dev)")
 endif()
@@ -15,7 +15,7 @@ endif()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES gafro_ros
-  CATKIN_DEPENDS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs visualization_msgs tf2 tf2_ros interactive_markers)
+  CATKIN_DEPENDS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs visualization_msgs tf2 tf2_ros tf2_eigen interactive_markers)
 
 add_library(gafro_ros
   src/conversions.cpp

@@ -18,6 +18,7 @@
   <depend>interactive_markers</depend>
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
   <depend>urdfdom</depend>
   <depend>tinyxml2</depend>
   <depend>yaml-cpp</depend>

@@ -9,7 +9,7 @@ PACKAGES=(
   libgtest-dev libbenchmark-dev
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libtinyxml2-dev libmujoco-dev
   # gafro_msgs, gafro_ros and the commands the README gives (rosrun, roslaunch, robot_state_publisher, rviz, tf_echo)
-  libtf2-ros-dev libsensor-msgs-dev libgeometry-msgs-dev rosbash ros-robot-state-publisher rviz tf-tools libinteractive-markers-dev
+  libtf2-ros-dev libtf2-eigen-dev libsensor-msgs-dev libgeometry-msgs-dev rosbash ros-robot-state-publisher rviz tf-tools libinteractive-markers-dev
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-visualization-msgs
   # gafro_rviz_plugins and the ROS example; headless rviz (tests, screenshots): Xvfb, Mesa's software GL, ImageMagick
   librviz-dev libvisualization-msgs-dev python3-rospy python3-numpy xvfb libgl1-mesa-dri imagemagick

@@ -3,6 +3,7 @@
 #include <gafro/physics/Twist.hxx>
 #include <gafro_ros/conversions.hpp>
 #include <ros/console.h>
+#include <tf2_eigen/tf2_eigen.h>
 
 namespace gafro_ros
 {
@@ -49,7 +50,8 @@ namespace gafro_ros
         template <class Message>
         Vector3 finiteVector(const Message &v, const char *field)
         {
-            const Vector3 x(v.x, v.y, v.z);
+            Vector3 x;
+            tf2::fromMsg(v, x);
             if (!x.allFinite())
             {
                 invalid(std::string(field) + ": expected finite coordinates, got (" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " +
@@ -73,21 +75,16 @@ namespace gafro_ros
             return scaled / scaled.norm();
         }
 
+        // geometry_msgs from Eigen through tf2_eigen, by the message type wanted (tf2::toMsg of a Vector3d is a Point).
         geometry_msgs::Point pointMsg(const Vector3 &x)
         {
-            geometry_msgs::Point p;
-            p.x = x.x();
-            p.y = x.y();
-            p.z = x.z();
-            return p;
+            return tf2::toMsg(x);
         }
 
         geometry_msgs::Vector3 vectorMsg(const Vector3 &x)
         {
             geometry_msgs::Vector3 v;
-            v.x = x.x();
-            v.y = x.y();
-            v.z = x.z();
+            tf2::toMsg(x, v);
             return v;
         }
 
@@ -125,12 +122,7 @@ namespace gafro_ros
         geometry_msgs::Quaternion quaternionMsg(const gafro::Rotor<double> &rotor)
         {
             const Eigen::Quaterniond q = rotor.quaternion();
-            geometry_msgs::Quaternion m;
-            m.w = q.w();
-            m.x = q.x();
-            m.y = q.y();
-            m.z = q.z();
-            return m;
+            return tf2::toMsg(q);
         }
     }  // namespace
 
@@ -218,7 +210,8 @@ namespace gafro_ros
         // The points x with normal . x = distance, for a normal of any non-zero length: the same plane as
         // (normal, distance) / |normal| (the length computed without under- or overflow).
         const Vector3 n = unitVector(message.normal, "gafro_msgs/Plane.normal");
-        const Vector3 raw(message.normal.x, message.normal.y, message.normal.z);
+        Vector3 raw;
+        tf2::fromMsg(message.normal, raw);
         const double largest = raw.cwiseAbs().maxCoeff();
         const double distance = finite(message.distance, "gafro_msgs/Plane.distance") / largest / (raw / largest).norm();
         if (!std::isfinite(distance))
