@@ -4,10 +4,12 @@
 #include <gafro/gafro.hpp>
 #include <gafro_ros/conversions.hpp>
 #include <gafro_ros/inverse_kinematics_node.hpp>
+#include <gafro_ros/primitives.hpp>
 #include <iomanip>
 #include <sstream>
 #include <std_msgs/String.h>
 #include <tf2/exceptions.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <visualization_msgs/InteractiveMarker.h>
 #include <visualization_msgs/Marker.h>
 
@@ -39,10 +41,7 @@ namespace gafro_ros
             control.name = name;
             // The control's axis is the x axis of its orientation: the rotation taking x onto (x, y, z).
             const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), Eigen::Vector3d(x, y, z));
-            control.orientation.w = q.w();
-            control.orientation.x = q.x();
-            control.orientation.y = q.y();
-            control.orientation.z = q.z();
+            control.orientation = tf2::toMsg(q);
             control.interaction_mode = mode;
             return control;
         }
@@ -58,6 +57,55 @@ namespace gafro_ros
                 default:
                     return "pose";
             }
+        }
+
+        /// The tool of the point targets: the end-effector frame's origin.
+        gafro::Point<double> endEffectorOrigin()
+        {
+            return gafro::Point<double>(Eigen::Vector3d(0.0, 0.0, 0.0));
+        }
+
+        /// The target of a point mode: the sphere of `radius` about the marker, or the plane through the marker normal to
+        /// its z axis.
+        gafro_msgs::Primitives pointTargetMsg(const gafro::Motor<double> &pose, InverseKinematicsNode::TargetMode mode, double radius)
+        {
+            const Eigen::Vector3d centre = pose.apply(gafro::Point<double>()).getEuclideanPoint();
+            gafro_msgs::Primitives target;
+            if (mode == InverseKinematicsNode::TargetMode::sphere)
+            {
+                gafro_msgs::Sphere sphere;
+                sphere.center = tf2::toMsg(centre);
+                sphere.radius = radius;
+                appendEntry(target, sphere);
+                return target;
+            }
+            const Eigen::Vector3d normal = pose.getRotor().toRotationMatrix().col(2);
+            gafro_msgs::Plane plane;
+            tf2::toMsg(normal, plane.normal);
+            plane.distance = normal.dot(centre);
+            appendEntry(target, plane);
+            return target;
+        }
+
+        /// What a drag came to: the status, with the iterations and time when reached, the residual when out of reach.
+        std::string dragStatus(InverseKinematicsNode::TargetMode mode, const InverseKinematicsSolution &solution, int iterations, double milliseconds)
+        {
+            std::ostringstream status;
+            status << modeName(mode) << " target: " << solution.status;
+            if (solution.success())
+            {
+                status << " in " << iterations << " iterations (" << std::fixed << std::setprecision(1) << milliseconds << " ms)";
+            }
+            else if (solution.status == "invalid_input")
+            {
+                status << ": the target is not one the robot can be asked to reach";
+            }
+            else
+            {
+                status << ": out of reach (residual " << std::setprecision(3) << solution.residual
+                       << "); the robot stays at the best configuration reached";
+            }
+            return status.str();
         }
     }  // namespace
 
@@ -267,6 +315,37 @@ namespace gafro_ros
         }
     }
 
+    InverseKinematicsSolution InverseKinematicsNode::solveDragTarget(const gafro::Motor<double> &pose, TargetMode mode,
+                                                                     const gafro_msgs::Primitives &target, const Eigen::VectorXd &from,
+                                                                     const gafro::InverseKinematicsOptions<double> &options) const
+    {
+        if (mode == TargetMode::pose)
+        {
+            return solver_->solve(pose, from, options);
+        }
+        std::vector<Primitive> point_target;
+        fromMsg(target, point_target);
+        return solver_->solve(endEffectorOrigin(), point_target.front(), from, options);
+    }
+
+    InverseKinematicsSolution InverseKinematicsNode::solveDragWithRestarts(const gafro::Motor<double> &pose, TargetMode mode,
+                                                                           const gafro_msgs::Primitives &target, const Eigen::VectorXd &from,
+                                                                           int &iterations) const
+    {
+        InverseKinematicsSolution solution = solveDragTarget(pose, mode, target, from, drag_options_);
+        iterations = solution.iterations;
+        if (!solution.success() && solution.status != "invalid_input" && options_.restarts > 0)
+        {
+            const InverseKinematicsSolution restarted = solveDragTarget(pose, mode, target, from, options_);
+            iterations += restarted.iterations;
+            if (restarted.success() || restarted.residual < solution.residual)
+            {
+                solution = restarted;
+            }
+        }
+        return solution;
+    }
+
     void InverseKinematicsNode::solveDrag(const gafro::Motor<double> &pose, TargetMode mode)
     {
         const auto started = std::chrono::steady_clock::now();
@@ -275,86 +354,26 @@ namespace gafro_ros
             const std::lock_guard<std::mutex> lock(state_mutex_);
             from = current_;
         }
-        gafro_msgs::Primitives target_msg, tool_msg;
-        gafro_msgs::Point origin;  // the end-effector frame's origin
-        const auto solveWith = [&](const gafro::InverseKinematicsOptions<double> &options) {
-            if (mode == TargetMode::pose)
-            {
-                return solver_->solve(pose, from, options);
-            }
-            gafro::Point<double> tool;
-            fromMsg(origin, tool);
-            const Eigen::Vector3d centre = pose.apply(gafro::Point<double>()).getEuclideanPoint();
-            if (mode == TargetMode::sphere)
-            {
-                gafro_msgs::Sphere sphere;
-                sphere.center.x = centre.x();
-                sphere.center.y = centre.y();
-                sphere.center.z = centre.z();
-                sphere.radius = target_radius_;
-                target_msg.spheres = { sphere };
-                gafro::Sphere<double> target;
-                fromMsg(sphere, target);
-                return solver_->solve(tool, target, from, options);
-            }
-            // The plane through the marker, normal to its z axis.
-            const Eigen::Vector3d normal = pose.getRotor().toRotationMatrix().col(2);
-            gafro_msgs::Plane plane;
-            plane.normal.x = normal.x();
-            plane.normal.y = normal.y();
-            plane.normal.z = normal.z();
-            plane.distance = normal.dot(centre);
-            target_msg.planes = { plane };
-            gafro::Plane<double> target;
-            fromMsg(plane, target);
-            return solver_->solve(tool, target, from, options);
-        };
-        InverseKinematicsSolution solution = solveWith(drag_options_);
-        int iterations = solution.iterations;
-        if (!solution.success() && solution.status != "invalid_input" && options_.restarts > 0)
-        {
-            const InverseKinematicsSolution restarted = solveWith(options_);
-            iterations += restarted.iterations;
-            if (restarted.success() || restarted.residual < solution.residual)
-            {
-                solution = restarted;
-            }
-        }
+        const gafro_msgs::Primitives target = mode == TargetMode::pose ? gafro_msgs::Primitives() : pointTargetMsg(pose, mode, target_radius_);
+        int iterations = 0;
+        const InverseKinematicsSolution solution = solveDragWithRestarts(pose, mode, target, from, iterations);
         const double milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count();
         const bool reached = solution.success();
-        if (mode == TargetMode::pose)
-        {
-            using MotorBlades = gafro::Motor<double>::Base;
-            target_msg.multivectors = { toMsg(static_cast<const MotorBlades &>(pose)) };
-            tool_msg.multivectors = { toMsg(static_cast<const MotorBlades &>(solver_->getEEMotor(solution.q))) };
-        }
-        else
-        {
-            gafro::Point<double> tool;
-            fromMsg(origin, tool);
-            tool_msg.points = { toMsg(solver_->getEEMotor(solution.q).apply(tool)) };
-        }
-        std::ostringstream status;
-        status << modeName(mode) << " target: " << solution.status;
-        if (reached)
-        {
-            status << " in " << iterations << " iterations (" << std::fixed << std::setprecision(1) << milliseconds << " ms)";
-        }
-        else if (solution.status == "invalid_input")
-        {
-            status << ": the target is not one the robot can be asked to reach";
-        }
-        else
-        {
-            status << ": out of reach (residual " << std::setprecision(3) << solution.residual
-                   << "); the robot stays at the best configuration reached";
-        }
         // The robot moves to the solution, or to the best configuration reached (finite and within the limits).
         if (solution.status != "invalid_input" && solution.q.allFinite())
         {
-            publish(solution.q, target_msg, tool_msg);
+            if (mode == TargetMode::pose)
+            {
+                publishPose(solution.q, pose);
+            }
+            else
+            {
+                gafro_msgs::Primitives tool;
+                appendEntry(tool, toMsg(solver_->getEEMotor(solution.q).apply(endEffectorOrigin())));
+                publish(solution.q, target, tool);
+            }
         }
-        publishStatus(status.str(), pose, reached);
+        publishStatus(dragStatus(mode, solution, iterations, milliseconds), pose, reached);
         // The marker's colour says whether the robot reached it (shown by look_timer_); its pose stays the user's.
         const std::lock_guard<std::mutex> lock(drag_mutex_);
         look_reached_ = reached;

@@ -6,6 +6,7 @@
 #include <gafro_ros/inverse_kinematics_node.hpp>
 #include <gafro_ros/joint_state.hpp>
 #include <gafro_ros/robot_description.hpp>
+#include <gafro_ros/tf2.hpp>
 #include <tf2/exceptions.h>
 
 namespace gafro_ros
@@ -27,30 +28,21 @@ namespace gafro_ros
             return value;
         }
 
-        std::size_t entries(const gafro_msgs::Primitives &p)
+        /// The one typed primitive of a request field: exactly one entry, not a multivector.
+        Primitive onlyPrimitive(const gafro_msgs::Primitives &p)
         {
-            return p.points.size() + p.point_pairs.size() + p.lines.size() + p.circles.size() + p.planes.size() + p.spheres.size() +
-                   p.multivectors.size();
-        }
-
-        void requireOne(const gafro_msgs::Primitives &p)
-        {
-            if (entries(p) != 1)
+            const std::size_t count = entryCount(p);
+            if (count != 1)
             {
-                throw std::invalid_argument("expected exactly one primitive, got " + std::to_string(entries(p)));
+                throw std::invalid_argument("expected exactly one primitive, got " + std::to_string(count));
             }
             if (!p.multivectors.empty())
             {
                 throw std::invalid_argument("expected a typed primitive (point, point pair, line, circle, plane or sphere), got a multivector");
             }
-        }
-
-        template <class Primitive, class Message>
-        Primitive from(const Message &message)
-        {
-            Primitive x;
-            fromMsg(message, x);
-            return x;
+            std::vector<Primitive> one;
+            fromMsg(p, one);
+            return one.front();
         }
 
         /// Runs `convert`, prefixing the message of an invalid_argument with the request field it is about.
@@ -67,63 +59,41 @@ namespace gafro_ros
             }
         }
 
-        TargetPrimitive targetFromMsg(const gafro_msgs::Primitives &p)
+        /// A tool is a point, a line or a plane.
+        Primitive toolFromMsg(const gafro_msgs::Primitives &p)
         {
-            requireOne(p);
-            if (!p.points.empty())
-                return from<gafro::Point<double>>(p.points[0]);
-            if (!p.point_pairs.empty())
-                return from<gafro::PointPair<double>>(p.point_pairs[0]);
-            if (!p.lines.empty())
-                return from<gafro::Line<double>>(p.lines[0]);
-            if (!p.circles.empty())
-                return from<gafro::Circle<double>>(p.circles[0]);
-            if (!p.planes.empty())
-                return from<gafro::Plane<double>>(p.planes[0]);
-            return from<gafro::Sphere<double>>(p.spheres[0]);
-        }
-
-        ToolPrimitive toolFromMsg(const gafro_msgs::Primitives &p)
-        {
-            requireOne(p);
-            if (!p.points.empty())
-                return from<gafro::Point<double>>(p.points[0]);
-            if (!p.lines.empty())
-                return from<gafro::Line<double>>(p.lines[0]);
-            if (!p.planes.empty())
-                return from<gafro::Plane<double>>(p.planes[0]);
-            throw std::invalid_argument("expected a point, a line or a plane");
+            Primitive tool = onlyPrimitive(p);
+            if (!std::holds_alternative<gafro::Point<double>>(tool) && !std::holds_alternative<gafro::Line<double>>(tool) &&
+                !std::holds_alternative<gafro::Plane<double>>(tool))
+            {
+                throw std::invalid_argument("expected a point, a line or a plane");
+            }
+            return tool;
         }
 
         /// A Primitives message holding one primitive.
-        template <class Variant>
-        gafro_msgs::Primitives primitivesMsg(const Variant &v)
+        gafro_msgs::Primitives primitivesMsg(const Primitive &primitive)
+        {
+            return toMsg(std::vector<Primitive>{ primitive });
+        }
+
+        /// The motor as a multivector (toMsg of a Motor is a Pose), in a Primitives message.
+        gafro_msgs::Primitives motorPrimitivesMsg(const gafro::Motor<double> &motor)
         {
             gafro_msgs::Primitives p;
-            std::visit(
-              [&](const auto &x) {
-                  using X = std::decay_t<decltype(x)>;
-                  if constexpr (std::is_same_v<X, gafro::Point<double>>)
-                      p.points.push_back(toMsg(x));
-                  else if constexpr (std::is_same_v<X, gafro::PointPair<double>>)
-                      p.point_pairs.push_back(toMsg(x));
-                  else if constexpr (std::is_same_v<X, gafro::Line<double>>)
-                      p.lines.push_back(toMsg(x));
-                  else if constexpr (std::is_same_v<X, gafro::Circle<double>>)
-                      p.circles.push_back(toMsg(x));
-                  else if constexpr (std::is_same_v<X, gafro::Plane<double>>)
-                      p.planes.push_back(toMsg(x));
-                  else
-                      p.spheres.push_back(toMsg(x));
-              },
-              v);
+            p.multivectors.push_back(toMsg(static_cast<const gafro::Motor<double>::Base &>(motor)));
             return p;
         }
 
-        template <class Variant>
-        Variant moved(const Variant &v, const gafro::Motor<double> &motor)
+        /// Fills the response fields of a solve.
+        template <class Response>
+        void fillSolved(Response &response, const InverseKinematicsSolution &solution, const sensor_msgs::JointState &state)
         {
-            return std::visit([&](const auto &x) { return Variant(motor.apply(x)); }, v);
+            response.success = solution.success();
+            response.status = solution.status;
+            response.solution = state;
+            response.residual = solution.residual;
+            response.iterations = static_cast<std::uint32_t>(solution.iterations);
         }
 
         /// Fills the common response fields; "no solve" leaves the solution empty and the residual infinite.
@@ -172,13 +142,36 @@ namespace gafro_ros
     InverseKinematicsNode::InverseKinematicsNode(ros::NodeHandle node, ros::NodeHandle private_node)
       : node_(node), private_node_(private_node), listener_(buffer_)
     {
+        // The range a real robot's controller accepts (a Franka stops with a joint-limit reflex outside it).
+        const bool soft_limits = private_node_.param<bool>("use_soft_limits", true);
+        loadRobot(soft_limits);
+        const std::string end_effector = makeSolver();
+        initialiseRobotState();
+        readSolverOptions();
+        joint_states_publisher_ = private_node_.advertise<sensor_msgs::JointState>("joint_states", 1, true);
+        // The robot's state is a stream from the start, so that robot_state_publisher's tf exists before any request.
+        applyInitialPositions();
+        startStateStream();
+        advertiseInterfaces();
+        ROS_INFO("inverse kinematics: %d joints from '%s' to '%s' (joint '%s'), %d restarts, %zu joints off the chain held, %s limits",
+                 solver_->getDoF(), solver_->getRootLink().c_str(), solver_->getEELink().c_str(), end_effector.c_str(), options_.restarts,
+                 solver_->getHeldJoints().size(), soft_limits ? "soft" : "hard");
+        if (private_node_.param<bool>("interactive", true))
+        {
+            target_radius_ = parameter<double>(private_node_, "target_radius", 0.1, [](double v) { return std::isfinite(v) && v > 0 && v <= 10; },
+                                               "metres in (0, 10]");
+            startInteractiveTarget();
+        }
+    }
+
+    void InverseKinematicsNode::loadRobot(bool soft_limits)
+    {
         std::vector<std::string> unresolved;
         const std::string description = private_node_.param<std::string>("robot_description_parameter", "robot_description");
         // Kinematics only: no inertia, however invalid, keeps the node from serving (each one is warned about once).
         gafro::RobotFileOptions load_options;
         load_options.inertia = gafro::InertiaPolicy::ignore;
-        // The range a real robot's controller accepts (a Franka stops with a joint-limit reflex outside it).
-        load_options.soft_limits = private_node_.param<bool>("use_soft_limits", true);
+        load_options.soft_limits = soft_limits;
         const gafro::System<double> system = loadSystemFromParameter(node_, description, &unresolved, load_options);
         for (const std::string &warning : system.getWarnings())
         {
@@ -190,6 +183,11 @@ namespace gafro_ros
                      unresolved.size(), unresolved.front().c_str());
         }
         robot_ = std::make_unique<gafro::System<double>>(system);
+    }
+
+    std::string InverseKinematicsNode::makeSolver()
+    {
+        const gafro::System<double> &system = *robot_;
         // The chain may start inside the tree (a humanoid's torso, a mobile base's arm mount).
         // An empty string (a launch file's default) means the parameter is not given.
         std::string base_link = private_node_.param<std::string>("base_link", "");
@@ -212,6 +210,12 @@ namespace gafro_ros
             throw std::invalid_argument("~end_effector_joint: joint '" + end_effector + "' is not below ~base_link '" + base_link + "'");
         }
         solver_ = std::make_unique<ManipulatorSolver>(below, end_effector);
+        return end_effector;
+    }
+
+    void InverseKinematicsNode::initialiseRobotState()
+    {
+        const gafro::System<double> &system = *robot_;
         // The whole robot's joints: those of the chain come from solutions, the others from joint_states.
         robot_state_ = Eigen::VectorXd::Zero(system.getDoF());
         for (int i = 0; i < system.getDoF(); ++i)
@@ -223,7 +227,10 @@ namespace gafro_ros
             const gafro::JointLimits<double> &l = system.getJoint(name).getLimits();
             robot_state_(i) = std::isfinite(l.lower) && std::isfinite(l.upper) ? 0.5 * (l.lower + l.upper) : std::clamp(0.0, l.lower, l.upper);
         }
+    }
 
+    void InverseKinematicsNode::readSolverOptions()
+    {
         // Every parameter defaults to the library's default.
         options_.max_iterations =
           parameter<int>(private_node_, "max_iterations", options_.max_iterations, [](int v) { return v >= 1; }, "an integer >= 1");
@@ -238,9 +245,11 @@ namespace gafro_ros
                                                         [](double v) { return std::isfinite(v) && v >= 0 && v <= 1; }, "radians or metres in [0, 1]");
         transform_timeout_ = ros::Duration(parameter<double>(private_node_, "transform_timeout", 0.05,
                                                              [](double v) { return std::isfinite(v) && v >= 0 && v <= 10; }, "seconds in [0, 10]"));
+    }
 
-        joint_states_publisher_ = private_node_.advertise<sensor_msgs::JointState>("joint_states", 1, true);
-        // The robot's state is a stream from the start, so that robot_state_publisher's tf exists before any request.
+    void InverseKinematicsNode::applyInitialPositions()
+    {
+        const gafro::System<double> &system = *robot_;
         current_ = solver_->getNeutralConfiguration();
         // ~initial_positions: {joint: position} for any moving joint of the robot (a ready pose), clamped into its limits.
         std::map<std::string, double> initial;
@@ -267,6 +276,10 @@ namespace gafro_ros
             }
         }
         current_ = solver_->clampToLimits(current_);
+    }
+
+    void InverseKinematicsNode::startStateStream()
+    {
         const double publish_rate =
           parameter<double>(private_node_, "publish_rate", 50.0, [](double v) { return std::isfinite(v) && v >= 0 && v <= 1000; }, "Hz in [0, 1000]");
         if (publish_rate > 0)
@@ -280,6 +293,10 @@ namespace gafro_ros
                 joint_states_publisher_.publish(robotStateMsg(q));
             });
         }
+    }
+
+    void InverseKinematicsNode::advertiseInterfaces()
+    {
         pose_publisher_ = private_node_.advertise<geometry_msgs::PoseStamped>("solution_pose", 1, true);
         target_publisher_ = private_node_.advertise<gafro_msgs::PrimitivesStamped>("target", 1, true);
         tool_publisher_ = private_node_.advertise<gafro_msgs::PrimitivesStamped>("tool", 1, true);
@@ -287,15 +304,6 @@ namespace gafro_ros
         target_pose_subscriber_ = private_node_.subscribe("target_pose", 10, &InverseKinematicsNode::targetPoseCallback, this);
         pose_service_ = node_.advertiseService("solve_inverse_kinematics", &InverseKinematicsNode::solvePose, this);
         primitive_service_ = node_.advertiseService("reach_primitive", &InverseKinematicsNode::reachPrimitive, this);
-        ROS_INFO("inverse kinematics: %d joints from '%s' to '%s' (joint '%s'), %d restarts, %zu joints off the chain held, %s limits",
-                 solver_->getDoF(), solver_->getRootLink().c_str(), solver_->getEELink().c_str(), end_effector.c_str(), options_.restarts,
-                 solver_->getHeldJoints().size(), load_options.soft_limits ? "soft" : "hard");
-        if (private_node_.param<bool>("interactive", true))
-        {
-            target_radius_ = parameter<double>(private_node_, "target_radius", 0.1, [](double v) { return std::isfinite(v) && v > 0 && v <= 10; },
-                                               "metres in (0, 10]");
-            startInteractiveTarget();
-        }
     }
 
     InverseKinematicsNode::~InverseKinematicsNode()
@@ -391,6 +399,11 @@ namespace gafro_ros
         tool_publisher_.publish(stamped);
     }
 
+    void InverseKinematicsNode::publishPose(const Eigen::VectorXd &q, const gafro::Motor<double> &target)
+    {
+        publish(q, motorPrimitivesMsg(target), motorPrimitivesMsg(solver_->getEEMotor(q)));
+    }
+
     bool InverseKinematicsNode::solvePose(gafro_msgs::SolveInverseKinematics::Request &request, gafro_msgs::SolveInverseKinematics::Response &response)
     {
         guarded(response, [&] {
@@ -398,19 +411,10 @@ namespace gafro_ros
             field("target.pose", [&] { fromMsg(request.target.pose, target); });
             target = gafro::Motor<double>(rootFromFrame(request.target.header.frame_id, request.target.header.stamp) * target);
             const InverseKinematicsSolution solution = solver_->solve(target, field("seed", [&] { return seed(request.seed); }), options_);
-            response.success = solution.success();
-            response.status = solution.status;
-            response.solution = jointStateMsg(solution.q);
-            response.residual = solution.residual;
-            response.iterations = static_cast<std::uint32_t>(solution.iterations);
-            gafro_msgs::Primitives target_msg, tool_msg;
-            // The motors as multivectors (toMsg of a Motor is a Pose).
-            using MotorBlades = gafro::Motor<double>::Base;
-            target_msg.multivectors.push_back(toMsg(static_cast<const MotorBlades &>(target)));
-            tool_msg.multivectors.push_back(toMsg(static_cast<const MotorBlades &>(solver_->getEEMotor(solution.q))));
+            fillSolved(response, solution, jointStateMsg(solution.q));
             if (solution.success())
             {
-                publish(solution.q, target_msg, tool_msg);
+                publishPose(solution.q, target);
             }
         });
         return true;
@@ -420,17 +424,14 @@ namespace gafro_ros
     {
         guarded(response, [&] {
             const gafro::Motor<double> root_from_frame = rootFromFrame(request.target.header.frame_id, request.target.header.stamp);
-            const TargetPrimitive target = moved(field("target.primitives", [&] { return targetFromMsg(request.target.primitives); }), root_from_frame);
-            const ToolPrimitive tool = field("tool", [&] { return toolFromMsg(request.tool); });
+            const Primitive target =
+              transformed(field("target.primitives", [&] { return onlyPrimitive(request.target.primitives); }), root_from_frame);
+            const Primitive tool = field("tool", [&] { return toolFromMsg(request.tool); });
             const InverseKinematicsSolution solution = solver_->solve(tool, target, field("seed", [&] { return seed(request.seed); }), options_);
-            response.success = solution.success();
-            response.status = solution.status;
-            response.solution = jointStateMsg(solution.q);
-            response.residual = solution.residual;
-            response.iterations = static_cast<std::uint32_t>(solution.iterations);
+            fillSolved(response, solution, jointStateMsg(solution.q));
             response.tool_at_solution.header.stamp = response.solution.header.stamp;
             response.tool_at_solution.header.frame_id = solver_->getRootLink();
-            response.tool_at_solution.primitives = primitivesMsg(moved(tool, solver_->getEEMotor(solution.q)));
+            response.tool_at_solution.primitives = primitivesMsg(transformed(tool, solver_->getEEMotor(solution.q)));
             if (solution.success())
             {
                 publish(solution.q, primitivesMsg(target), response.tool_at_solution.primitives);

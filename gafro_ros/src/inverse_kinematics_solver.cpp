@@ -39,28 +39,6 @@ namespace gafro_ros
             return solution;
         }
 
-        template <class Variant>
-        const char *kindName(const Variant &v)
-        {
-            return std::visit(
-              [](const auto &x) -> const char * {
-                  using X = std::decay_t<decltype(x)>;
-                  if constexpr (std::is_same_v<X, gafro::Point<double>>)
-                      return "point";
-                  else if constexpr (std::is_same_v<X, gafro::PointPair<double>>)
-                      return "point pair";
-                  else if constexpr (std::is_same_v<X, gafro::Line<double>>)
-                      return "line";
-                  else if constexpr (std::is_same_v<X, gafro::Circle<double>>)
-                      return "circle";
-                  else if constexpr (std::is_same_v<X, gafro::Plane<double>>)
-                      return "plane";
-                  else
-                      return "sphere";
-              },
-              v);
-        }
-
         /// Throws std::invalid_argument listing the joints when the system has no joint `joint`.
         void requireJoint(const gafro::System<double> &system, const std::string &joint)
         {
@@ -175,7 +153,7 @@ namespace gafro_ros
         return toSolution(gafro::solveInverseKinematics(manipulator_, target, clampToLimits(seed), options));
     }
 
-    InverseKinematicsSolution ManipulatorSolver::solve(const ToolPrimitive &tool, const TargetPrimitive &target, const Eigen::VectorXd &seed,
+    InverseKinematicsSolution ManipulatorSolver::solve(const Primitive &tool, const Primitive &target, const Eigen::VectorXd &seed,
                                                        const gafro::InverseKinematicsOptions<double> &options) const
     {
         const bool supported = std::visit(
@@ -191,7 +169,7 @@ namespace gafro_ros
         }
         // An imaginary round (negative squared radius: a negative radius in the messages) has no real point to reach.
         std::visit(
-          [](const auto &x) {
+          [&target](const auto &x) {
               using X = std::decay_t<decltype(x)>;
               if constexpr (std::is_same_v<X, gafro::Sphere<double>> || std::is_same_v<X, gafro::Circle<double>> ||
                             std::is_same_v<X, gafro::PointPair<double>>)
@@ -199,7 +177,7 @@ namespace gafro_ros
                   const double squared = x.getSquaredRadius();
                   if (!(squared >= 0))
                   {
-                      throw std::invalid_argument(std::string("target: an imaginary ") + kindName(TargetPrimitive(x)) + " (squared radius " +
+                      throw std::invalid_argument(std::string("target: an imaginary ") + kindName(target) + " (squared radius " +
                                                   std::to_string(squared) + ") has no point to reach; expected a radius >= 0");
                   }
               }

@@ -22,6 +22,7 @@
 #include <gafro/optimization.hpp>
 #include <gafro_ros/inverse_kinematics_solver.hpp>
 #include <gafro_ros/joint_state.hpp>
+#include <gafro_ros/primitives.hpp>
 #include <gafro_ros/robot_description.hpp>
 #include <gafro_msgs/PrimitivesStamped.h>
 #include <ros/ros.h>
@@ -71,8 +72,8 @@ namespace
     struct Task
     {
         std::string name;
-        gafro_ros::ToolPrimitive tool;      // in the end-effector frame
-        gafro_ros::TargetPrimitive target;  // in the base frame
+        gafro_ros::Primitive tool;    // in the end-effector frame
+        gafro_ros::Primitive target;  // in the base frame
         std::string description;
         // The Euclidean incidence error of the tool's point p and axis z (unit), from the target's definition.
         std::function<double(const Vector3 &p, const Vector3 &z)> error;
@@ -125,25 +126,12 @@ namespace
         return {};  // the defaults
     }
 
-    template <class Primitive>
-    void add(gafro_msgs::Primitives &m, const Primitive &x)
-    {
-        using namespace gafro;
-        if constexpr (std::is_same_v<Primitive, Point<double>>) m.points.push_back(gafro_ros::toMsg(x));
-        else if constexpr (std::is_same_v<Primitive, PointPair<double>>) m.point_pairs.push_back(gafro_ros::toMsg(x));
-        else if constexpr (std::is_same_v<Primitive, Line<double>>) m.lines.push_back(gafro_ros::toMsg(x));
-        else if constexpr (std::is_same_v<Primitive, Circle<double>>) m.circles.push_back(gafro_ros::toMsg(x));
-        else if constexpr (std::is_same_v<Primitive, Plane<double>>) m.planes.push_back(gafro_ros::toMsg(x));
-        else m.spheres.push_back(gafro_ros::toMsg(x));
-    }
-
-    template <class Variant>
-    gafro_msgs::PrimitivesStamped stamped(const Variant &primitive, const std::string &frame, const ros::Time &stamp)
+    gafro_msgs::PrimitivesStamped stamped(const gafro_ros::Primitive &primitive, const std::string &frame, const ros::Time &stamp)
     {
         gafro_msgs::PrimitivesStamped m;
         m.header.frame_id = frame;
         m.header.stamp = stamp;
-        std::visit([&m](const auto &x) { add(m.primitives, x); }, primitive);
+        m.primitives = gafro_ros::toMsg(std::vector<gafro_ros::Primitive>{ primitive });
         return m;
     }
 

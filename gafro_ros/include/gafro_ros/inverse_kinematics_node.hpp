@@ -5,6 +5,7 @@
 #include <gafro_msgs/SolveInverseKinematics.h>
 #include <condition_variable>
 #include <gafro_ros/inverse_kinematics_solver.hpp>
+#include <gafro_ros/primitives.hpp>
 #include <geometry_msgs/PoseStamped.h>
 #include <interactive_markers/interactive_marker_server.h>
 #include <interactive_markers/menu_handler.h>
@@ -56,6 +57,21 @@ namespace gafro_ros
         static constexpr std::size_t max_message_entries = 1024;
 
       private:
+        /// The constructor's steps, in its order. robot_ from the robot_description (its warnings logged).
+        void loadRobot(bool soft_limits);
+        /// solver_ for the chain from ~base_link to ~end_effector_joint; returns the end-effector joint.
+        std::string makeSolver();
+        /// chain_index_, and robot_state_ at the middle of each joint's limits.
+        void initialiseRobotState();
+        /// options_ and transform_timeout_ from the parameters.
+        void readSolverOptions();
+        /// current_ (and robot_state_) from ~initial_positions, else the middle of the limits.
+        void applyInitialPositions();
+        /// The ~joint_states stream at ~publish_rate.
+        void startStateStream();
+        /// The other topics and the services.
+        void advertiseInterfaces();
+
         void jointStatesCallback(const sensor_msgs::JointState::ConstPtr &message);
         void targetPoseCallback(const geometry_msgs::PoseStamped::ConstPtr &message);
 
@@ -65,6 +81,8 @@ namespace gafro_ros
         gafro::Motor<double> rootFromFrame(const std::string &frame, const ros::Time &stamp) const;
         sensor_msgs::JointState jointStateMsg(const Eigen::VectorXd &q) const;
         void publish(const Eigen::VectorXd &q, const gafro_msgs::Primitives &target, const gafro_msgs::Primitives &tool);
+        /// publish() for a pose target: the target and the end-effector frame at q as motors (multivectors).
+        void publishPose(const Eigen::VectorXd &q, const gafro::Motor<double> &target);
 
         /// Every moving joint of the whole robot for the chain's solution q: the joints off the chain at their latest
         /// joint_states values (else the middle of their limits, else 0), followers coupled to their masters.
@@ -99,6 +117,14 @@ namespace gafro_ros
         void dragWorker();
         /// Solves one dragged pose (in the root frame) in `mode`, publishes the state and the marker's look and status.
         void solveDrag(const gafro::Motor<double> &pose, TargetMode mode);
+        /// One solve of a drag from `from`: the pose itself, or the end-effector frame's origin onto `target` (the point
+        /// modes' sphere or plane).
+        InverseKinematicsSolution solveDragTarget(const gafro::Motor<double> &pose, TargetMode mode, const gafro_msgs::Primitives &target,
+                                                  const Eigen::VectorXd &from, const gafro::InverseKinematicsOptions<double> &options) const;
+        /// solveDragTarget without restarts first, then with the service's restarts when that did not reach the target; the
+        /// better of the two, `iterations` of both together.
+        InverseKinematicsSolution solveDragWithRestarts(const gafro::Motor<double> &pose, TargetMode mode, const gafro_msgs::Primitives &target,
+                                                        const Eigen::VectorXd &from, int &iterations) const;
         /// The marker at `pose`, coloured for `reached`, its menu applied; with the server's changes applied. On the
         /// callback thread only (the server and the menu are not used from the worker).
         void showMarker(const gafro::Motor<double> &pose, bool reached);

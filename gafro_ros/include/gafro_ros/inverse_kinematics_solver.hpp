@@ -2,24 +2,14 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <gafro/algebra/cga/Circle.hpp>
-#include <gafro/algebra/cga/Line.hpp>
-#include <gafro/algebra/cga/Plane.hpp>
-#include <gafro/algebra/cga/PointPair.hpp>
-#include <gafro/algebra/cga/Sphere.hpp>
 #include <gafro/optimization/InverseKinematics.hpp>
 #include <gafro/robot/Manipulator.hpp>
+#include <gafro_ros/primitives.hpp>
 #include <string>
-#include <variant>
 #include <vector>
 
 namespace gafro_ros
 {
-    /// A tool primitive carried by the end effector (in its frame) and a target primitive (in the root frame).
-    using ToolPrimitive = std::variant<gafro::Point<double>, gafro::Line<double>, gafro::Plane<double>>;
-    using TargetPrimitive = std::variant<gafro::Point<double>, gafro::PointPair<double>, gafro::Line<double>, gafro::Circle<double>,
-                                         gafro::Plane<double>, gafro::Sphere<double>>;
-
     struct InverseKinematicsSolution
     {
         /// converged, iteration_limit, stalled or invalid_input (the names of the service's status field).
@@ -65,8 +55,10 @@ namespace gafro_ros
         /// Towards a pose of the end-effector frame, from `seed` (clamped into the limits first).
         InverseKinematicsSolution solve(const gafro::Motor<double> &target, const Eigen::VectorXd &seed,
                                         const gafro::InverseKinematicsOptions<double> &options) const;
-        /// Tool onto target; an unsupported pair gives invalid_input and says which pairs are supported.
-        InverseKinematicsSolution solve(const ToolPrimitive &tool, const TargetPrimitive &target, const Eigen::VectorXd &seed,
+        /// A tool primitive carried by the end effector (in its frame) onto a target primitive (in the root frame). An
+        /// unsupported pair (a multivector among them) throws std::invalid_argument saying which pairs are supported, an
+        /// imaginary target (a negative squared radius) std::invalid_argument too; the node answers both invalid_input.
+        InverseKinematicsSolution solve(const Primitive &tool, const Primitive &target, const Eigen::VectorXd &seed,
                                         const gafro::InverseKinematicsOptions<double> &options) const;
 
         /// The end-effector joint a system suggests: its only leaf joint (a joint whose child link has no
