@@ -1,17 +1,11 @@
+#include <cmath>
 #include <gafro/gafro.hpp>
-#include <gafro_msgs/CircleStamped.h>
-#include <gafro_msgs/LineStamped.h>
-#include <gafro_msgs/MultivectorStamped.h>
-#include <gafro_msgs/PlaneStamped.h>
-#include <gafro_msgs/PointPairStamped.h>
-#include <gafro_msgs/PointStamped.h>
-#include <gafro_msgs/SphereStamped.h>
 #include <gafro_ros/conversions.hpp>
 #include <gafro_ros/primitive_publisher.hpp>
-#include <yaml-cpp/yaml.h>
-#include <yaml-cpp/yaml.h>
+#include <gafro_ros/primitives.hpp>
 #include <map>
 #include <set>
+#include <yaml-cpp/yaml.h>
 
 namespace gafro_ros
 {
@@ -138,26 +132,111 @@ namespace gafro_ros
             std::string where_;
         };
 
-        /// Checks a message as the conversions do, by converting it.
-        template <class Primitive, class Message>
-        void check(const Message &message)
+        /// A type of the list: its name, its keys besides type, frame and topic, and how its message is read.
+        struct EntryType
         {
-            Primitive p;
-            fromMsg(message, p);
-        }
-    }  // namespace
+            const char *name;
+            std::set<std::string> keys;
+            void (*read)(const EntryReader &typed, gafro_msgs::Primitives &primitive);
+        };
 
-    std::vector<ListedPrimitive> parsePrimitiveList(const XmlRpc::XmlRpcValue &list, const std::string &default_frame, const std::string &where)
-    {
-        if (list.getType() != XmlRpc::XmlRpcValue::TypeArray)
+        void readPoint(const EntryReader &typed, gafro_msgs::Primitives &primitive)
         {
-            throw std::invalid_argument(where + ": expected a list of primitives");
+            gafro_msgs::Point m;
+            m.position = typed.point("position");
+            appendEntry(primitive, m);
         }
-        std::vector<ListedPrimitive> out;
-        for (int k = 0; k < list.size(); ++k)
+
+        void readPointPair(const EntryReader &typed, gafro_msgs::Primitives &primitive)
         {
-            const XmlRpc::XmlRpcValue &entry = const_cast<XmlRpc::XmlRpcValue &>(list)[k];
-            const std::string at = where + "[" + std::to_string(k) + "]";
+            gafro_msgs::PointPair m;
+            m.first = typed.point("first");
+            m.second = typed.point("second");
+            appendEntry(primitive, m);
+        }
+
+        void readLine(const EntryReader &typed, gafro_msgs::Primitives &primitive)
+        {
+            gafro_msgs::Line m;
+            m.point = typed.point("point");
+            m.direction = typed.vector("direction");
+            appendEntry(primitive, m);
+        }
+
+        void readCircle(const EntryReader &typed, gafro_msgs::Primitives &primitive)
+        {
+            gafro_msgs::Circle m;
+            m.center = typed.point("center");
+            m.normal = typed.vector("normal");
+            m.radius = typed.number("radius");
+            appendEntry(primitive, m);
+        }
+
+        void readPlane(const EntryReader &typed, gafro_msgs::Primitives &primitive)
+        {
+            gafro_msgs::Plane m;
+            m.normal = typed.vector("normal");
+            m.distance = typed.number("distance");
+            appendEntry(primitive, m);
+        }
+
+        void readSphere(const EntryReader &typed, gafro_msgs::Primitives &primitive)
+        {
+            gafro_msgs::Sphere m;
+            m.center = typed.point("center");
+            m.radius = typed.number("radius");
+            appendEntry(primitive, m);
+        }
+
+        void readMultivector(const EntryReader &typed, gafro_msgs::Primitives &primitive)
+        {
+            gafro_msgs::Multivector m;
+            for (double b : typed.numbers("blades", -1))
+            {
+                if (b != std::floor(b) || b < 0 || b > 31)
+                {
+                    typed.fail("key 'blades': expected blade bitmasks, whole numbers in [0, 31]");
+                }
+                m.blades.push_back(static_cast<std::uint8_t>(b));
+            }
+            m.values = typed.numbers("values", -1);
+            appendEntry(primitive, m);
+        }
+
+        /// The types of the list, in the order of the message's lists.
+        const std::vector<EntryType> &entryTypes()
+        {
+            static const std::vector<EntryType> types = {
+                { "point", { "position" }, readPoint },
+                { "point_pair", { "first", "second" }, readPointPair },
+                { "line", { "point", "direction" }, readLine },
+                { "circle", { "center", "normal", "radius" }, readCircle },
+                { "plane", { "normal", "distance" }, readPlane },
+                { "sphere", { "center", "radius" }, readSphere },
+                { "multivector", { "blades", "values" }, readMultivector },
+            };
+            return types;
+        }
+
+        /// The type named `type`; fails naming the types there are when there is none.
+        const EntryType &entryType(const EntryReader &r, const std::string &type)
+        {
+            const std::vector<EntryType> &types = entryTypes();
+            std::string names;
+            for (std::size_t k = 0; k < types.size(); ++k)
+            {
+                if (type == types[k].name)
+                {
+                    return types[k];
+                }
+                names += std::string(k == 0 ? "" : (k + 1 == types.size() ? " or " : ", ")) + types[k].name;
+            }
+            r.fail("key 'type': unknown type '" + type + "' (expected " + names + ")");
+        }
+
+        /// One entry of the list (`at` names it), checked as fromMsg checks a message.
+        ListedPrimitive parseEntry(const XmlRpc::XmlRpcValue &entry, const std::string &at, const std::string &default_frame)
+        {
             if (entry.getType() != XmlRpc::XmlRpcValue::TypeStruct)
             {
                 throw std::invalid_argument(at + ": expected a map with 'type' and the primitive's fields");
@@ -174,80 +253,14 @@ namespace gafro_ros
             const EntryReader typed(entry, at + " (" + type + ")");
             try
             {
-                if (type == "point")
-                {
-                    typed.onlyKeys({ "type", "frame", "topic", "position" });
-                    gafro_msgs::Point m;
-                    m.position = typed.point("position");
-                    check<gafro::Point<double>>(m);
-                    listed.primitive.points.push_back(m);
-                }
-                else if (type == "point_pair")
-                {
-                    typed.onlyKeys({ "type", "frame", "topic", "first", "second" });
-                    gafro_msgs::PointPair m;
-                    m.first = typed.point("first");
-                    m.second = typed.point("second");
-                    check<gafro::PointPair<double>>(m);
-                    listed.primitive.point_pairs.push_back(m);
-                }
-                else if (type == "line")
-                {
-                    typed.onlyKeys({ "type", "frame", "topic", "point", "direction" });
-                    gafro_msgs::Line m;
-                    m.point = typed.point("point");
-                    m.direction = typed.vector("direction");
-                    check<gafro::Line<double>>(m);
-                    listed.primitive.lines.push_back(m);
-                }
-                else if (type == "circle")
-                {
-                    typed.onlyKeys({ "type", "frame", "topic", "center", "normal", "radius" });
-                    gafro_msgs::Circle m;
-                    m.center = typed.point("center");
-                    m.normal = typed.vector("normal");
-                    m.radius = typed.number("radius");
-                    check<gafro::Circle<double>>(m);
-                    listed.primitive.circles.push_back(m);
-                }
-                else if (type == "plane")
-                {
-                    typed.onlyKeys({ "type", "frame", "topic", "normal", "distance" });
-                    gafro_msgs::Plane m;
-                    m.normal = typed.vector("normal");
-                    m.distance = typed.number("distance");
-                    check<gafro::Plane<double>>(m);
-                    listed.primitive.planes.push_back(m);
-                }
-                else if (type == "sphere")
-                {
-                    typed.onlyKeys({ "type", "frame", "topic", "center", "radius" });
-                    gafro_msgs::Sphere m;
-                    m.center = typed.point("center");
-                    m.radius = typed.number("radius");
-                    check<gafro::Sphere<double>>(m);
-                    listed.primitive.spheres.push_back(m);
-                }
-                else if (type == "multivector")
-                {
-                    typed.onlyKeys({ "type", "frame", "topic", "blades", "values" });
-                    gafro_msgs::Multivector m;
-                    for (double b : typed.numbers("blades", -1))
-                    {
-                        if (b != std::floor(b) || b < 0 || b > 31)
-                        {
-                            typed.fail("key 'blades': expected blade bitmasks, whole numbers in [0, 31]");
-                        }
-                        m.blades.push_back(static_cast<std::uint8_t>(b));
-                    }
-                    m.values = typed.numbers("values", -1);
-                    coefficients(m);
-                    listed.primitive.multivectors.push_back(m);
-                }
-                else
-                {
-                    r.fail("key 'type': unknown type '" + type + "' (expected point, point_pair, line, circle, plane, sphere or multivector)");
-                }
+                const EntryType &t = entryType(r, type);
+                std::set<std::string> allowed = { "type", "frame", "topic" };
+                allowed.insert(t.keys.begin(), t.keys.end());
+                typed.onlyKeys(allowed);
+                t.read(typed, listed.primitive);
+                // Checked as the conversions check a message, by converting it.
+                std::vector<Primitive> checked;
+                fromMsg(listed.primitive, checked);
             }
             catch (const std::invalid_argument &e)
             {
@@ -258,7 +271,20 @@ namespace gafro_ros
                 }
                 throw std::invalid_argument(at + " (" + type + "): " + message);
             }
-            out.push_back(listed);
+            return listed;
+        }
+    }  // namespace
+
+    std::vector<ListedPrimitive> parsePrimitiveList(const XmlRpc::XmlRpcValue &list, const std::string &default_frame, const std::string &where)
+    {
+        if (list.getType() != XmlRpc::XmlRpcValue::TypeArray)
+        {
+            throw std::invalid_argument(where + ": expected a list of primitives");
+        }
+        std::vector<ListedPrimitive> out;
+        for (int k = 0; k < list.size(); ++k)
+        {
+            out.push_back(parseEntry(const_cast<XmlRpc::XmlRpcValue &>(list)[k], where + "[" + std::to_string(k) + "]", default_frame));
         }
         return out;
     }
@@ -380,23 +406,11 @@ namespace gafro_ros
                                             "' is already the topic of entry " + std::to_string(at->second) +
                                             ": give each entry its own topic (the key 'topic')");
             }
-            const gafro_msgs::Primitives &p = e.primitive;
-            ros::Publisher publisher;
-            if (!p.points.empty())
-                publisher = node_.advertise<gafro_msgs::PointStamped>(e.topic, 10, true);
-            else if (!p.point_pairs.empty())
-                publisher = node_.advertise<gafro_msgs::PointPairStamped>(e.topic, 10, true);
-            else if (!p.lines.empty())
-                publisher = node_.advertise<gafro_msgs::LineStamped>(e.topic, 10, true);
-            else if (!p.circles.empty())
-                publisher = node_.advertise<gafro_msgs::CircleStamped>(e.topic, 10, true);
-            else if (!p.planes.empty())
-                publisher = node_.advertise<gafro_msgs::PlaneStamped>(e.topic, 10, true);
-            else if (!p.spheres.empty())
-                publisher = node_.advertise<gafro_msgs::SphereStamped>(e.topic, 10, true);
-            else
-                publisher = node_.advertise<gafro_msgs::MultivectorStamped>(e.topic, 10, true);
-            publishers_[e.topic] = publisher;
+            // The entry's own Stamped message.
+            forEachEntry(e.primitive, [&](const auto &entry, const char *, std::size_t) {
+                using Entry = std::decay_t<decltype(entry)>;
+                publishers_[e.topic] = node_.advertise<typename Stamped<Entry>::type>(e.topic, 10, true);
+            });
         }
         // Not latched: one scene per frame is published each period, and a latched topic would keep only the last.
         scene_publisher_ = node_.advertise<gafro_msgs::PrimitivesStamped>("primitives", 10);
@@ -412,38 +426,17 @@ namespace gafro_ros
         for (const ListedPrimitive &e : entries_)
         {
             header.frame_id = e.frame;
-            const gafro_msgs::Primitives &p = e.primitive;
             ros::Publisher &publisher = publishers_[e.topic];
-            const auto send = [&](auto stamped, const auto &value, auto member) {
-                stamped.header = header;
-                stamped.*member = value;
-                publisher.publish(stamped);
-            };
-            if (!p.points.empty())
-                send(gafro_msgs::PointStamped(), p.points[0], &gafro_msgs::PointStamped::point);
-            else if (!p.point_pairs.empty())
-                send(gafro_msgs::PointPairStamped(), p.point_pairs[0], &gafro_msgs::PointPairStamped::point_pair);
-            else if (!p.lines.empty())
-                send(gafro_msgs::LineStamped(), p.lines[0], &gafro_msgs::LineStamped::line);
-            else if (!p.circles.empty())
-                send(gafro_msgs::CircleStamped(), p.circles[0], &gafro_msgs::CircleStamped::circle);
-            else if (!p.planes.empty())
-                send(gafro_msgs::PlaneStamped(), p.planes[0], &gafro_msgs::PlaneStamped::plane);
-            else if (!p.spheres.empty())
-                send(gafro_msgs::SphereStamped(), p.spheres[0], &gafro_msgs::SphereStamped::sphere);
-            else
-                send(gafro_msgs::MultivectorStamped(), p.multivectors[0], &gafro_msgs::MultivectorStamped::multivector);
-
             gafro_msgs::PrimitivesStamped &scene = scenes[e.frame];
             scene.header = header;
-            auto &s = scene.primitives;
-            s.points.insert(s.points.end(), p.points.begin(), p.points.end());
-            s.point_pairs.insert(s.point_pairs.end(), p.point_pairs.begin(), p.point_pairs.end());
-            s.lines.insert(s.lines.end(), p.lines.begin(), p.lines.end());
-            s.circles.insert(s.circles.end(), p.circles.begin(), p.circles.end());
-            s.planes.insert(s.planes.end(), p.planes.begin(), p.planes.end());
-            s.spheres.insert(s.spheres.end(), p.spheres.begin(), p.spheres.end());
-            s.multivectors.insert(s.multivectors.end(), p.multivectors.begin(), p.multivectors.end());
+            forEachEntry(e.primitive, [&](const auto &entry, const char *, std::size_t) {
+                using Entry = std::decay_t<decltype(entry)>;
+                typename Stamped<Entry>::type stamped;
+                stamped.header = header;
+                stamped.*Stamped<Entry>::entry = entry;
+                publisher.publish(stamped);
+                appendEntry(scene.primitives, entry);
+            });
         }
         for (const auto &[frame, scene] : scenes)
         {
