@@ -6,20 +6,27 @@ namespace gafro_ros
 {
     namespace
     {
+        /// Runs `convert` (a toMsg): a primitive that converts in but not out (two points too close to resolve) is bad
+        /// input, a std::invalid_argument like the others.
+        template <class Convert>
+        auto convertedOut(Convert convert)
+        {
+            try
+            {
+                return convert();
+            }
+            catch (const std::domain_error &e)
+            {
+                throw std::invalid_argument(e.what());
+            }
+        }
+
         template <class Object, class Message>
         Message moved(const Message &message, const gafro::Motor<double> &motor)
         {
             Object object;
             fromMsg(message, object);
-            try
-            {
-                return toMsg(motor.apply(object));
-            }
-            catch (const std::domain_error &e)
-            {
-                // A primitive that converts in but not out (two points too close to resolve): bad input.
-                throw std::invalid_argument(e.what());
-            }
+            return convertedOut([&] { return toMsg(motor.apply(object)); });
         }
 
         /// The coefficients of the blades of grade g, moved by the motor and written back.
@@ -92,15 +99,7 @@ namespace gafro_ros
         {
             primitive = transformed(primitive, motor);
         }
-        try
-        {
-            return toMsg(list);
-        }
-        catch (const std::domain_error &e)
-        {
-            // A primitive that converts in but not out (two points too close to resolve): bad input.
-            throw std::invalid_argument(e.what());
-        }
+        return convertedOut([&list] { return toMsg(list); });
     }
 }  // namespace gafro_ros
 

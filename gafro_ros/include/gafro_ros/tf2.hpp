@@ -2,15 +2,8 @@
 #pragma once
 
 #include <gafro/algebra/cga/Motor.hpp>
-#include <gafro_msgs/CircleStamped.h>
-#include <gafro_msgs/LineStamped.h>
-#include <gafro_msgs/MultivectorStamped.h>
-#include <gafro_msgs/PlaneStamped.h>
-#include <gafro_msgs/PointPairStamped.h>
-#include <gafro_msgs/PointStamped.h>
 #include <gafro_msgs/PrimitivesStamped.h>
-#include <gafro_msgs/SphereStamped.h>
-#include <gafro_ros/primitives.hpp>
+#include <gafro_ros/primitives.hpp>  // and the Stamped message of each entry
 #include <geometry_msgs/TransformStamped.h>
 #include <tf2/convert.h>
 
