@@ -12,36 +12,47 @@ if(NOT TARGET gafro::urdf)
   message(FATAL_ERROR "gafro_ros: gafro was built without its URDF loader (install liburdfdom-dev and libtinyxml2-dev)")
 endif()
 
+# gafro_ros is three libraries, each over the conversions: gafro_ros_conversions (messages, tf2, joint states, robots
+# from robot_description; all that the rviz plugins link), gafro_ros_inverse_kinematics (the solver and the node's
+# class), gafro_ros_primitive_publisher. ${catkin_LIBRARIES} of a package that finds gafro_ros names all three.
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES gafro_ros
+  LIBRARIES gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_primitive_publisher
   CATKIN_DEPENDS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs visualization_msgs tf2 tf2_ros tf2_eigen interactive_markers)
 
-add_library(gafro_ros
+add_library(gafro_ros_conversions
   src/conversions.cpp
   src/primitives.cpp
   src/tf2.cpp
   src/joint_state.cpp
-  src/robot_description.cpp
+  src/robot_description.cpp)
+target_include_directories(gafro_ros_conversions PUBLIC include ${catkin_INCLUDE_DIRS})
+# robot_description.cpp reads URDF (gafro::urdf) and resolves package:// URIs (roslib).
+target_link_libraries(gafro_ros_conversions PUBLIC gafro::urdf ${roscpp_LIBRARIES} ${roslib_LIBRARIES} ${tf2_LIBRARIES})
+add_dependencies(gafro_ros_conversions ${catkin_EXPORTED_TARGETS})
+
+add_library(gafro_ros_inverse_kinematics
   src/inverse_kinematics_solver.cpp
   src/inverse_kinematics_node.cpp
-  src/interactive_target.cpp
-  src/primitive_publisher.cpp)
-target_include_directories(gafro_ros PUBLIC include ${catkin_INCLUDE_DIRS} PRIVATE src)
+  src/interactive_target.cpp)
+target_link_libraries(gafro_ros_inverse_kinematics PUBLIC gafro_ros_conversions ${tf2_ros_LIBRARIES} ${interactive_markers_LIBRARIES})
+add_dependencies(gafro_ros_inverse_kinematics ${catkin_EXPORTED_TARGETS})
+
 # The primitive publisher reads its list as YAML text.
 find_package(yaml-cpp REQUIRED)
-target_link_libraries(gafro_ros PUBLIC gafro::urdf ${catkin_LIBRARIES} PRIVATE yaml-cpp)
+add_library(gafro_ros_primitive_publisher src/primitive_publisher.cpp)
+target_link_libraries(gafro_ros_primitive_publisher PUBLIC gafro_ros_conversions PRIVATE yaml-cpp)
+add_dependencies(gafro_ros_primitive_publisher ${catkin_EXPORTED_TARGETS})
 
-add_dependencies(gafro_ros ${catkin_EXPORTED_TARGETS})
-
+# The nodes: mains over their library (src/nodes/node_main.hpp).
 add_executable(inverse_kinematics_node src/nodes/inverse_kinematics_node.cpp)
-target_link_libraries(inverse_kinematics_node gafro_ros)
+target_link_libraries(inverse_kinematics_node gafro_ros_inverse_kinematics)
 add_executable(primitive_publisher src/nodes/primitive_publisher.cpp)
-target_link_libraries(primitive_publisher gafro_ros)
+target_link_libraries(primitive_publisher gafro_ros_primitive_publisher)
 add_executable(urdf_to_yaml src/tools/urdf_to_yaml.cpp)
 target_link_libraries(urdf_to_yaml gafro::urdf)
 
-install(TARGETS gafro_ros LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_primitive_publisher LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS inverse_kinematics_node primitive_publisher urdf_to_yaml RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/gafro_ros/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -5,7 +5,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
-find_package(catkin REQUIRED COMPONENTS gafro gafro_msgs gafro_ros rviz pluginlib roscpp std_msgs)
+# gafro_ros is not among the components: its ${catkin_LIBRARIES} would bring the inverse-kinematics node and the
+# primitive publisher too. The displays link its conversions library alone, a target of this workspace.
+find_package(catkin REQUIRED COMPONENTS gafro gafro_msgs rviz pluginlib roscpp std_msgs)
 find_package(Qt5 REQUIRED COMPONENTS Core Widgets)
 
 catkin_package(CATKIN_DEPENDS gafro gafro_msgs gafro_ros rviz pluginlib roscpp std_msgs)
@@ -17,7 +19,7 @@ add_definitions(-DQT_NO_KEYWORDS)
 add_library(gafro_rviz_geometry STATIC src/geometry.cpp src/primitive_shape.cpp)
 set_target_properties(gafro_rviz_geometry PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(gafro_rviz_geometry PUBLIC src ${catkin_INCLUDE_DIRS})
-target_link_libraries(gafro_rviz_geometry PUBLIC ${catkin_LIBRARIES})
+target_link_libraries(gafro_rviz_geometry PUBLIC gafro_ros_conversions ${catkin_LIBRARIES})
 add_dependencies(gafro_rviz_geometry ${catkin_EXPORTED_TARGETS})
 
 add_library(gafro_rviz_plugins src/displays.cpp src/primitive_visual.cpp src/frame_rate_display.cpp)

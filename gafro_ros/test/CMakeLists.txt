@@ -4,12 +4,14 @@ find_package(kdl_parser REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
 catkin_add_gtest(gafro_ros_test_conversions test_conversions.cpp)
-target_link_libraries(gafro_ros_test_conversions gafro_ros)
+# tf2_ros's Buffer transforms the Stamped primitives in the test.
+target_link_libraries(gafro_ros_test_conversions gafro_ros_conversions ${catkin_LIBRARIES})
 # The fuzz targets' corpora and regression inputs (../../fuzz) are replayed by these suites.
 target_compile_definitions(gafro_ros_test_conversions PRIVATE GAFRO_FUZZ_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/../../fuzz")
 
 catkin_add_gtest(gafro_ros_test_robots_and_nodes test_robots_and_nodes.cpp)
-target_link_libraries(gafro_ros_test_robots_and_nodes gafro_ros ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES})
+target_link_libraries(gafro_ros_test_robots_and_nodes gafro_ros_inverse_kinematics gafro_ros_primitive_publisher ${kdl_parser_LIBRARIES}
+  ${orocos_kdl_LIBRARIES})
 target_include_directories(gafro_ros_test_robots_and_nodes PRIVATE ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
 target_compile_definitions(gafro_ros_test_robots_and_nodes PRIVATE
   URDF_TO_YAML="$<TARGET_FILE:urdf_to_yaml>" GAFRO_ROS_TEST_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}"
@@ -34,7 +36,7 @@ if(EXISTS ${GAFRO_ROS_README} AND EXISTS ${GAFRO_SNIPPETS_CMAKE})
   include(${GAFRO_SNIPPETS_CMAKE})
   gafro_readme_snippets(${GAFRO_ROS_README} ${CMAKE_CURRENT_BINARY_DIR} GAFRO_ROS_README_SNIPPETS "#include <gafro_ros/" "^$")
   add_library(gafro_ros_readme_snippets OBJECT ${GAFRO_ROS_README_SNIPPETS})
-  target_link_libraries(gafro_ros_readme_snippets PRIVATE gafro_ros)
+  target_link_libraries(gafro_ros_readme_snippets PRIVATE gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_primitive_publisher)
 endif()
 
 # The headline launches end to end: tf from the start, the interactive marker dragged (the Panda, and the UR5
