@@ -1,5 +1,7 @@
-// gafro_ros: gafro's objects in ROS. Conversions to and from messages, tf2, robots from URDF and
-// robot_description, joint states, and the inverse-kinematics and primitive-publisher nodes' classes.
+// gafro_ros: gafro's objects in ROS. The conversions library (gafro_ros_conversions): conversions to and from messages,
+// Primitives as lists of gafro_ros::Primitive, tf2, robots from URDF and robot_description, joint states. Over it, the
+// inverse-kinematics solver and node's classes (gafro_ros_inverse_kinematics) and the primitive publisher's
+// (gafro_ros_primitive_publisher).
 #pragma once
 
 #include <gafro_ros/conversions.hpp>
@@ -7,5 +9,6 @@
 #include <gafro_ros/inverse_kinematics_solver.hpp>
 #include <gafro_ros/joint_state.hpp>
 #include <gafro_ros/primitive_publisher.hpp>
+#include <gafro_ros/primitives.hpp>
 #include <gafro_ros/robot_description.hpp>
 #include <gafro_ros/tf2.hpp>
