@@ -13,6 +13,7 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="restarts" value="$(arg restarts)"/>
     <arg name="use_soft_limits" value="$(arg use_soft_limits)"/>
-    <arg name="parameters" value="$(find gafro_ros)/config/franka_ready.yaml"/>
+    <!-- franka_ros's ready pose, a group state of the semantic description: the start. -->
+    <arg name="robot_semantic_file" value="$(find gafro)/robots/panda.srdf"/>
   </include>
 </launch>

@@ -6,6 +6,8 @@
        solve_inverse_kinematics and reach_primitive, and offers an interactive marker (inverse_kinematics_node/target_marker)
        that the robot follows; its status is on inverse_kinematics_node/status. -->
   <arg name="robot_description_file" doc="the robot's URDF (a xacro file expanded first: xacro robot.urdf.xacro > robot.urdf)"/>
+  <arg name="robot_semantic_file" default="" doc="its SRDF (MoveIt's semantic description), whose group states are named configurations; empty: none"/>
+  <arg name="initial_configuration" default="" doc="the named configuration the robot starts in; empty: 'ready' where the SRDF has it"/>
   <arg name="end_effector_joint" default="" doc="the joint whose child frame is the end effector; empty: the robot's only leaf joint"/>
   <arg name="base_link" default="" doc="the link the chain starts from; empty: the robot's root link"/>
   <arg name="rviz" default="false" doc="start rviz with the robot, tf, the interactive target, the primitives and the status"/>
@@ -18,6 +20,7 @@
        doc="a YAML file of further private parameters of the node (e.g. initial_positions: {joint: position})"/>
 
   <param name="robot_description" textfile="$(arg robot_description_file)"/>
+  <param if="$(eval robot_semantic_file != '')" name="robot_description_semantic" textfile="$(arg robot_semantic_file)"/>
 
   <!-- clear_params: no private parameter of an earlier run leaks into this one. -->
   <node pkg="gafro_ros" type="inverse_kinematics_node" name="inverse_kinematics_node" output="screen" clear_params="true">
@@ -26,6 +29,7 @@
     <param name="restarts" value="$(arg restarts)"/>
     <param name="use_soft_limits" value="$(arg use_soft_limits)"/>
     <param name="publish_rate" value="$(arg publish_rate)"/>
+    <param name="initial_configuration" value="$(arg initial_configuration)"/>
     <rosparam command="load" file="$(arg parameters)"/>
   </node>
 

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <gafro/gafro.hpp>
 #include <gafro/robot/SystemLoader.hpp>
+#include <gafro/robot/UrdfLoader.hpp>
 #include <gafro_ros/conversions.hpp>
 #include <gafro_ros/inverse_kinematics_node.hpp>
 #include <gafro_ros/joint_state.hpp>
@@ -172,7 +173,14 @@ namespace gafro_ros
         gafro::RobotFileOptions load_options;
         load_options.inertia = gafro::InertiaPolicy::ignore;
         load_options.soft_limits = soft_limits;
-        const gafro::System<double> system = loadSystemFromParameter(node_, description, &unresolved, load_options);
+        gafro::System<double> system = loadSystemFromParameter(node_, description, &unresolved, load_options);
+        // The semantic description (MoveIt's SRDF, beside robot_description when a launch loads one): its group states
+        // are the robot's named configurations (~initial_configuration picks the start).
+        const std::string semantic = private_node_.param<std::string>("robot_description_semantic_parameter", description + "_semantic");
+        if (std::string srdf; node_.getParam(semantic, srdf) && !srdf.empty())
+        {
+            gafro::addNamedConfigurationsFromSrdfString(system, srdf, node_.resolveName(semantic));
+        }
         for (const std::string &warning : system.getWarnings())
         {
             ROS_WARN("inverse kinematics: %s", warning.c_str());
@@ -247,10 +255,42 @@ namespace gafro_ros
                                                              [](double v) { return std::isfinite(v) && v >= 0 && v <= 10; }, "seconds in [0, 10]"));
     }
 
+    void InverseKinematicsNode::applyInitialConfiguration()
+    {
+        // ~initial_configuration: a named configuration of the semantic description; "ready" when there is one.
+        const gafro::System<double> &system = *robot_;
+        std::string name;
+        const bool given = private_node_.getParam("initial_configuration", name) && !name.empty();
+        if (!given)
+        {
+            name = "ready";
+        }
+        if (!system.hasNamedConfiguration(name))
+        {
+            if (given)
+            {
+                throw std::invalid_argument("parameter " + private_node_.resolveName("initial_configuration") + ": " +
+                                            gafro::unknownNameMessage("named configuration", "named configurations", name,
+                                                                      system.getNamedConfigurationNames()) +
+                                            " (the group states of the robot_description_semantic)");
+            }
+            return;
+        }
+        robot_state_ = system.getNamedConfiguration(name);
+        for (std::size_t index = 0; index < chain_index_.size(); ++index)
+        {
+            if (chain_index_[index] >= 0)
+            {
+                current_(chain_index_[index]) = robot_state_(static_cast<Eigen::Index>(index));
+            }
+        }
+    }
+
     void InverseKinematicsNode::applyInitialPositions()
     {
         const gafro::System<double> &system = *robot_;
         current_ = solver_->getNeutralConfiguration();
+        applyInitialConfiguration();
         // ~initial_positions: {joint: position} for any moving joint of the robot (a ready pose), clamped into its limits.
         std::map<std::string, double> initial;
         if (private_node_.hasParam("initial_positions") && !private_node_.getParam("initial_positions", initial))

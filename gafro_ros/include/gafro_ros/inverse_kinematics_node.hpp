@@ -67,6 +67,8 @@ namespace gafro_ros
         void readSolverOptions();
         /// current_ (and robot_state_) from ~initial_positions, else the middle of the limits.
         void applyInitialPositions();
+        /// robot_state_ and current_ at ~initial_configuration (default "ready" where the robot has it).
+        void applyInitialConfiguration();
         /// The ~joint_states stream at ~publish_rate.
         void startStateStream();
         /// The other topics and the services.
