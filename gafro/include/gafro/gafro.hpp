@@ -3,6 +3,7 @@
 
 #include <gafro/algebra/Algebra.hpp>
 #include <gafro/algebra/cga/Circle.hxx>
+#include <gafro/algebra/cga/Classification.hxx>
 #include <gafro/algebra/cga/Dilator.hxx>
 #include <gafro/algebra/cga/Incidence.hxx>
 #include <gafro/algebra/cga/Line.hxx>

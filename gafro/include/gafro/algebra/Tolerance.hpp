@@ -109,6 +109,41 @@ namespace gafro
             static const Real value = sqrt(epsilon()) * sqrt(sqrt(epsilon()));
             return value;
         }
+
+        // The four tolerances of classify() (gafro/algebra/cga/Classification.hpp), all relative. The values for
+        // double (and long double) are those the rviz displays have always recognised multivectors with; float's
+        // are wider, in proportion to its precision.
+
+        /// A coefficient at most this times the largest one is a rounding residue of the others: it gives the
+        /// multivector no grade of its own and is dropped before the primitive is read (1e-12; float 1e-5).
+        static constexpr Real classificationFloor()
+        {
+            return std::is_same_v<Real, float> ? Real(1e-5) : Real(1e-12);
+        }
+
+        /// A multivector is the primitive rebuilt from the Euclidean parameters read off it when the two differ,
+        /// after scaling the rebuilt one by the best factor, by at most this times the multivector's norm. Also
+        /// the size (relative to the largest coefficient) under which the blades that tell a circle from a line
+        /// (those without ei) and a sphere from a plane (e0123) count as absent (1e-6; float 1e-3).
+        static constexpr Real classificationMatch()
+        {
+            return std::is_same_v<Real, float> ? Real(1e-3) : Real(1e-6);
+        }
+
+        /// A grade-1 multivector of weight w (its e0 coefficient) and centre c is the point c when its squared
+        /// radius |c|^2 - 2 b / w (b: the ei coefficient) is at most this times 1 + |c|^2, otherwise a dual sphere
+        /// (1e-10, that is 0.1 mm at 10 m; float 1e-5).
+        static constexpr Real classificationPoint()
+        {
+            return std::is_same_v<Real, float> ? Real(1e-5) : Real(1e-10);
+        }
+
+        /// A grade-1 multivector whose weight is at most this times its largest coefficient (ei's included) has
+        /// no weight: it is a dual plane, or a multiple of ei (1e-9; float 1e-4).
+        static constexpr Real classificationWeight()
+        {
+            return std::is_same_v<Real, float> ? Real(1e-4) : Real(1e-9);
+        }
     };
 
 }  // namespace gafro
