@@ -31,6 +31,8 @@ function(gafro_add_robot_gtest name)
 endfunction()
 
 gafro_add_gtest(gafro_test_reference_algebra test_reference_algebra.cpp)
+# What a multivector is (gafro::classify) against primitives built by the reference algebra.
+gafro_add_gtest(gafro_test_classification test_classification.cpp)
 gafro_add_gtest(gafro_test_multivector test_multivector.cpp)
 gafro_add_gtest(gafro_test_primitives test_primitives.cpp)
 gafro_add_gtest(gafro_test_versors test_versors.cpp)
