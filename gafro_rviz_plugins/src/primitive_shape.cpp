@@ -3,7 +3,6 @@
 #include <gafro/gafro.hpp>
 #include <gafro_ros/conversions.hpp>
 
-#include <bit>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -76,15 +75,15 @@ namespace gafro_rviz_plugins
             return SphereShape{ vector(m.center), m.radius };
         }
 
-        template <class Message>
-        std::string radiusProblem(const Message &m, const char *type, const char *kind)
+        /// radius: as the messages carry it, negative for an imaginary primitive.
+        std::string radiusProblem(double radius, const char *type, const char *kind)
         {
-            if (m.radius < 0)
+            if (radius < 0)
             {
-                return std::string(type) + ".radius is " + number(m.radius) + ": an imaginary " + kind + " (squared radius " +
-                       number(-m.radius * m.radius) + ") has no real points, nothing is drawn";
+                return std::string(type) + ".radius is " + number(radius) + ": an imaginary " + kind + " (squared radius " +
+                       number(-radius * radius) + ") has no real points, nothing is drawn";
             }
-            if (m.radius == 0)
+            if (radius == 0)
             {
                 return std::string(type) + ".radius is 0: a " + kind + " of no extent, nothing is drawn";
             }
@@ -99,12 +98,12 @@ namespace gafro_rviz_plugins
 
         std::string problemOf(const gafro_msgs::Circle &m)
         {
-            return radiusProblem(m, "gafro_msgs/Circle", "circle");
+            return radiusProblem(m.radius, "gafro_msgs/Circle", "circle");
         }
 
         std::string problemOf(const gafro_msgs::Sphere &m)
         {
-            return radiusProblem(m, "gafro_msgs/Sphere", "sphere");
+            return radiusProblem(m.radius, "gafro_msgs/Sphere", "sphere");
         }
 
         template <class Message, class Gafro>
@@ -130,125 +129,103 @@ namespace gafro_rviz_plugins
             return reading;
         }
 
-        // ---- recognising a multivector ---------------------------------------------------------------
+        // ---- a multivector, as gafro::classify recognises it ---------------------------------------------
 
-        int grade(int blade)
+        /// A multivector that is not drawn: the description says why and is its problem.
+        void notDrawn(const std::string &why, Reading &reading)
         {
-            return std::popcount(static_cast<unsigned>(blade));
-        }
-
-        constexpr int e0 = 1, ei = 16, e0123 = 15;
-
-        gafro_msgs::Multivector messageOf(const Coefficients &c, int wanted_grade, bool with_ei_only, double floor)
-        {
-            gafro_msgs::Multivector m;
-            for (int b = 0; b < 32; ++b)
-            {
-                if (grade(b) == wanted_grade && std::abs(c(b)) > floor && (!with_ei_only || (b & ei)))
-                {
-                    m.blades.push_back(static_cast<std::uint8_t>(b));
-                    m.values.push_back(c(b));
-                }
-            }
-            return m;
-        }
-
-        template <class Gafro>
-        Coefficients coefficientsOf(const Gafro &object)
-        {
-            return gafro_ros::coefficients(gafro_ros::toMsg(static_cast<const typename Gafro::Base &>(object)));
-        }
-
-        /// |c - s w| / |c| for the best factor s.
-        double mismatch(const Coefficients &c, const Coefficients &w)
-        {
-            const double ww = w.squaredNorm();
-            if (ww == 0)
-            {
-                return 1.0;
-            }
-            return (c - (c.dot(w) / ww) * w).norm() / c.norm();
-        }
-
-        /// The shape of the typed primitive `Gafro` read off c (restricted to its grade), if rebuilding it
-        /// from the shape's message gives c back.
-        template <class Gafro>
-        bool recognise(const Coefficients &c, int g, bool with_ei_only, double floor, const char *kind, Reading &reading)
-        {
-            Gafro object;
-            try
-            {
-                gafro_ros::fromMsg(messageOf(c, g, with_ei_only, floor), object);
-                const auto message = gafro_ros::toMsg(object);
-                Gafro rebuilt;
-                gafro_ros::fromMsg(message, rebuilt);
-                if (mismatch(c, coefficientsOf(rebuilt)) > recognition_tolerance)
-                {
-                    return false;
-                }
-                reading.description = std::string("a ") + kind + " (grade " + std::to_string(g) + ")";
-                if (std::string problem = problemOf(message); !problem.empty())
-                {
-                    problem = "gafro_msgs/Multivector: " + reading.description + " that is not drawn: " + problem;
-                    reading.description = problem;
-                    reading.problems.push_back(problem);
-                    return true;
-                }
-                reading.shapes.push_back(shapeOf(message));
-                return true;
-            }
-            catch (const std::exception &)
-            {
-                // Euclidean data that cannot be read off (an imaginary pair, a zero direction): not this kind.
-                return false;
-            }
-        }
-
-        void recogniseVector(const Coefficients &c, double floor, Reading &reading)
-        {
-            // X = a e0 + x + b ei. a != 0: a point when X^2 = 0, else the dual of a sphere of squared radius
-            // |x/a|^2 - 2 b/a. a = 0: the dual of the plane x . p = b.
-            const double a = c(e0);
-            const Vector3 x(c(2), c(4), c(8));
-            const double b = c(ei);
-            if (std::abs(a) > weight_floor * c.cwiseAbs().maxCoeff())
-            {
-                const Vector3 centre = x / a;
-                const double r2 = centre.squaredNorm() - 2.0 * b / a;
-                if (std::abs(r2) <= point_tolerance * (1.0 + centre.squaredNorm()))
-                {
-                    reading.description = "a point (grade 1)";
-                    reading.shapes.push_back(PointShape{ centre });
-                }
-                else if (r2 > 0)
-                {
-                    reading.description = "the dual of a sphere (grade 1), drawn as the sphere";
-                    reading.shapes.push_back(SphereShape{ centre, std::sqrt(r2) });
-                }
-                else
-                {
-                    reading.description = "gafro_msgs/Multivector: the dual of an imaginary sphere (grade 1, squared radius " + number(r2) +
-                                          "): it has no real points, nothing is drawn";
-                    reading.problems.push_back(reading.description);
-                }
-                return;
-            }
-            if (x.norm() > floor)
-            {
-                reading.description = "the dual of a plane (grade 1), drawn as the plane";
-                const double largest = x.cwiseAbs().maxCoeff();
-                const double distance = b / largest / (x / largest).norm();
-                if (!std::isfinite(distance))
-                {
-                    reading.description = "gafro_msgs/Multivector: the dual of a plane (grade 1) too far from the origin to draw";
-                    reading.problems.push_back(reading.description);
-                    return;
-                }
-                reading.shapes.push_back(PlaneShape{ unit(x), distance });
-                return;
-            }
-            reading.description = "gafro_msgs/Multivector: a multiple of ei, the point at infinity (grade 1): nothing is drawn";
+            reading.description = "gafro_msgs/Multivector: " + why;
             reading.problems.push_back(reading.description);
+        }
+
+        void describeVector(const gafro::Classification<double> &c, Reading &reading)
+        {
+            switch (c.kind)
+            {
+                case gafro::MultivectorKind::point:
+                    reading.description = "a point (grade 1)";
+                    reading.shapes.push_back(PointShape{ c.position });
+                    return;
+                case gafro::MultivectorKind::dual_sphere:
+                    if (c.imaginary())
+                    {
+                        notDrawn("the dual of an imaginary sphere (grade 1, squared radius " + number(c.squared_radius) +
+                                   "): it has no real points, nothing is drawn",
+                                 reading);
+                        return;
+                    }
+                    reading.description = "the dual of a sphere (grade 1), drawn as the sphere";
+                    reading.shapes.push_back(SphereShape{ c.center, c.radius });
+                    return;
+                case gafro::MultivectorKind::dual_plane:
+                    if (!std::isfinite(c.distance))
+                    {
+                        notDrawn("the dual of a plane (grade 1) too far from the origin to draw", reading);
+                        return;
+                    }
+                    reading.description = "the dual of a plane (grade 1), drawn as the plane";
+                    reading.shapes.push_back(PlaneShape{ c.normal, c.distance });
+                    return;
+                default:
+                    notDrawn("a multiple of ei, the point at infinity (grade 1): nothing is drawn", reading);
+                    return;
+            }
+        }
+
+        /// The shape of a primitive of grade 2 to 4 (none for a circle or sphere of no extent or an imaginary one,
+        /// which are problems as the typed messages' are: radii are reported signed, negative when imaginary).
+        void describeBlade(const gafro::Classification<double> &c, Reading &reading)
+        {
+            reading.description = std::string("a ") + gafro::kindName(c.kind) + " (grade " + std::to_string(c.grade()) + ")";
+            const double signed_radius = c.imaginary() ? -c.radius : c.radius;
+            std::string problem;
+            switch (c.kind)
+            {
+                case gafro::MultivectorKind::point_pair:
+                    reading.shapes.push_back(PointPairShape{ c.first, c.second });
+                    break;
+                case gafro::MultivectorKind::line:
+                    reading.shapes.push_back(LineShape{ c.point, c.direction });
+                    break;
+                case gafro::MultivectorKind::circle:
+                    problem = radiusProblem(signed_radius, "gafro_msgs/Circle", "circle");
+                    if (problem.empty())
+                    {
+                        reading.shapes.push_back(CircleShape{ c.center, c.normal, c.radius });
+                    }
+                    break;
+                case gafro::MultivectorKind::plane:
+                    reading.shapes.push_back(PlaneShape{ c.normal, c.distance });
+                    break;
+                default:
+                    problem = radiusProblem(signed_radius, "gafro_msgs/Sphere", "sphere");
+                    if (problem.empty())
+                    {
+                        reading.shapes.push_back(SphereShape{ c.center, c.radius });
+                    }
+                    break;
+            }
+            if (!problem.empty())
+            {
+                notDrawn(reading.description + " that is not drawn: " + problem, reading);
+            }
+        }
+
+        void describe(const gafro::Classification<double> &c, Reading &reading)
+        {
+            if (c.kind == gafro::MultivectorKind::none)
+            {
+                // The reason of mixed grades ends in "not a primitive", the others in the name of what was found.
+                notDrawn(c.reason + (c.grades.size() > 1 ? ", " : ": ") + "nothing is drawn", reading);
+            }
+            else if (c.grade() == 1)
+            {
+                describeVector(c, reading);
+            }
+            else
+            {
+                describeBlade(c, reading);
+            }
         }
     }  // namespace
 
@@ -296,81 +273,7 @@ namespace gafro_rviz_plugins
             reading.problems.push_back(e.what());
             return reading;
         }
-        const double scale = c.cwiseAbs().maxCoeff();
-        if (scale == 0)
-        {
-            reading.description = "gafro_msgs/Multivector: the zero multivector: nothing is drawn";
-            reading.problems.push_back(reading.description);
-            return reading;
-        }
-        // Coefficients below this are roundoff of the others.
-        const double floor = 1e-12 * scale;
-        std::vector<int> grades;
-        for (int g = 0; g <= 5; ++g)
-        {
-            for (int b = 0; b < 32; ++b)
-            {
-                if (grade(b) == g && std::abs(c(b)) > floor)
-                {
-                    grades.push_back(g);
-                    break;
-                }
-            }
-        }
-        if (grades.size() != 1)
-        {
-            std::string list;
-            bool even = true;
-            for (int g : grades)
-            {
-                list += (list.empty() ? "" : ", ") + std::to_string(g);
-                even = even && g % 2 == 0;
-            }
-            reading.description = std::string("gafro_msgs/Multivector: a multivector of mixed grades (") + list + ")" +
-                                  (even ? ", even like a versor (rotor, translator, motor)" : "") + ": not a primitive, nothing is drawn";
-            reading.problems.push_back(reading.description);
-            return reading;
-        }
-        const int g = grades.front();
-        bool found = false;
-        switch (g)
-        {
-            case 1:
-                recogniseVector(c, floor, reading);
-                return reading;
-            case 2:
-                found = recognise<gafro::PointPair<double>>(c, 2, false, floor, "point pair", reading);
-                break;
-            case 3:
-            {
-                double without_ei = 0;
-                for (int b = 0; b < 32; ++b)
-                {
-                    if (grade(b) == 3 && !(b & ei))
-                    {
-                        without_ei = std::max(without_ei, std::abs(c(b)));
-                    }
-                }
-                found = without_ei <= recognition_tolerance * scale ? recognise<gafro::Line<double>>(c, 3, true, floor, "line", reading)
-                                                                     : recognise<gafro::Circle<double>>(c, 3, false, floor, "circle", reading);
-                break;
-            }
-            case 4:
-                found = std::abs(c(e0123)) <= recognition_tolerance * scale
-                          ? recognise<gafro::Plane<double>>(c, 4, true, floor, "plane", reading)
-                          : recognise<gafro::Sphere<double>>(c, 4, false, floor, "sphere", reading);
-                break;
-            default:
-                break;
-        }
-        if (!found)
-        {
-            static const char *const what[] = { "a scalar", "", "a grade-2 multivector that is not a real point pair (an imaginary pair, a dual line, a bivector)",
-                                                "a grade-3 multivector that is neither a line nor a circle",
-                                                "a grade-4 multivector that is neither a plane nor a sphere", "a multiple of the pseudoscalar" };
-            reading.description = std::string("gafro_msgs/Multivector: ") + what[g] + ": nothing is drawn";
-            reading.problems.push_back(reading.description);
-        }
+        describe(gafro::classify(gafro::MultivectorFromMask<double, 0xFFFFFFFFu>(c)), reading);
         return reading;
     }
 

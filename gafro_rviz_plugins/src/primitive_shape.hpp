@@ -75,21 +75,16 @@ namespace gafro_rviz_plugins
         std::string description;
     };
 
-    /// A multivector is recognised as a primitive when rebuilding that primitive from the Euclidean data
-    /// read off it gives the multivector back up to a scalar factor, with a relative error below this.
-    inline constexpr double recognition_tolerance = 1e-6;
-    /// A grade-1 multivector with weight w (its e0 coefficient) is the point c when its squared radius
-    /// |c|^2 - 2 b / w is below this times 1 + |c|^2 (0.1 mm at 10 m); otherwise the dual of a sphere.
-    inline constexpr double point_tolerance = 1e-10;
-    /// A weight below this times the largest coefficient is zero: the vector is the dual of a plane.
-    inline constexpr double weight_floor = 1e-9;
-
     Reading read(const gafro_msgs::Point &message);
     Reading read(const gafro_msgs::PointPair &message);
     Reading read(const gafro_msgs::Line &message);
     Reading read(const gafro_msgs::Circle &message);
     Reading read(const gafro_msgs::Plane &message);
     Reading read(const gafro_msgs::Sphere &message);
+    /// What gafro::classify finds the multivector to be (gafro/algebra/cga/Classification.hpp, with the
+    /// tolerances of gafro::Tolerance<double>), drawn as that primitive; a dual sphere or plane is drawn as the
+    /// sphere or plane. Imaginary circles and spheres, and those of no extent, are problems as in the typed
+    /// messages.
     Reading read(const gafro_msgs::Multivector &message);
     /// Every element of every list; problems name the list and index ("spheres[3]: ...").
     Reading read(const gafro_msgs::Primitives &message);
