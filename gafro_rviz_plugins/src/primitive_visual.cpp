@@ -186,83 +186,92 @@ namespace gafro_rviz_plugins
         {
             std::visit(builder, shape);
         }
+        buildSurfaces(mesh);
+        buildBillboards(discs, style);
+        buildCurves(curves, style);
+        setColor(style.color);
+    }
 
+    void PrimitiveVisual::buildSurfaces(const Mesh &mesh)
+    {
         if (mesh.triangles.empty())
         {
             surfaces_.reset();
+            return;
+        }
+        if (!surfaces_)
+        {
+            surfaces_ = std::make_unique<rviz::MeshShape>(scene_manager_, node_);
+            // Every surface is closed (spheres) or has a face each way (planes): back faces are hidden,
+            // otherwise a plane's two coincident faces fight over the depth buffer.
+            surfaces_->getMaterial()->setCullingMode(Ogre::CULL_CLOCKWISE);
         }
         else
         {
-            if (!surfaces_)
-            {
-                surfaces_ = std::make_unique<rviz::MeshShape>(scene_manager_, node_);
-                // Every surface is closed (spheres) or has a face each way (planes): back faces are hidden,
-                // otherwise a plane's two coincident faces fight over the depth buffer.
-                surfaces_->getMaterial()->setCullingMode(Ogre::CULL_CLOCKWISE);
-            }
-            else
-            {
-                surfaces_->clear();
-            }
-            surfaces_->estimateVertexCount(mesh.positions.size());
-            surfaces_->beginTriangles();
-            for (std::size_t k = 0; k < mesh.positions.size(); ++k)
-            {
-                surfaces_->addVertex(ogre(mesh.positions[k]), ogre(mesh.normals[k]));
-            }
-            for (const auto &t : mesh.triangles)
-            {
-                surfaces_->addTriangle(t[0], t[1], t[2]);
-            }
-            surfaces_->endTriangles();
+            surfaces_->clear();
         }
-
-        destroyBillboards();
-        if (!discs.empty())
+        surfaces_->estimateVertexCount(mesh.positions.size());
+        surfaces_->beginTriangles();
+        for (std::size_t k = 0; k < mesh.positions.size(); ++k)
         {
-            billboards_ = scene_manager_->createBillboardSet(discs.size());
-            billboards_->setMaterialName(impostorMaterial(style.color.a < 1.0f));
-            billboards_->setCullIndividually(false);
-            for (const auto &[centre, radius] : discs)
-            {
-                Ogre::Billboard *b = billboards_->createBillboard(ogre(centre), style.color);
-                b->setDimensions(static_cast<float>(2 * radius), static_cast<float>(2 * radius));
-            }
-            node_->attachObject(billboards_);
+            surfaces_->addVertex(ogre(mesh.positions[k]), ogre(mesh.normals[k]));
         }
+        for (const auto &t : mesh.triangles)
+        {
+            surfaces_->addTriangle(t[0], t[1], t[2]);
+        }
+        surfaces_->endTriangles();
+    }
 
+    void PrimitiveVisual::buildBillboards(const std::vector<std::pair<Vector3, double>> &discs, const Style &style)
+    {
+        destroyBillboards();
+        if (discs.empty())
+        {
+            return;
+        }
+        billboards_ = scene_manager_->createBillboardSet(discs.size());
+        billboards_->setMaterialName(impostorMaterial(style.color.a < 1.0f));
+        billboards_->setCullIndividually(false);
+        for (const auto &[centre, radius] : discs)
+        {
+            Ogre::Billboard *b = billboards_->createBillboard(ogre(centre), style.color);
+            b->setDimensions(static_cast<float>(2 * radius), static_cast<float>(2 * radius));
+        }
+        node_->attachObject(billboards_);
+    }
+
+    void PrimitiveVisual::buildCurves(const Polylines &curves, const Style &style)
+    {
         if (curves.empty())
         {
             curves_.reset();
+            return;
         }
-        else
+        if (!curves_)
         {
-            if (!curves_)
+            curves_ = std::make_unique<rviz::BillboardLine>(scene_manager_, node_);
+        }
+        curves_->clear();
+        std::size_t longest = 0;
+        for (const auto &c : curves)
+        {
+            longest = std::max(longest, c.size());
+        }
+        curves_->setNumLines(static_cast<std::uint32_t>(curves.size()));
+        curves_->setMaxPointsPerLine(static_cast<std::uint32_t>(longest));
+        curves_->setLineWidth(static_cast<float>(style.line_width));
+        for (std::size_t k = 0; k < curves.size(); ++k)
+        {
+            if (k != 0)
             {
-                curves_ = std::make_unique<rviz::BillboardLine>(scene_manager_, node_);
+                curves_->newLine();
             }
-            curves_->clear();
-            std::size_t longest = 0;
-            for (const auto &c : curves)
+            for (const Vector3 &p : curves[k])
             {
-                longest = std::max(longest, c.size());
-            }
-            curves_->setNumLines(static_cast<std::uint32_t>(curves.size()));
-            curves_->setMaxPointsPerLine(static_cast<std::uint32_t>(longest));
-            curves_->setLineWidth(static_cast<float>(style.line_width));
-            for (std::size_t k = 0; k < curves.size(); ++k)
-            {
-                if (k != 0)
-                {
-                    curves_->newLine();
-                }
-                for (const Vector3 &p : curves[k])
-                {
-                    curves_->addPoint(ogre(p), style.color);
-                }
+                curves_->addPoint(ogre(p), style.color);
             }
         }
-        setColor(style.color);
     }
 
     void PrimitiveVisual::setColor(const Ogre::ColourValue &color)

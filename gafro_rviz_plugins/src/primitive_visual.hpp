@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "primitive_shape.hpp"
@@ -67,6 +68,11 @@ namespace gafro_rviz_plugins
       private:
         Ray toFrame(const Ray &focus) const;
         void destroyBillboards();
+        // The steps of build: the one mesh of all surfaces, the billboards of the round shapes (centre and
+        // radius of each) when they are drawn as billboards, the one billboard line of all curves.
+        void buildSurfaces(const Mesh &mesh);
+        void buildBillboards(const std::vector<std::pair<Vector3, double>> &discs, const Style &style);
+        void buildCurves(const Polylines &curves, const Style &style);
 
         Ogre::SceneManager *scene_manager_;
         Ogre::SceneNode *node_;
