@@ -235,10 +235,24 @@ def function_name(head, end):
         m = re.search(r"(\w+)\s*=\s*\[[^\]]*\]$", before)
         return (m.start(), m.group(1) + " (lambda)") if m else (open_at, "(lambda)")
     else:
+        # An explicit specialisation names its template arguments after the name: `load<double>(`.
+        explicit = ""
+        if before.endswith(">"):
+            depth, k = 0, len(before) - 1
+            while k >= 0:
+                if before[k] == ">":
+                    depth += 1
+                elif before[k] == "<":
+                    depth -= 1
+                    if depth == 0:
+                        break
+                k -= 1
+            explicit = re.sub(r"\s+", "", before[k:])
+            before = before[:k].rstrip()
         m = re.search(r"(?:~\s*)?[A-Za-z_]\w*$", before)
         if not m:
             return open_at, ""
-        start, name = m.start(), re.sub(r"\s+", "", m.group(0))
+        start, name = m.start(), re.sub(r"\s+", "", m.group(0)) + explicit
     # The qualification: `A<...>::B::` before the name.
     while True:
         prefix = before[:start].rstrip()

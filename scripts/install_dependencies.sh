@@ -15,6 +15,8 @@ PACKAGES=(
   librviz-dev libvisualization-msgs-dev python3-rospy python3-numpy xvfb libgl1-mesa-dri imagemagick
   # the Python module gafro and its tests
   pybind11-dev python3-dev python3-pytest
+  # the house rules: the format check of the lines a change touches (git clang-format), the API reference
+  clang-format doxygen
 )
 
 missing=()

@@ -3,6 +3,11 @@
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 "$REPO/scripts/install_dependencies.sh"
+
+log "house rules: the lines the last change touches are formatted (.clang-format); no function over 80 lines; the API reference builds"
+"$REPO/scripts/format.sh" --check
+python3 "$REPO/scripts/function_lengths.py"
+"$REPO/scripts/make_docs.sh" "$WORKSPACE/docs" >/dev/null
 "$REPO/scripts/build.sh"
 cd "$WORKSPACE"
 

@@ -1,6 +1,7 @@
 // The general multivector (all 32 blades), the blades and the products of general multivectors. Every product of two
 // different bound types goes through here, so the 32 x 32 product tables are compiled once (the methods every class
 // shares are in multivector_interface.cpp).
+#include <algorithm>
 #include "bindings.hpp"
 
 #include <cmath>
@@ -174,9 +175,72 @@ namespace gafro_python
               "The multivector value * blade, e.g. Multivector.blade('ei'). blade: a bitmask (0 to 31) or a name; value: a number.");
         }
 
+        /// The Euclidean parameters of a classification that its kind has, into `out`.
+        void classificationParameters(const gafro::Classification<double> &c, py::dict &out)
+        {
+            using Kind = gafro::MultivectorKind;
+            switch (c.kind)
+            {
+                case Kind::none:
+                    out["reason"] = c.reason;
+                    break;
+                case Kind::point:
+                    out["position"] = py::cast(numpyOrder(c.position));
+                    break;
+                case Kind::point_at_infinity:
+                    break;
+                case Kind::point_pair:
+                    out["first"] = py::cast(numpyOrder(c.first));
+                    out["second"] = py::cast(numpyOrder(c.second));
+                    break;
+                case Kind::line:
+                    out["point"] = py::cast(numpyOrder(c.point));
+                    out["direction"] = py::cast(numpyOrder(c.direction));
+                    break;
+                case Kind::dual_plane:
+                case Kind::plane:
+                    out["normal"] = py::cast(numpyOrder(c.normal));
+                    out["distance"] = c.distance;
+                    break;
+                case Kind::circle:
+                    out["normal"] = py::cast(numpyOrder(c.normal));
+                    [[fallthrough]];
+                case Kind::dual_sphere:
+                case Kind::sphere:
+                    out["center"] = py::cast(numpyOrder(c.center));
+                    out["squared_radius"] = c.squared_radius;
+                    out["radius"] = c.radius;
+                    out["imaginary"] = c.imaginary();
+                    break;
+            }
+        }
+
+        /// classify: what a multivector is (gafro::classify), as a dict.
+        void bindClassify(py::module_ &m)
+        {
+            m.def(
+              "classify",
+              [](py::object x) {
+                  const gafro::Classification<double> c = gafro::classify(requireMultivector(x, "x"));
+                  std::string kind = gafro::kindName(c.kind);
+                  std::replace(kind.begin(), kind.end(), ' ', '_');  // the C++ enumerator: "point_pair", "dual_sphere", ...
+                  py::dict out;
+                  out["kind"] = kind;
+                  out["grades"] = c.grades;
+                  classificationParameters(c, out);
+                  return out;
+              },
+              py::arg("x"),
+              "What the multivector x is, as a dict: 'kind' ('point', 'point_at_infinity', 'dual_sphere', 'dual_plane', 'point_pair', "
+              "'line', 'circle', 'plane', 'sphere' or 'none'), 'grades' (ascending) and the kind's parameters: position; first, second; "
+              "point, direction (unit); normal (unit), distance (the plane normal . p = distance); center, squared_radius (negative when "
+              "imaginary), radius, imaginary; for 'none', 'reason' in words. x: a multivector of any bound type (TypeError otherwise).");
+        }
+
         /// The contractions, the scalar product, undual and meet of multivectors of any bound types.
         void bindAlgebraFunctions(py::module_ &m)
         {
+            bindClassify(m);
             m.def(
               "leftContraction",
               [](py::object a, py::object b) {

@@ -51,16 +51,8 @@ def se3_exp(w, v):
 def panda_dh_pose(q):
     """The Panda's tool centre point from its published modified DH parameters (Craig: Rx(alpha) Tx(a) Rz(q) Tz(d)),
     then the flange (0.107 m), the hand turned by -45 degrees about z and the TCP (0.1034 m) along z."""
-    h = 0.5 * np.pi
-    a = [0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088]
-    d = [0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0]
-    alpha = [0.0, -h, h, h, -h, h, h]
-    T = np.eye(4)
-    for i in range(7):
-        T = T @ transform(rotation([1, 0, 0], alpha[i])) @ transform(t=[a[i], 0, 0])
-        T = T @ transform(rotation([0, 0, 1], q[i])) @ transform(t=[0, 0, d[i]])
     # The flange, the hand turned by -45 degrees about z (franka_description's panda_hand_joint), the TCP.
-    return T @ transform(t=[0, 0, 0.107]) @ transform(rotation([0, 0, 1], -0.25 * np.pi)) @ transform(t=[0, 0, 0.1034])
+    return panda_dh_frames(q)[-1] @ transform(t=[0, 0, 0.107]) @ transform(rotation([0, 0, 1], -0.25 * np.pi)) @ transform(t=[0, 0, 0.1034])
 
 
 # --------------------------------------------------------------------------------------------------------------------

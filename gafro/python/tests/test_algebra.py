@@ -360,3 +360,18 @@ def test_representations_are_readable():
     assert repr(gafro.Dilator(2)) == "Dilator(scale 2)"
     assert repr(gafro.Line()) == "Line(0)"  # degenerate: the coefficients
     assert repr(gafro.Motor.Generator(1, 0, 0, 0, 0, 2)) == "Motor.Generator(1 e12 + 2 e3i)"
+
+
+def test_classify_says_what_a_multivector_is():
+    # A sphere through four points: its centre and radius by the closed form |x - c| = r (points on the unit sphere
+    # about (1, 2, 3), scaled by -2.5 so that the factor is not 1).
+    c = np.array([1.0, 2.0, 3.0])
+    points = [c + d for d in ([1, 0, 0], [0, 1, 0], [0, 0, 1], [-1, 0, 0])]
+    sphere = gafro.Sphere(*[gafro.Point(*p) for p in points])
+    what = gafro.classify(sphere * -2.5)
+    assert what["kind"] == "sphere" and what["grades"] == [4]
+    assert np.abs(what["center"] - c).max() < 1e-12 and abs(what["radius"] - 1) < 1e-12 and not what["imaginary"]
+    point = gafro.classify(gafro.Point(1, 2, 3))
+    assert point["kind"] == "point" and np.abs(point["position"] - [1, 2, 3]).max() < 1e-12
+    rotor = gafro.classify(gafro.Rotor())
+    assert rotor["kind"] == "none" and "reason" in rotor

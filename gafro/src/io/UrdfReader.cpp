@@ -83,22 +83,10 @@ namespace gafro
             throw RobotFileError(source + ":" + std::to_string(std::max(line, 1)) + ": " + message);
         }
 
-        inline UrdfOutline outlineUrdf(const std::string &xml, const std::string &source)
+        /// Unexpanded xacro is an error at its element: elements or attributes in the xacro namespace, or ${...}
+        /// expressions.
+        inline void refuseXacro(const tinyxml2::XMLElement *robot, const std::string &source)
         {
-            tinyxml2::XMLDocument document;
-            if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
-            {
-                failUrdf(source, document.ErrorLineNum(), std::string("not well-formed XML: ") + document.ErrorStr());
-            }
-            const tinyxml2::XMLElement *robot = document.RootElement();
-            if (robot == nullptr || std::string(robot->Name()) != "robot")
-            {
-                failUrdf(source, robot ? robot->GetLineNum() : 0,
-                         std::string("expected the root element <robot>, got <") + (robot ? robot->Name() : "") + ">");
-            }
-            UrdfOutline outline;
-            outline.robot_line = robot->GetLineNum();
-            // Unexpanded xacro: elements or attributes in the xacro namespace, or ${...} expressions.
             std::vector<const tinyxml2::XMLElement *> stack = { robot };
             while (!stack.empty())
             {
@@ -122,6 +110,24 @@ namespace gafro
                     stack.push_back(c);
                 }
             }
+        }
+
+        inline UrdfOutline outlineUrdf(const std::string &xml, const std::string &source)
+        {
+            tinyxml2::XMLDocument document;
+            if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+            {
+                failUrdf(source, document.ErrorLineNum(), std::string("not well-formed XML: ") + document.ErrorStr());
+            }
+            const tinyxml2::XMLElement *robot = document.RootElement();
+            if (robot == nullptr || std::string(robot->Name()) != "robot")
+            {
+                failUrdf(source, robot ? robot->GetLineNum() : 0,
+                         std::string("expected the root element <robot>, got <") + (robot ? robot->Name() : "") + ">");
+            }
+            UrdfOutline outline;
+            outline.robot_line = robot->GetLineNum();
+            refuseXacro(robot, source);
             for (const tinyxml2::XMLElement *e = robot->FirstChildElement(); e != nullptr; e = e->NextSiblingElement())
             {
                 const std::string kind = e->Name();
@@ -217,230 +223,301 @@ namespace gafro
         }
     }  // namespace detail
 
-    template <>
-    System<double> loadSystemFromUrdfString<double>(const std::string &xml, const std::string &source, const RobotFileOptions &options)
+    namespace detail
     {
-        using T = double;
-        std::vector<std::string> warnings;
-        const detail::UrdfOutline outline = detail::outlineUrdf(xml, source);
-        urdf::ModelInterfaceSharedPtr model;
-        std::string errors;
+        /// One reading of a URDF text: the outline (elements and lines), urdfdom's model, and the system built from it
+        /// step by step, every problem at the line of its element.
+        class UrdfReading
         {
-            detail::UrdfMessageCollector collector;
-            try
+          public:
+            UrdfReading(const std::string &xml, const std::string &source, const RobotFileOptions &options)
+              : source_(source), options_(options), outline_(outlineUrdf(xml, source)), model_(parseModel(xml))
+            {}
+
+            System<double> system()
             {
-                model = urdf::parseURDF(xml);
-            }
-            catch (const std::exception &e)
-            {
-                model.reset();
-                errors = e.what();
-            }
-            errors = collector.errors() + (errors.empty() || collector.errors().empty() ? "" : "; ") + errors;
-        }
-        if (!model)
-        {
-            // urdfdom names elements as "Link [x]" or "joint [x]"; find the line of the first one it names.
-            int line = 0;
-            for (const auto &[name, l] : outline.joints)
-            {
-                if (line == 0 && errors.find("[" + name + "]") != std::string::npos)
+                System<double> system(model_->getName());
+                for (const auto &[name, line] : outline_.links)
                 {
-                    line = l;
+                    system.addLink(link(name, line));
                 }
-            }
-            for (const auto &[name, l] : outline.links)
-            {
-                if (line == 0 && errors.find("[" + name + "]") != std::string::npos)
+                for (const auto &[name, line] : outline_.joints)
                 {
-                    line = l;
+                    system.addJoint(joint(name, line));
                 }
+                finalizeAtLines(system);
+                for (std::string &w : warnings_)
+                {
+                    system.addWarning(std::move(w));
+                }
+                return system;
             }
-            // urdfdom's messages do not name the element for every problem (two roots): then the <robot> line.
-            detail::failUrdf(source, line > 0 ? line : outline.robot_line,
+
+          private:
+            /// urdfdom's model; what it rejects, at the line of the first element its messages name.
+            urdf::ModelInterfaceSharedPtr parseModel(const std::string &xml) const
+            {
+                urdf::ModelInterfaceSharedPtr model;
+                std::string errors;
+                {
+                    UrdfMessageCollector collector;
+                    try
+                    {
+                        model = urdf::parseURDF(xml);
+                    }
+                    catch (const std::exception &e)
+                    {
+                        model.reset();
+                        errors = e.what();
+                    }
+                    errors = collector.errors() + (errors.empty() || collector.errors().empty() ? "" : "; ") + errors;
+                }
+                if (!model)
+                {
+                    // urdfdom names elements as "Link [x]" or "joint [x]"; find the line of the first one it names.
+                    int line = 0;
+                    for (const auto *elements : { &outline_.joints, &outline_.links })
+                    {
+                        for (const auto &[name, l] : *elements)
+                        {
+                            if (line == 0 && errors.find("[" + name + "]") != std::string::npos)
+                            {
+                                line = l;
+                            }
+                        }
+                    }
+                    // urdfdom's messages do not name the element for every problem (two roots): then the <robot> line.
+                    failUrdf(source_, line > 0 ? line : outline_.robot_line,
                              "not a valid URDF robot: " + (errors.empty() ? std::string("urdfdom rejected it") : errors));
-        }
+                }
+                return model;
+            }
 
-        // The values urdfdom accepts but a robot cannot have (RobotFileLimits), at the line of their element.
-        const auto check = [&](double value, const detail::NumberRange &range, const std::string &element, const std::string &path,
-                               const std::string &label) {
-            if (!std::isfinite(value) || !detail::inRange(value, range))
+            /// A value urdfdom accepts but a robot cannot have (RobotFileLimits), at the line of its element.
+            void check(double value, const NumberRange &range, const std::string &element, const std::string &path, const std::string &label) const
             {
-                detail::failUrdf(source, outline.lineOf(element, path), element + ": " + detail::rangeProblem(label, range, detail::boundText(value)));
+                if (!std::isfinite(value) || !inRange(value, range))
+                {
+                    failUrdf(source_, outline_.lineOf(element, path), element + ": " + rangeProblem(label, range, boundText(value)));
+                }
             }
-        };
-        const auto checkPosition = [&](const urdf::Vector3 &p, const std::string &element, const std::string &path, const std::string &label) {
-            for (const double x : { p.x, p.y, p.z })
-            {
-                check(x, detail::coordinateRange(), element, path, label);
-            }
-        };
 
-        System<T> system(model->getName());
-        for (const auto &[name, line] : outline.links)
-        {
-            const urdf::LinkConstSharedPtr l = model->getLink(name);
-            const std::string element = "link '" + name + "'";
-            if (!l)
+            void checkPosition(const urdf::Vector3 &p, const std::string &element, const std::string &path, const std::string &label) const
             {
-                detail::failUrdf(source, line, element + ": urdfdom reads this name differently (an unescaped '&' or '<' in it?): write the name with "
-                                                          "XML escapes (&amp;) or without such characters");
+                for (const double x : { p.x, p.y, p.z })
+                {
+                    check(x, coordinateRange(), element, path, label);
+                }
             }
-            Link<T> link(name);
-            if (l->inertial)
+
+            [[noreturn]] void nameReadDifferently(int line, const std::string &element) const
             {
-                const urdf::Inertial &i = *l->inertial;
-                check(i.mass, detail::massRange(), element, "inertial/mass", "mass");
+                failUrdf(source_, line, element + ": urdfdom reads this name differently (an unescaped '&' or '<' in it?): write the name with "
+                                                  "XML escapes (&amp;) or without such characters");
+            }
+
+            /// The inertial block: mass and tensor checked, the origin's rotation applied, the inertia policy.
+            Inertia<double> inertia(const urdf::Inertial &i, const std::string &element)
+            {
+                check(i.mass, massRange(), element, "inertial/mass", "mass");
                 for (const double x : { i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz })
                 {
-                    check(x, detail::inertiaRange(), element, "inertial/inertia", "inertia");
+                    check(x, inertiaRange(), element, "inertial/inertia", "inertia");
                 }
                 checkPosition(i.origin.position, element, "inertial/origin", "inertial origin xyz");
-                Eigen::Matrix<T, 3, 3> tensor;
-                tensor << T(i.ixx), T(i.ixy), T(i.ixz), T(i.ixy), T(i.iyy), T(i.iyz), T(i.ixz), T(i.iyz), T(i.izz);
-                const Inertia<T> local(T(i.mass), Eigen::Matrix<T, 3, 1>::Zero(), tensor);
-                const Inertia<T> inertia = local.transformed(detail::motorFromUrdf<T>(i.origin));
-                link.setInertia(detail::applyInertiaPolicy(inertia, options.inertia, source + ":" + std::to_string(outline.lineOf(element, "inertial")),
-                                                           element, warnings));
+                Eigen::Matrix3d tensor;
+                tensor << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+                const Inertia<double> local(i.mass, Eigen::Vector3d::Zero(), tensor);
+                const Inertia<double> inertia = local.transformed(motorFromUrdf<double>(i.origin));
+                return applyInertiaPolicy(inertia, options_.inertia, source_ + ":" + std::to_string(outline_.lineOf(element, "inertial")), element, warnings_);
             }
-            int index = 0;
-            for (const urdf::VisualSharedPtr &visual : l->visual_array)
+
+            /// The visual shapes with geometry, in order, their sizes checked.
+            void visuals(const urdf::Link &l, const std::string &element, Link<double> &link) const
             {
-                const std::string part = "visual" + std::to_string(++index);
-                if (visual && visual->geometry)
+                int index = 0;
+                for (const urdf::VisualSharedPtr &visual : l.visual_array)
                 {
+                    const std::string part = "visual" + std::to_string(++index);
+                    if (!visual || !visual->geometry)
+                    {
+                        continue;
+                    }
                     checkPosition(visual->origin.position, element, part + "/origin", "visual origin xyz");
-                    const LinkVisual<T> v = detail::visualFromUrdf<T>(*visual);
+                    const LinkVisual<double> v = visualFromUrdf<double>(*visual);
                     for (const auto &[key, values] : v.parameters)
                     {
-                        for (const T &x : values)
+                        for (const double x : values)
                         {
-                            check(double(valueOf(x)), key == "scale" ? detail::scaleRange() : detail::sizeRange(), element, part + "/geometry",
-                                  "visual " + key);
+                            check(x, key == "scale" ? scaleRange() : sizeRange(), element, part + "/geometry", "visual " + key);
                         }
                     }
                     link.addVisual(v);
                 }
             }
-            system.addLink(link);
-        }
-        for (const auto &[name, line] : outline.joints)
-        {
-            const urdf::JointConstSharedPtr j = model->getJoint(name);
-            const std::string where = "joint '" + name + "'";
-            if (!j)
+
+            Link<double> link(const std::string &name, int line)
             {
-                detail::failUrdf(source, line, where + ": urdfdom reads this name differently (an unescaped '&' or '<' in it?): write the name with "
-                                                        "XML escapes (&amp;) or without such characters");
+                const urdf::LinkConstSharedPtr l = model_->getLink(name);
+                const std::string element = "link '" + name + "'";
+                if (!l)
+                {
+                    nameReadDifferently(line, element);
+                }
+                Link<double> link(name);
+                if (l->inertial)
+                {
+                    link.setInertia(inertia(*l->inertial, element));
+                }
+                visuals(*l, element, link);
+                return link;
             }
-            JointType type = JointType::fixed;
-            switch (j->type)
+
+            JointType jointType(const urdf::Joint &j, int line, const std::string &where) const
             {
-                case urdf::Joint::FIXED:
-                    type = JointType::fixed;
-                    break;
-                case urdf::Joint::REVOLUTE:
-                    type = JointType::revolute;
-                    break;
-                case urdf::Joint::CONTINUOUS:
-                    type = JointType::continuous;
-                    break;
-                case urdf::Joint::PRISMATIC:
-                    type = JointType::prismatic;
-                    break;
-                default:
-                    detail::failUrdf(source, line, where + ": unsupported joint type (gafro models fixed, revolute, continuous and prismatic joints)");
+                switch (j.type)
+                {
+                    case urdf::Joint::FIXED:
+                        return JointType::fixed;
+                    case urdf::Joint::REVOLUTE:
+                        return JointType::revolute;
+                    case urdf::Joint::CONTINUOUS:
+                        return JointType::continuous;
+                    case urdf::Joint::PRISMATIC:
+                        return JointType::prismatic;
+                    default:
+                        failUrdf(source_, line, where + ": unsupported joint type (gafro models fixed, revolute, continuous and prismatic joints)");
+                }
             }
-            Joint<T> joint(name, type);
-            joint.setParentLink(j->parent_link_name);
-            joint.setChildLink(j->child_link_name);
-            checkPosition(j->parent_to_joint_origin_transform.position, where, "origin", "origin xyz");
-            joint.setFrame(detail::motorFromUrdf<T>(j->parent_to_joint_origin_transform));
-            if (joint.isMoving())
+
+            /// <limit>: position limits (not for a continuous joint), velocity and effort, each checked.
+            JointLimits<double> limits(const urdf::Joint &j, JointType type, const std::string &where) const
             {
-                // Normalised by setAxis (as URDF parsers and KDL do); only a zero or non-finite axis is an error.
-                const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+                JointLimits<double> limits;
+                if (!j.limits)
+                {
+                    return limits;
+                }
+                if (type != JointType::continuous)
+                {
+                    const NumberRange position = positionRange(type == JointType::prismatic ? "m" : "rad");
+                    check(j.limits->lower, position, where, "limit", "lower limit");
+                    check(j.limits->upper, position, where, "limit", "upper limit");
+                    limits.lower = j.limits->lower;
+                    limits.upper = j.limits->upper;
+                }
+                check(j.limits->velocity, rateRange(), where, "limit", "velocity limit");
+                check(j.limits->effort, rateRange(), where, "limit", "effort limit");
+                limits.velocity = j.limits->velocity;
+                limits.effort = j.limits->effort;
+                return limits;
+            }
+
+            /// The soft range of <safety_controller> a real robot's controller accepts, within the hard one.
+            void softLimits(const urdf::Joint &j, JointType type, const std::string &where, JointLimits<double> &limits)
+            {
+                const NumberRange position = positionRange(type == JointType::prismatic ? "m" : "rad");
+                check(j.safety->soft_lower_limit, position, where, "safety_controller", "soft lower limit");
+                check(j.safety->soft_upper_limit, position, where, "safety_controller", "soft upper limit");
+                const int line = outline_.lineOf(where, "safety_controller");
+                if (!(j.safety->soft_lower_limit < j.safety->soft_upper_limit))
+                {
+                    warnings_.push_back(source_ + ":" + std::to_string(line) + ": " + where + ": the safety controller's soft range [" +
+                                        boundText(j.safety->soft_lower_limit) + ", " + boundText(j.safety->soft_upper_limit) +
+                                        "] is empty (missing soft_lower_limit/soft_upper_limit read as 0); the <limit> range is used");
+                    return;
+                }
+                const double hard_lower = j.limits ? j.limits->lower : -std::numeric_limits<double>::infinity();
+                const double hard_upper = j.limits ? j.limits->upper : std::numeric_limits<double>::infinity();
+                const double lower = std::max(hard_lower, j.safety->soft_lower_limit);
+                const double upper = std::min(hard_upper, j.safety->soft_upper_limit);
+                if (!(lower <= upper))
+                {
+                    failUrdf(source_, line,
+                             where + ": the soft range [" + boundText(j.safety->soft_lower_limit) + ", " + boundText(j.safety->soft_upper_limit) +
+                               "] lies outside the limit range [" + boundText(hard_lower) + ", " + boundText(hard_upper) + "]");
+                }
+                limits.lower = lower;
+                limits.upper = upper;
+            }
+
+            /// A moving joint's axis (normalised by setAxis, as URDF parsers and KDL do; only a zero or non-finite axis
+            /// is an error), limits and mimic.
+            void motion(const urdf::Joint &j, JointType type, const std::string &where, Joint<double> &joint)
+            {
+                const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
                 if (!axis.allFinite() || axis.isZero(0))
                 {
-                    detail::failUrdf(source, outline.lineOf(where, "axis"),
-                                     where + ": the axis must be a non-zero finite vector, got (" + detail::boundText(axis.x()) + ", " +
-                                       detail::boundText(axis.y()) + ", " + detail::boundText(axis.z()) + ")");
+                    failUrdf(source_, outline_.lineOf(where, "axis"),
+                             where + ": the axis must be a non-zero finite vector, got (" + boundText(axis.x()) + ", " + boundText(axis.y()) + ", " +
+                               boundText(axis.z()) + ")");
                 }
-                joint.setAxis(Eigen::Matrix<T, 3, 1>(T(axis.x()), T(axis.y()), T(axis.z())));
-                JointLimits<T> limits;
-                if (j->limits)
+                joint.setAxis(axis);
+                JointLimits<double> l = limits(j, type, where);
+                if (options_.soft_limits && j.safety && type != JointType::continuous)
                 {
-                    if (type != JointType::continuous)
-                    {
-                        const detail::NumberRange position = detail::positionRange(type == JointType::prismatic ? "m" : "rad");
-                        check(j->limits->lower, position, where, "limit", "lower limit");
-                        check(j->limits->upper, position, where, "limit", "upper limit");
-                        limits.lower = T(j->limits->lower);
-                        limits.upper = T(j->limits->upper);
-                    }
-                    check(j->limits->velocity, detail::rateRange(), where, "limit", "velocity limit");
-                    check(j->limits->effort, detail::rateRange(), where, "limit", "effort limit");
-                    limits.velocity = T(j->limits->velocity);
-                    limits.effort = T(j->limits->effort);
+                    softLimits(j, type, where, l);
                 }
-                if (options.soft_limits && j->safety && type != JointType::continuous)
-                {
-                    // The soft range a real robot's controller accepts, within the hard one.
-                    const detail::NumberRange position = detail::positionRange(type == JointType::prismatic ? "m" : "rad");
-                    check(j->safety->soft_lower_limit, position, where, "safety_controller", "soft lower limit");
-                    check(j->safety->soft_upper_limit, position, where, "safety_controller", "soft upper limit");
-                    const int line = outline.lineOf(where, "safety_controller");
-                    if (!(j->safety->soft_lower_limit < j->safety->soft_upper_limit))
-                    {
-                        warnings.push_back(source + ":" + std::to_string(line) + ": " + where + ": the safety controller's soft range [" +
-                                           detail::boundText(j->safety->soft_lower_limit) + ", " + detail::boundText(j->safety->soft_upper_limit) +
-                                           "] is empty (missing soft_lower_limit/soft_upper_limit read as 0); the <limit> range is used");
-                    }
-                    else
-                    {
-                        const double hard_lower = j->limits ? j->limits->lower : -std::numeric_limits<double>::infinity();
-                        const double hard_upper = j->limits ? j->limits->upper : std::numeric_limits<double>::infinity();
-                        const double lower = std::max(hard_lower, j->safety->soft_lower_limit);
-                        const double upper = std::min(hard_upper, j->safety->soft_upper_limit);
-                        if (!(lower <= upper))
-                        {
-                            detail::failUrdf(source, line,
-                                             where + ": the soft range [" + detail::boundText(j->safety->soft_lower_limit) + ", " +
-                                               detail::boundText(j->safety->soft_upper_limit) + "] lies outside the limit range [" +
-                                               detail::boundText(hard_lower) + ", " + detail::boundText(hard_upper) + "]");
-                        }
-                        limits.lower = T(lower);
-                        limits.upper = T(upper);
-                    }
-                }
-                joint.setLimits(limits);
-                if (j->mimic)
+                joint.setLimits(l);
+                if (j.mimic)
                 {
                     // A follower: multiplier * q_master + offset (URDF's defaults 1 and 0). On a fixed joint a
                     // mimic has nothing to couple and is ignored, as urdfdom and KDL do.
-                    check(j->mimic->multiplier, detail::mimicMultiplierRange(), where, "mimic", "mimic multiplier");
-                    check(j->mimic->offset, detail::positionRange(type == JointType::prismatic ? "m" : "rad"), where, "mimic", "mimic offset");
-                    joint.setMimic(JointMimic<T>{ j->mimic->joint_name, T(j->mimic->multiplier), T(j->mimic->offset) });
+                    check(j.mimic->multiplier, mimicMultiplierRange(), where, "mimic", "mimic multiplier");
+                    check(j.mimic->offset, positionRange(type == JointType::prismatic ? "m" : "rad"), where, "mimic", "mimic offset");
+                    joint.setMimic(JointMimic<double>{ j.mimic->joint_name, j.mimic->multiplier, j.mimic->offset });
                 }
             }
-            system.addJoint(joint);
-        }
-        // What finalize() finds is about a link, a joint or the whole system: the line of its element.
-        system.setInertiaPolicy(options.inertia);
-        try
-        {
-            system.finalize();
-        }
-        catch (const SystemError &e)
-        {
-            const char *kind = e.element() == SystemError::Element::joint ? "joint '" : "link '";
-            detail::failUrdf(source, e.element() == SystemError::Element::system ? outline.robot_line : outline.lineOf(kind + e.elementName() + "'"), e.what());
-        }
-        for (std::string &w : warnings)
-        {
-            system.addWarning(std::move(w));
-        }
-        return system;
+
+            Joint<double> joint(const std::string &name, int line)
+            {
+                const urdf::JointConstSharedPtr j = model_->getJoint(name);
+                const std::string where = "joint '" + name + "'";
+                if (!j)
+                {
+                    nameReadDifferently(line, where);
+                }
+                const JointType type = jointType(*j, line, where);
+                Joint<double> joint(name, type);
+                joint.setParentLink(j->parent_link_name);
+                joint.setChildLink(j->child_link_name);
+                checkPosition(j->parent_to_joint_origin_transform.position, where, "origin", "origin xyz");
+                joint.setFrame(motorFromUrdf<double>(j->parent_to_joint_origin_transform));
+                if (joint.isMoving())
+                {
+                    motion(*j, type, where, joint);
+                }
+                return joint;
+            }
+
+            /// What finalize() finds is about a link, a joint or the whole system: the line of its element.
+            void finalizeAtLines(System<double> &system) const
+            {
+                system.setInertiaPolicy(options_.inertia);
+                try
+                {
+                    system.finalize();
+                }
+                catch (const SystemError &e)
+                {
+                    const char *kind = e.element() == SystemError::Element::joint ? "joint '" : "link '";
+                    failUrdf(source_, e.element() == SystemError::Element::system ? outline_.robot_line : outline_.lineOf(kind + e.elementName() + "'"),
+                             e.what());
+                }
+            }
+
+            const std::string &source_;
+            const RobotFileOptions &options_;
+            const UrdfOutline outline_;
+            const urdf::ModelInterfaceSharedPtr model_;
+            std::vector<std::string> warnings_;
+        };
+    }  // namespace detail
+
+    template <>
+    System<double> loadSystemFromUrdfString<double>(const std::string &xml, const std::string &source, const RobotFileOptions &options)
+    {
+        return detail::UrdfReading(xml, source, options).system();
     }
 
     template <>

@@ -24,6 +24,8 @@
 #include <gafro_ros/joint_state.hpp>
 #include <gafro_ros/primitives.hpp>
 #include <gafro_ros/robot_description.hpp>
+#include <gafro/robot.hpp>
+#include <panda_dh_reference.hpp>
 #include <gafro_msgs/PrimitivesStamped.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -43,27 +45,11 @@
 
 namespace
 {
-    /// The Panda's tool centre point from its published modified DH parameters (Craig's convention,
-    /// T_i = Rx(alpha_i) Tx(a_i) Rz(q_i) Tz(d_i)), followed by the flange (0.107 m), the hand turned by
-    /// -45 degrees about z (franka_description's panda_hand_joint) and the TCP (0.1034 m) along z: the Eigen-only reference of --check.
+    /// The Eigen-only reference of --check: the Panda's tool centre point from its published modified DH parameters
+    /// (gafro/tests/panda_dh_reference.hpp, the one the C++ tests use).
     Eigen::Isometry3d dhPose(const Eigen::Matrix<double, 7, 1> &q)
     {
-        constexpr double h = 0.5 * std::numbers::pi;
-        const double a[7] = { 0.0, 0.0, 0.0, 0.0825, -0.0825, 0.0, 0.088 };
-        const double d[7] = { 0.333, 0.0, 0.316, 0.0, 0.384, 0.0, 0.0 };
-        const double alpha[7] = { 0.0, -h, h, h, -h, h, h };
-        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-        for (int i = 0; i < 7; ++i)
-        {
-            t.rotate(Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()));
-            t.translate(Eigen::Vector3d(a[i], 0.0, 0.0));
-            t.rotate(Eigen::AngleAxisd(q(i), Eigen::Vector3d::UnitZ()));
-            t.translate(Eigen::Vector3d(0.0, 0.0, d[i]));
-        }
-        t.translate(Eigen::Vector3d(0.0, 0.0, 0.107));
-        t.rotate(Eigen::AngleAxisd(-0.25 * std::numbers::pi, Eigen::Vector3d::UnitZ()));  // franka_description's hand mount
-        t.translate(Eigen::Vector3d(0.0, 0.0, 0.1034));
-        return t;
+        return gafro_test::pandaDhPose(q);
     }
 
     using gafro::Point;
@@ -113,11 +99,10 @@ namespace
         return t;
     }
 
-    /// The Panda's "ready" configuration: the start of every solve.
+    /// The Panda's "ready" configuration (a named configuration of its robot file): the start of every solve.
     Eigen::VectorXd ready()
     {
-        Eigen::VectorXd q(7);
-        q << 0.0, -0.785398, 0.0, -2.356194, 0.0, 1.570796, 0.785398;
+        static const Eigen::VectorXd q = gafro::FrankaEmikaRobot<double>().getNamedConfiguration("ready");
         return q;
     }
 
