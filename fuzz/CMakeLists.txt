@@ -56,6 +56,9 @@ if(GAFRO_WORKSPACE_DEVEL)
   gafro_fuzz_target(ros_messages ${root}/gafro_ros/src/conversions.cpp ${root}/gafro_ros/src/joint_state.cpp)
   gafro_fuzz_target(primitive_list ${root}/gafro_ros/src/primitive_publisher.cpp ${root}/gafro_ros/src/conversions.cpp
     ${root}/gafro_ros/src/primitives.cpp)
+  # The publisher parses its list with yaml-cpp.
+  find_package(yaml-cpp REQUIRED)
+  target_link_libraries(fuzz_primitive_list PRIVATE yaml-cpp)
   gafro_fuzz_target(rviz_messages ${root}/gafro_rviz_plugins/src/primitive_shape.cpp ${root}/gafro_rviz_plugins/src/geometry.cpp
     ${root}/gafro_ros/src/conversions.cpp ${root}/gafro_ros/src/primitives.cpp)
   foreach(t ros_messages primitive_list rviz_messages)

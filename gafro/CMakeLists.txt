@@ -138,7 +138,8 @@ if(GAFRO_PYTHON_HEADERS_FOUND)
   endif()
   find_package(pybind11 CONFIG QUIET)
 endif()
-if(pybind11_FOUND)
+# The module reads robot files: it needs gafro::io (yaml-cpp).
+if(pybind11_FOUND AND GAFRO_HAS_YAML)
   set(GAFRO_PYTHON_DEFAULT ON)
 else()
   set(GAFRO_PYTHON_DEFAULT OFF)
@@ -147,6 +148,8 @@ option(GAFRO_BUILD_PYTHON "Build the Python module gafro (needs pybind11 and the
 if(GAFRO_BUILD_PYTHON AND NOT pybind11_FOUND)
   message(FATAL_ERROR "gafro: GAFRO_BUILD_PYTHON is ON but pybind11 or the headers of ${PYTHON_EXECUTABLE} were not found "
                       "(pybind11-dev, python3-dev)")
+elseif(GAFRO_BUILD_PYTHON AND NOT GAFRO_HAS_YAML)
+  message(FATAL_ERROR "gafro: GAFRO_BUILD_PYTHON is ON but yaml-cpp was not found (libyaml-cpp-dev): the module needs gafro::io")
 elseif(GAFRO_BUILD_PYTHON)
   message(STATUS "gafro: pybind11 found, the Python module gafro is built for ${PYTHON_EXECUTABLE}")
 else()
