@@ -5,6 +5,7 @@
 #include "ik_benchmark_peers.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -15,6 +16,9 @@
 #endif
 #include <iomanip>
 #include <iostream>
+#include <random>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace
@@ -63,6 +67,163 @@ namespace
         if (result.converged() && cost.getError(result.q).norm() <= tolerance)
         {
             ++stats.successes;
+        }
+    }
+
+    /// The pose rows' statistics: gafro's fixed-size and run-time-size solvers and KDL's, on the same targets and starts.
+    struct PoseStats
+    {
+        Stats fixed_size, run_time_size, kdl;
+    };
+
+    /// gafro's fixed-size solver from q0 towards target; a success is converged with the pose within 1e-6 of goal.
+    void solvePose(Stats &stats, const gafro::FrankaEmikaRobot<double> &robot, const gafro::Motor<double> &target, const Vector7 &q0,
+                   const Eigen::Matrix4d &goal, const auto &check)
+    {
+        const auto start = std::chrono::steady_clock::now();
+        const auto result = gafro::solveInverseKinematics(robot, target, q0);
+        stats.times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+        stats.iterations.push_back(result.iterations);
+        check(result.q);
+        const auto [dp, da] = poseError(robot.getEEMotor(result.q).toTransformationMatrix(), goal);
+        if (result.converged() && dp <= 1e-6 && da <= 1e-6)
+        {
+            ++stats.successes;
+        }
+    }
+
+    /// The same solve with the run-time-size manipulator of the same chain.
+    void solveRunTimeSizePose(Stats &stats, const gafro::Manipulator<double, Eigen::Dynamic> &dynamic, const gafro::Motor<double> &target,
+                              const Vector7 &q0, const Eigen::Matrix4d &goal)
+    {
+        const Eigen::VectorXd q0_dynamic = q0;
+        const auto begin = std::chrono::steady_clock::now();
+        const auto r = gafro::solveInverseKinematics(dynamic, target, q0_dynamic);
+        stats.times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
+        stats.iterations.push_back(r.iterations);
+        const auto [ep, ea] = poseError(dynamic.getEEMotor(r.q).toTransformationMatrix(), goal);
+        if (r.converged() && ep <= 1e-6 && ea <= 1e-6)
+        {
+            ++stats.successes;
+        }
+    }
+
+    /// KDL's ChainIkSolverPos_LMA from q0 towards goal (its own timing), its solution checked with KDL's forward kinematics.
+    void solveKdlPose(Stats &stats, const std::string &urdf, const Eigen::Matrix4d &goal, const Vector7 &q0)
+    {
+        std::array<double, 16> g;
+        std::array<double, 7> init;
+        for (int r = 0; r < 4; ++r)
+        {
+            for (int c = 0; c < 4; ++c)
+            {
+                g[4 * r + c] = goal(r, c);
+            }
+        }
+        for (int i = 0; i < 7; ++i)
+        {
+            init[i] = q0(i);
+        }
+        const peers::KdlIkResult kr = peers::solveKdl(urdf, g, init);
+        stats.times.push_back(kr.microseconds);
+        const std::array<double, 16> reached = peers::kdlPose(urdf, kr.q);
+        const Eigen::Matrix4d kdl_pose = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(reached.data());
+        const auto [kp, ka] = poseError(kdl_pose, goal);
+        if (kr.code >= 0 && kp <= 1e-6 && ka <= 1e-6)
+        {
+            ++stats.successes;
+        }
+    }
+
+    /// The pose targets: per sample a target configuration and a start drawn from rng, then the three solvers.
+    PoseStats solvePoses(const gafro::FrankaEmikaRobot<double> &robot, const gafro::Manipulator<double, Eigen::Dynamic> &dynamic,
+                         const std::string &urdf, int samples, std::mt19937_64 &rng, const auto &check)
+    {
+        PoseStats stats;
+        for (int k = 0; k < samples; ++k)
+        {
+            const Vector7 qt = robot.getRandomConfiguration(rng), q0 = robot.getRandomConfiguration(rng);
+            const gafro::Motor<double> target = robot.getEEMotor(qt);
+            const Eigen::Matrix4d goal = target.toTransformationMatrix();
+            solvePose(stats.fixed_size, robot, target, q0, goal, check);
+            solveRunTimeSizePose(stats.run_time_size, dynamic, target, q0, goal);
+            solveKdlPose(stats.kdl, urdf, goal, q0);
+        }
+        return stats;
+    }
+
+    /// The pose rows: the flags, the defaults measured, a header and one row per solver.
+    void printPoseRows(PoseStats &stats, int samples, const gafro::InverseKinematicsOptions<double> &options)
+    {
+        std::cout << "gafro built with " << GAFRO_BENCHMARK_FLAGS << "; KDL is Debian's generic x86-64 build\n";
+        std::cout << "Franka Emika Panda, " << samples << " reachable poses from random starts, gafro with default options (" << options.restarts
+                  << " restarts at most, " << options.max_iterations << " iterations per start, |r| <= " << options.tolerance << ")\n";
+        std::cout << std::left << std::setw(22) << "solver" << std::right << std::setw(11) << "success" << std::setw(11) << "median us"
+                  << std::setw(11) << "p95 us" << std::setw(9) << "it med" << std::setw(9) << "it p95\n";
+        stats.fixed_size.print("gafro pose (LM)");
+        stats.run_time_size.print("gafro, run-time size");
+        stats.kdl.times.shrink_to_fit();
+        Stats kdl_print = stats.kdl;
+        kdl_print.iterations.clear();
+        kdl_print.print("KDL ChainIkSolverPos_LMA");
+    }
+
+    using PrimitiveRows = std::vector<std::pair<std::string, Stats>>;
+
+    /// One start q0 towards the ten tool/target pairs, the targets placed by m, the end-effector motor of a random
+    /// configuration.
+    void solvePrimitives(PrimitiveRows &rows, const gafro::FrankaEmikaRobot<double> &robot, const gafro::Motor<double> &m, const Vector7 &q0,
+                         const gafro::Point<double> &tip, const gafro::Line<double> &axis, const auto &check)
+    {
+        const gafro::Point<double> p = m.apply(tip);
+        const gafro::Line<double> l = m.apply(axis);
+        const Eigen::Vector3d x = p.getEuclideanPoint(), d = l.getDirection(), u = d.unitOrthogonal(), w = d.cross(u);
+        using gafro::Point;
+        const auto at = [&](const Eigen::Vector3d &v) { return Point<double>(Eigen::Vector3d(v)); };
+        int row = 0;
+        const auto go = [&](const char *name, const auto &cost) {
+            rows[row].first = name;
+            run(rows[row].second, robot, cost, q0, 1e-9, check);
+            ++row;
+        };
+        go("point-point", gafro::SingleManipulatorTarget<double, 7, Point<double>, Point<double>>(robot, tip, p));
+        go("point-line",
+           gafro::SingleManipulatorTarget<double, 7, Point<double>, gafro::Line<double>>(robot, tip, gafro::Line<double>(p, at(x + u))));
+        go("point-pointpair", gafro::SingleManipulatorTarget<double, 7, Point<double>, gafro::PointPair<double>>(
+                                robot, tip, gafro::PointPair<double>(p, at(x + 0.3 * u))));
+        go("point-circle", gafro::SingleManipulatorTarget<double, 7, Point<double>, gafro::Circle<double>>(
+                             robot, tip, gafro::Circle<double>(p, at(x + 0.2 * u), at(x + 0.1 * w))));
+        go("point-plane",
+           gafro::SingleManipulatorTarget<double, 7, Point<double>, gafro::Plane<double>>(robot, tip, gafro::Plane<double>(p, at(x + u), at(x + w))));
+        go("point-sphere",
+           gafro::SingleManipulatorTarget<double, 7, Point<double>, gafro::Sphere<double>>(robot, tip, gafro::Sphere<double>(at(x + 0.2 * u), 0.2)));
+        go("line-point", gafro::SingleManipulatorTarget<double, 7, gafro::Line<double>, Point<double>>(robot, axis, at(x + 0.3 * d)));
+        go("line-line", gafro::SingleManipulatorTarget<double, 7, gafro::Line<double>, gafro::Line<double>>(robot, axis, l));
+        go("plane-plane", gafro::SingleManipulatorTarget<double, 7, gafro::Plane<double>, gafro::Plane<double>>(
+                            robot, gafro::Plane<double>::fromNormalAndDistance(Eigen::Vector3d::UnitZ(), 0.05),
+                            m.apply(gafro::Plane<double>::fromNormalAndDistance(Eigen::Vector3d::UnitZ(), 0.05))));
+        go("line-plane", gafro::SingleManipulatorTarget<double, 7, gafro::Line<double>, gafro::Plane<double>>(
+                           robot, axis, gafro::Plane<double>(p, at(x + d), at(x + u))));
+    }
+
+    /// The primitive targets: a point 5 cm along the tool axis and the tool axis itself, brought onto primitives
+    /// placed by random configurations (drawn from rng after the pose targets'), then their rows.
+    void primitiveRows(const gafro::FrankaEmikaRobot<double> &robot, int samples, std::mt19937_64 &rng, const auto &check)
+    {
+        const gafro::Point<double> tip(0.0, 0.0, 0.05);
+        const gafro::Line<double> axis(gafro::Point<double>(0.0, 0.0, 0.0), gafro::Point<double>(0.0, 0.0, 1.0));
+        const int primitive_samples = std::max(1, samples / 10);
+        PrimitiveRows rows(10);
+        for (int k = 0; k < primitive_samples; ++k)
+        {
+            const Vector7 qt = robot.getRandomConfiguration(rng), q0 = robot.getRandomConfiguration(rng);
+            const gafro::Motor<double> m = robot.getEEMotor(qt);
+            solvePrimitives(rows, robot, m, q0, tip, axis, check);
+        }
+        std::cout << "\nprimitive targets, " << primitive_samples << " each (success: converged and residual <= 1e-9)\n";
+        for (const auto &[name, stats] : rows)
+        {
+            stats.print(name);
         }
     }
 }  // namespace
@@ -134,110 +295,9 @@ int main(int argc, char **argv)
                                                                                          "panda_hand_tcp_joint"),
                                                               "panda_hand_tcp_joint");
     std::mt19937_64 rng(2024);
-    Stats gafro_stats, kdl_stats, dynamic_stats;
-    for (int k = 0; k < samples; ++k)
-    {
-        const Vector7 qt = robot.getRandomConfiguration(rng), q0 = robot.getRandomConfiguration(rng);
-        const gafro::Motor<double> target = robot.getEEMotor(qt);
-        const Eigen::Matrix4d goal = target.toTransformationMatrix();
-
-        const auto start = std::chrono::steady_clock::now();
-        const auto result = gafro::solveInverseKinematics(robot, target, q0);
-        gafro_stats.times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
-        gafro_stats.iterations.push_back(result.iterations);
-        check(result.q);
-        const auto [dp, da] = poseError(robot.getEEMotor(result.q).toTransformationMatrix(), goal);
-        if (result.converged() && dp <= 1e-6 && da <= 1e-6)
-        {
-            ++gafro_stats.successes;
-        }
-
-        {
-            const Eigen::VectorXd q0_dynamic = q0;
-            const auto begin = std::chrono::steady_clock::now();
-            const auto r = gafro::solveInverseKinematics(dynamic, target, q0_dynamic);
-            dynamic_stats.times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
-            dynamic_stats.iterations.push_back(r.iterations);
-            const auto [ep, ea] = poseError(dynamic.getEEMotor(r.q).toTransformationMatrix(), goal);
-            if (r.converged() && ep <= 1e-6 && ea <= 1e-6)
-            {
-                ++dynamic_stats.successes;
-            }
-        }
-
-        std::array<double, 16> g;
-        std::array<double, 7> init;
-        for (int r = 0; r < 4; ++r)
-        {
-            for (int c = 0; c < 4; ++c)
-            {
-                g[4 * r + c] = goal(r, c);
-            }
-        }
-        for (int i = 0; i < 7; ++i)
-        {
-            init[i] = q0(i);
-        }
-        const peers::KdlIkResult kr = peers::solveKdl(urdf, g, init);
-        kdl_stats.times.push_back(kr.microseconds);
-        const std::array<double, 16> reached = peers::kdlPose(urdf, kr.q);
-        const Eigen::Matrix4d kdl_pose = Eigen::Map<const Eigen::Matrix<double, 4, 4, Eigen::RowMajor>>(reached.data());
-        const auto [kp, ka] = poseError(kdl_pose, goal);
-        if (kr.code >= 0 && kp <= 1e-6 && ka <= 1e-6)
-        {
-            ++kdl_stats.successes;
-        }
-    }
-    std::cout << "gafro built with " << GAFRO_BENCHMARK_FLAGS << "; KDL is Debian's generic x86-64 build\n";
-    std::cout << "Franka Emika Panda, " << samples << " reachable poses from random starts, gafro with default options (" << options.restarts
-              << " restarts at most, " << options.max_iterations << " iterations per start, |r| <= " << options.tolerance << ")\n";
-    std::cout << std::left << std::setw(22) << "solver" << std::right << std::setw(11) << "success" << std::setw(11) << "median us" << std::setw(11)
-              << "p95 us" << std::setw(9) << "it med" << std::setw(9) << "it p95\n";
-    gafro_stats.print("gafro pose (LM)");
-    dynamic_stats.print("gafro, run-time size");
-    kdl_stats.times.shrink_to_fit();
-    Stats kdl_print = kdl_stats;
-    kdl_print.iterations.clear();
-    kdl_print.print("KDL ChainIkSolverPos_LMA");
-
-    // Primitive targets: a point 5 cm along the tool axis and the tool axis itself.
-    const gafro::Point<double> tip(0.0, 0.0, 0.05);
-    const gafro::Line<double> axis(gafro::Point<double>(0.0, 0.0, 0.0), gafro::Point<double>(0.0, 0.0, 1.0));
-    const int primitive_samples = std::max(1, samples / 10);
-    std::vector<std::pair<std::string, Stats>> rows(10);
-    for (int k = 0; k < primitive_samples; ++k)
-    {
-        const Vector7 qt = robot.getRandomConfiguration(rng), q0 = robot.getRandomConfiguration(rng);
-        const gafro::Motor<double> m = robot.getEEMotor(qt);
-        const gafro::Point<double> p = m.apply(tip);
-        const gafro::Line<double> l = m.apply(axis);
-        const Eigen::Vector3d x = p.getEuclideanPoint(), d = l.getDirection(), u = d.unitOrthogonal(), w = d.cross(u);
-        using gafro::Point;
-        const auto at = [&](const Eigen::Vector3d &v) { return Point<double>(Eigen::Vector3d(v)); };
-        int row = 0;
-        const auto go = [&](const char *name, const auto &cost) {
-            rows[row].first = name;
-            run(rows[row].second, robot, cost, q0, 1e-9, check);
-            ++row;
-        };
-        go("point-point", gafro::SingleManipulatorTarget<double, 7, Point<double>, Point<double>>(robot, tip, p));
-        go("point-line", gafro::SingleManipulatorTarget<double, 7, Point<double>, gafro::Line<double>>(robot, tip, gafro::Line<double>(p, at(x + u))));
-        go("point-pointpair", gafro::SingleManipulatorTarget<double, 7, Point<double>, gafro::PointPair<double>>(robot, tip, gafro::PointPair<double>(p, at(x + 0.3 * u))));
-        go("point-circle",
-           gafro::SingleManipulatorTarget<double, 7, Point<double>, gafro::Circle<double>>(robot, tip, gafro::Circle<double>(p, at(x + 0.2 * u), at(x + 0.1 * w))));
-        go("point-plane", gafro::SingleManipulatorTarget<double, 7, Point<double>, gafro::Plane<double>>(robot, tip, gafro::Plane<double>(p, at(x + u), at(x + w))));
-        go("point-sphere", gafro::SingleManipulatorTarget<double, 7, Point<double>, gafro::Sphere<double>>(robot, tip, gafro::Sphere<double>(at(x + 0.2 * u), 0.2)));
-        go("line-point", gafro::SingleManipulatorTarget<double, 7, gafro::Line<double>, Point<double>>(robot, axis, at(x + 0.3 * d)));
-        go("line-line", gafro::SingleManipulatorTarget<double, 7, gafro::Line<double>, gafro::Line<double>>(robot, axis, l));
-        go("plane-plane", gafro::SingleManipulatorTarget<double, 7, gafro::Plane<double>, gafro::Plane<double>>(
-                            robot, gafro::Plane<double>::fromNormalAndDistance(Eigen::Vector3d::UnitZ(), 0.05), m.apply(gafro::Plane<double>::fromNormalAndDistance(Eigen::Vector3d::UnitZ(), 0.05))));
-        go("line-plane", gafro::SingleManipulatorTarget<double, 7, gafro::Line<double>, gafro::Plane<double>>(robot, axis, gafro::Plane<double>(p, at(x + d), at(x + u))));
-    }
-    std::cout << "\nprimitive targets, " << primitive_samples << " each (success: converged and residual <= 1e-9)\n";
-    for (const auto &[name, stats] : rows)
-    {
-        stats.print(name);
-    }
+    PoseStats poses = solvePoses(robot, dynamic, urdf, samples, rng, check);
+    printPoseRows(poses, samples, options);
+    primitiveRows(robot, samples, rng, check);
     std::cout << "\nsolutions with a NaN: " << non_finite << ", outside the joint limits: " << outside << "\n";
 #if defined(GAFRO_BENCHMARK_HAS_URDF)
     robotRows(samples);
