@@ -348,8 +348,8 @@ TEST(Classification, FarFromTheOrigin)
     // The plane through p spanned by u and v, P ^ u ^ v ^ ei.
     const Vector3d u(1, 2, -1), v(0, 1, 3);
     const Vector3d n = u.cross(v).normalized();
-    c = classifyDense(referenceOuter(referenceOuter(referenceOuter(referencePoint(p), referenceEuclidean(u)), referenceEuclidean(v)),
-                                     referenceBlade(blades::ei)));
+    c = classifyDense(
+      referenceOuter(referenceOuter(referenceOuter(referencePoint(p), referenceEuclidean(u)), referenceEuclidean(v)), referenceBlade(blades::ei)));
     EXPECT_TRUE(is(c, MultivectorKind::plane, 4));
     EXPECT_TRUE(within(c.normal, n, 1e-9));
     EXPECT_NEAR(c.distance, n.dot(p), 1e-9 * scale);

@@ -135,7 +135,8 @@ TEST(RobotFileCorpus, NamedConfigurationsAreReadCheckedAndWritten)
     // A float system converted from the file keeps them.
     EXPECT_FLOAT_EQ(loadSystemFromString<float>(with, "configured.yaml").getNamedConfiguration("up")(0), 1.25f);
 
-    expectError(arm + "configurations:\n  up: {elbow: 1}  # <-\n", "unknown.yaml", { "configuration 'up': no joint 'elbow'; the joints are: shoulder" });
+    expectError(arm + "configurations:\n  up: {elbow: 1}  # <-\n", "unknown.yaml",
+                { "configuration 'up': no joint 'elbow'; the joints are: shoulder" });
     expectError(arm + "configurations:\n  up: {shoulder: 3}  # <-\n", "range.yaml",
                 { "configuration 'up': joint 'shoulder' at 3 is outside its limits [-2, 2]" });
     expectError(arm + "configurations:\n  up: {shoulder: one}  # <-\n", "number.yaml", { "expected a number, got 'one'" });

@@ -4,10 +4,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <numbers>
-#include <regex>
 #include <gafro/robot/SystemWriter.hxx>
 #include <gafro/urdf.hpp>
+#include <numbers>
+#include <regex>
 
 using namespace gafro;
 using gafro_test::compareWithKdl;
@@ -322,11 +322,19 @@ TEST(UrdfLoader, SrdfGroupStatesAreNamedConfigurations)
         }
         return std::string("no error");
     };
-    EXPECT_EQ(error(head + "    <joint name=\"panda_joint9\" value=\"0\"/>\n  </group_state>\n</robot>").rfind("bad.srdf:3: System::setNamedConfiguration: configuration 'ready': no joint 'panda_joint9'", 0), 0u);
+    EXPECT_EQ(error(head + "    <joint name=\"panda_joint9\" value=\"0\"/>\n  </group_state>\n</robot>")
+                .rfind("bad.srdf:3: System::setNamedConfiguration: configuration 'ready': no joint 'panda_joint9'", 0),
+              0u);
     EXPECT_EQ(error(head + "    <joint name=\"panda_joint4\" value=\"0\"/>\n  </group_state>\n</robot>").rfind("bad.srdf:3: ", 0), 0u);
-    EXPECT_NE(error(head + "    <joint name=\"panda_joint4\" value=\"0\"/>\n  </group_state>\n</robot>").find("joint 'panda_joint4' at 0 is outside its limits [-3.1416, -0.4]"), std::string::npos);
-    EXPECT_NE(error(head + "    <joint name=\"panda_finger_joint2\" value=\"0\"/>\n  </group_state>\n</robot>").find("follows joint 'panda_finger_joint1'"), std::string::npos);
-    EXPECT_EQ(error(head + "    <joint name=\"panda_joint1\" value=\"x\"/>\n  </group_state>\n</robot>").rfind("bad.srdf:3: group state 'ready': expected", 0), 0u);
+    EXPECT_NE(error(head + "    <joint name=\"panda_joint4\" value=\"0\"/>\n  </group_state>\n</robot>")
+                .find("joint 'panda_joint4' at 0 is outside its limits [-3.1416, -0.4]"),
+              std::string::npos);
+    EXPECT_NE(
+      error(head + "    <joint name=\"panda_finger_joint2\" value=\"0\"/>\n  </group_state>\n</robot>").find("follows joint 'panda_finger_joint1'"),
+      std::string::npos);
+    EXPECT_EQ(error(head + "    <joint name=\"panda_joint1\" value=\"x\"/>\n  </group_state>\n</robot>")
+                .rfind("bad.srdf:3: group state 'ready': expected", 0),
+              0u);
     EXPECT_EQ(error("<robot><group_state name=\"a\">").rfind("bad.srdf:1: not well-formed XML", 0), 0u);
     EXPECT_EQ(error("<model/>").rfind("bad.srdf:1: expected the root element <robot> of an SRDF, got <model>", 0), 0u);
 }

@@ -159,8 +159,8 @@ namespace gafro_ros
                  solver_->getHeldJoints().size(), soft_limits ? "soft" : "hard");
         if (private_node_.param<bool>("interactive", true))
         {
-            target_radius_ = parameter<double>(private_node_, "target_radius", 0.1, [](double v) { return std::isfinite(v) && v > 0 && v <= 10; },
-                                               "metres in (0, 10]");
+            target_radius_ = parameter<double>(
+              private_node_, "target_radius", 0.1, [](double v) { return std::isfinite(v) && v > 0 && v <= 10; }, "metres in (0, 10]");
             startInteractiveTarget();
         }
     }
@@ -269,10 +269,10 @@ namespace gafro_ros
         {
             if (given)
             {
-                throw std::invalid_argument("parameter " + private_node_.resolveName("initial_configuration") + ": " +
-                                            gafro::unknownNameMessage("named configuration", "named configurations", name,
-                                                                      system.getNamedConfigurationNames()) +
-                                            " (the group states of the robot_description_semantic)");
+                throw std::invalid_argument(
+                  "parameter " + private_node_.resolveName("initial_configuration") + ": " +
+                  gafro::unknownNameMessage("named configuration", "named configurations", name, system.getNamedConfigurationNames()) +
+                  " (the group states of the robot_description_semantic)");
             }
             return;
         }
@@ -464,8 +464,8 @@ namespace gafro_ros
     {
         guarded(response, [&] {
             const gafro::Motor<double> root_from_frame = rootFromFrame(request.target.header.frame_id, request.target.header.stamp);
-            const Primitive target =
-              transformed(field("target.primitives", [&] { return onlyPrimitive(request.target.primitives); }), root_from_frame);
+            const Primitive target = transformed(field("target.primitives", [&] { return onlyPrimitive(request.target.primitives); }),
+                                                 root_from_frame);
             const Primitive tool = field("tool", [&] { return toolFromMsg(request.tool); });
             const InverseKinematicsSolution solution = solver_->solve(tool, target, field("seed", [&] { return seed(request.seed); }), options_);
             fillSolved(response, solution, jointStateMsg(solution.q));

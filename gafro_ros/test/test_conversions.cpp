@@ -1,11 +1,11 @@
 // Conversions, tf2 and joint states: round trips, the meaning of the fields, and every bad input.
+#include "geometry_messages.hpp"
 #include <gafro/gafro.hpp>
 #include <gafro/physics/Twist.hxx>
 #include <gafro_ros/conversions.hpp>
 #include <gafro_ros/joint_state.hpp>
 #include <gafro_ros/tf2.hpp>
 #include <gtest/gtest.h>
-#include "geometry_messages.hpp"
 #include <random>
 #include <tf2_ros/buffer.h>
 

@@ -1,8 +1,8 @@
 // The general multivector (all 32 blades), the blades and the products of general multivectors. Every product of two
 // different bound types goes through here, so the 32 x 32 product tables are compiled once (the methods every class
 // shares are in multivector_interface.cpp).
-#include <algorithm>
 #include "bindings.hpp"
+#include <algorithm>
 
 #include <cmath>
 #include <sstream>
@@ -243,9 +243,7 @@ namespace gafro_python
             bindClassify(m);
             m.def(
               "leftContraction",
-              [](py::object a, py::object b) {
-                  return combine(Operation::left_contraction, requireMultivector(a, "a"), requireMultivector(b, "b"));
-              },
+              [](py::object a, py::object b) { return combine(Operation::left_contraction, requireMultivector(a, "a"), requireMultivector(b, "b")); },
               py::arg("a"), py::arg("b"),
               "A _| B: for blades of grades r <= s the grade s - r part of A B. a, b: multivectors of any bound type (TypeError "
               "otherwise); returns a Multivector.");
@@ -259,15 +257,16 @@ namespace gafro_python
               "otherwise); returns a Multivector.");
             m.def(
               "scalarProduct",
-              [](py::object a, py::object b) { return Full(gafro::scalarProduct(requireMultivector(a, "a"), requireMultivector(b, "b"))).vector()(0); },
+              [](py::object a, py::object b) {
+                  return Full(gafro::scalarProduct(requireMultivector(a, "a"), requireMultivector(b, "b"))).vector()(0);
+              },
               py::arg("a"), py::arg("b"), "<A B>_0, as a number. a, b: multivectors of any bound type (TypeError otherwise).");
             m.def(
               "undual", [](py::object x) { return Full(gafro::undual(requireMultivector(x, "x"))); }, py::arg("x"),
               "X I, the inverse of dual(). x: a multivector of any bound type (TypeError otherwise); returns a Multivector.");
             m.def(
-              "meet",
-              [](py::object a, py::object b) { return Full(gafro::meet(requireMultivector(a, "a"), requireMultivector(b, "b"))); }, py::arg("a"),
-              py::arg("b"),
+              "meet", [](py::object a, py::object b) { return Full(gafro::meet(requireMultivector(a, "a"), requireMultivector(b, "b"))); },
+              py::arg("a"), py::arg("b"),
               "The meet (intersection) of two blades in their outer representation, (A* ^ B*) undualised: of grade grade(A) + grade(B) "
               "- 5, zero or at infinity when they do not meet. a, b: multivectors of any bound type; returns a Multivector.");
         }

@@ -46,9 +46,9 @@ namespace gafro_python
         const char kind = array.dtype().kind();
         if (kind != 'b' && kind != 'i' && kind != 'u' && kind != 'f')
         {
-            throw py::value_error(std::string(argument) + ": expected an array of numbers, got " +
-                                  (py::isinstance<py::array>(value) ? describe(value) : describe(value) + " (dtype " +
-                                                                                            py::str(array.dtype()).cast<std::string>() + ")"));
+            throw py::value_error(
+              std::string(argument) + ": expected an array of numbers, got " +
+              (py::isinstance<py::array>(value) ? describe(value) : describe(value) + " (dtype " + py::str(array.dtype()).cast<std::string>() + ")"));
         }
         return Array::ensure(array);
     }

@@ -42,8 +42,8 @@ namespace gafro_python
 
         /// computeJointTorques: the manipulator's own RNEA (fixed-size for the shipped robots), or the System's when wrenches
         /// act on named links.
-        py::array_t<double> jointTorques(const Self &s, py::object q, py::object dq, py::object ddq, py::object gravity, py::object end_effector_wrench,
-                                         py::object wrenches)
+        py::array_t<double> jointTorques(const Self &s, py::object q, py::object dq, py::object ddq, py::object gravity,
+                                         py::object end_effector_wrench, py::object wrenches)
         {
             const AnyManipulator &m = *s.impl;
             if (!wrenches.is_none())
@@ -94,16 +94,14 @@ namespace gafro_python
         /// One state: computeJointTorques, computeJointAccelerations, getMassMatrix.
         void defineDynamics(py::class_<Self> &cls)
         {
-            cls.def("computeJointTorques", &jointTorques,
-                    py::arg("q"), py::arg("dq"), py::arg("ddq"), py::arg("gravity") = py::none(), py::arg("end_effector_wrench") = py::none(),
-                    py::arg("wrenches") = py::none(),
+            cls.def("computeJointTorques", &jointTorques, py::arg("q"), py::arg("dq"), py::arg("ddq"), py::arg("gravity") = py::none(),
+                    py::arg("end_effector_wrench") = py::none(), py::arg("wrenches") = py::none(),
                     "Inverse dynamics (RNEA): the joint torques, shape (dof,). q, dq, ddq: joint positions, velocities, accelerations, shape "
                     "(dof,); gravity: shape (3,) in the root frame (m/s^2), None for (0, 0, -9.81); end_effector_wrench: a Wrench the "
                     "environment applies to the end effector (in its frame, about its origin), or wrenches: {link name: Wrench} on named links "
                     "(each in its link frame); not both.");
-            cls.def("computeJointAccelerations", &jointAccelerations,
-                    py::arg("q"), py::arg("dq"), py::arg("tau"), py::arg("gravity") = py::none(), py::arg("end_effector_wrench") = py::none(),
-                    py::arg("wrenches") = py::none(),
+            cls.def("computeJointAccelerations", &jointAccelerations, py::arg("q"), py::arg("dq"), py::arg("tau"), py::arg("gravity") = py::none(),
+                    py::arg("end_effector_wrench") = py::none(), py::arg("wrenches") = py::none(),
                     "Forward dynamics (articulated-body algorithm): the joint accelerations, shape (dof,). q, dq, tau (joint torques): shape "
                     "(dof,); gravity, end_effector_wrench and wrenches as for computeJointTorques.");
             cls.def(
@@ -125,9 +123,9 @@ namespace gafro_python
               [](const Self &s, py::object q, py::object dq, py::object ddq, py::object gravity) {
                   const AnyManipulator &m = *s.impl;
                   const Eigen::Vector3d g = toGravity(gravity);
-                  return dynamicsBatch(m, q, dq, ddq, "DQ", "DDQ", [&m, &g](const double *Q, const double *A, const double *B, Eigen::Index n, double *o) {
-                      m.torquesBatch(Q, A, B, n, g, o);
-                  });
+                  return dynamicsBatch(
+                    m, q, dq, ddq, "DQ", "DDQ",
+                    [&m, &g](const double *Q, const double *A, const double *B, Eigen::Index n, double *o) { m.torquesBatch(Q, A, B, n, g, o); });
               },
               py::arg("Q"), py::arg("DQ"), py::arg("DDQ"), py::arg("gravity") = py::none(),
               "RNEA for each row of Q, DQ, DDQ (shape (n, dof) each), without end-effector wrench: the torques, shape (n, dof). gravity: "
@@ -137,9 +135,10 @@ namespace gafro_python
               [](const Self &s, py::object q, py::object dq, py::object tau, py::object gravity) {
                   const AnyManipulator &m = *s.impl;
                   const Eigen::Vector3d g = toGravity(gravity);
-                  return dynamicsBatch(m, q, dq, tau, "DQ", "TAU", [&m, &g](const double *Q, const double *A, const double *B, Eigen::Index n, double *o) {
-                      m.accelerationsBatch(Q, A, B, n, g, o);
-                  });
+                  return dynamicsBatch(m, q, dq, tau, "DQ", "TAU",
+                                       [&m, &g](const double *Q, const double *A, const double *B, Eigen::Index n, double *o) {
+                                           m.accelerationsBatch(Q, A, B, n, g, o);
+                                       });
               },
               py::arg("Q"), py::arg("DQ"), py::arg("TAU"), py::arg("gravity") = py::none(),
               "ABA for each row of Q, DQ, TAU (shape (n, dof) each), without end-effector wrench: the accelerations, shape (n, dof). "

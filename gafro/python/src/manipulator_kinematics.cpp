@@ -61,8 +61,8 @@ namespace gafro_python
               "as ScrewLayout stores it) and e1i, e2i, e3i (a linear velocity), expressed in `frame` (a ReferenceFrame). q: joint "
               "positions, shape (dof,).");
             cls.def(
-              "getEEGeometricJacobian", [](const Self &s, py::object q) { return jacobianOf(*s.impl, q, gafro::ReferenceFrame::world); }, py::arg("q"),
-              "getJacobian(q, ReferenceFrame.world), shape (6, dof): column i is the unit screw L_i = M_i B_i ~M_i of joint i.");
+              "getEEGeometricJacobian", [](const Self &s, py::object q) { return jacobianOf(*s.impl, q, gafro::ReferenceFrame::world); },
+              py::arg("q"), "getJacobian(q, ReferenceFrame.world), shape (6, dof): column i is the unit screw L_i = M_i B_i ~M_i of joint i.");
             cls.def(
               "getEEFrameJacobian", [](const Self &s, py::object q) { return jacobianOf(*s.impl, q, gafro::ReferenceFrame::local); }, py::arg("q"),
               "getJacobian(q, ReferenceFrame.local), shape (6, dof): columns ~M_ee L_i M_ee.");
@@ -87,8 +87,7 @@ namespace gafro_python
                   const AnyManipulator &m = *s.impl;
                   return manipulatorBatch(m, q, { 4, 4 }, [&m](const double *Q, Eigen::Index n, double *o) { m.eeMotors(Q, n, o); });
               },
-              py::arg("Q"),
-              "The end-effector poses for each row of Q (joint positions, shape (n, dof)) as homogeneous matrices: shape (n, 4, 4).");
+              py::arg("Q"), "The end-effector poses for each row of Q (joint positions, shape (n, dof)) as homogeneous matrices: shape (n, 4, 4).");
             cls.def(
               "getEEMotorCoefficientsBatch",
               [](const Self &s, py::object q) {
@@ -99,14 +98,14 @@ namespace gafro_python
               "The end-effector motors for each row of Q (joint positions, shape (n, dof)) as coefficients in Motor.bladeList() order: "
               "shape (n, 8).");
             cls.def(
-              "getJacobianBatch", [](const Self &s, py::object q, gafro::ReferenceFrame frame) { return jacobiansOf(*s.impl, q, frame); }, py::arg("Q"),
-              py::arg("frame"), "getJacobian(q, frame) for each row q of Q (shape (n, dof)): shape (n, 6, dof).");
+              "getJacobianBatch", [](const Self &s, py::object q, gafro::ReferenceFrame frame) { return jacobiansOf(*s.impl, q, frame); },
+              py::arg("Q"), py::arg("frame"), "getJacobian(q, frame) for each row q of Q (shape (n, dof)): shape (n, 6, dof).");
             cls.def(
               "getEEGeometricJacobianBatch", [](const Self &s, py::object q) { return jacobiansOf(*s.impl, q, gafro::ReferenceFrame::world); },
               py::arg("Q"), "getEEGeometricJacobian for each row of Q (shape (n, dof)): shape (n, 6, dof).");
             cls.def(
-              "getEEFrameJacobianBatch", [](const Self &s, py::object q) { return jacobiansOf(*s.impl, q, gafro::ReferenceFrame::local); }, py::arg("Q"),
-              "getEEFrameJacobian for each row of Q (shape (n, dof)): shape (n, 6, dof).");
+              "getEEFrameJacobianBatch", [](const Self &s, py::object q) { return jacobiansOf(*s.impl, q, gafro::ReferenceFrame::local); },
+              py::arg("Q"), "getEEFrameJacobian for each row of Q (shape (n, dof)): shape (n, 6, dof).");
             cls.def(
               "getEEAnalyticJacobianBatch",
               [](const Self &s, py::object q) {

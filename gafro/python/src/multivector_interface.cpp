@@ -76,16 +76,17 @@ namespace gafro_python
         template <class F, class... Extra>
         void method(py::handle cls, const char *name, F f, const Extra &...extra)
         {
-            py::setattr(cls, name,
-                        py::cpp_function(std::move(f), py::name(name), py::is_method(cls), py::sibling(py::getattr(cls, name, py::none())), extra...));
+            py::setattr(
+              cls, name,
+              py::cpp_function(std::move(f), py::name(name), py::is_method(cls), py::sibling(py::getattr(cls, name, py::none())), extra...));
         }
 
         template <class F, class... Extra>
         void staticMethod(py::handle cls, const char *name, F f, const Extra &...extra)
         {
             py::setattr(cls, name,
-                        py::staticmethod(py::cpp_function(std::move(f), py::name(name), py::scope(cls),
-                                                          py::sibling(py::getattr(cls, name, py::none())), extra...)));
+                        py::staticmethod(
+                          py::cpp_function(std::move(f), py::name(name), py::scope(cls), py::sibling(py::getattr(cls, name, py::none())), extra...)));
         }
 
         py::object notImplemented()
@@ -165,7 +166,8 @@ namespace gafro_python
               cls, "vector",
               [t](py::object self) {
                   // A view of the coefficients: writing to it changes the object, as C++'s vector() reference does.
-                  return py::array_t<double>({ static_cast<py::ssize_t>(t->size) }, { static_cast<py::ssize_t>(sizeof(double)) }, t->data(self), self);
+                  return py::array_t<double>({ static_cast<py::ssize_t>(t->size) }, { static_cast<py::ssize_t>(sizeof(double)) }, t->data(self),
+                                             self);
               },
               py::doc("The coefficients in the order of bladeList(), as a numpy view of this object's storage: shape (size,); writing to "
                       "it changes the object."));
@@ -174,7 +176,8 @@ namespace gafro_python
               py::doc("The coefficient of a blade, by bitmask (gafro.blades.e12) or name ('e12'); ValueError for a blade this type does not "
                       "store."));
             method(
-              cls, "set", [t](py::object self, py::object blade, py::object value) { t->data(self)[storageIndex(*t, blade)] = toScalar(value, "value"); },
+              cls, "set",
+              [t](py::object self, py::object blade, py::object value) { t->data(self)[storageIndex(*t, blade)] = toScalar(value, "value"); },
               py::arg("blade"), py::arg("value"),
               py::doc("Sets the coefficient of a blade. blade: bitmask (gafro.blades.e12) or name ('e12') of a stored blade; value: a "
                       "number."));
@@ -214,7 +217,8 @@ namespace gafro_python
                   {
                       if (!((t->mask >> b) & 1u) && std::abs(y.vector()(b)) > gafro::Tolerance<double>::degenerate() * largest)
                       {
-                          throw std::domain_error("Multivector::inverse: the inverse of " + textOf(*t, self) + " has the blade " + gafro::bladeName(b) +
+                          throw std::domain_error("Multivector::inverse: the inverse of " + textOf(*t, self) + " has the blade " +
+                                                  gafro::bladeName(b) +
                                                   ", which this type does not store; convert to a type with all 32 blades first");
                       }
                   }
@@ -382,18 +386,19 @@ namespace gafro_python
         void defineTexts(py::handle cls, const AlgebraType *t)
         {
             method(
-              cls, "__repr__",
-              [t](py::object self) { return t->representation ? t->representation(self) : t->name + "(" + textOf(*t, self) + ")"; },
+              cls, "__repr__", [t](py::object self) { return t->representation ? t->representation(self) : t->name + "(" + textOf(*t, self) + ")"; },
               py::doc("The type and what it describes (Point(1, 2, 3)), or its coefficients."));
             method(
-              cls, "__str__", [t](py::object self) { return textOf(*t, self); }, py::doc("The coefficients as C++ prints them: 1 + 0.5 e12 - 2 e3i."));
+              cls, "__str__", [t](py::object self) { return textOf(*t, self); },
+              py::doc("The coefficients as C++ prints them: 1 + 0.5 e12 - 2 e3i."));
             // Pickling and copying: gafro._reconstruct(class, coefficients), a Python function of the package (functions of
             // an extension module cannot be pickled by reference, and pybind11 reserves __setstate__ for constructors).
             method(
               cls, "__reduce__",
               [t](py::object self) {
                   const auto cls = py::reinterpret_borrow<py::object>(reinterpret_cast<PyObject *>(Py_TYPE(self.ptr())));
-                  return py::make_tuple(py::module_::import("gafro").attr("_reconstruct"), py::make_tuple(cls, py::array_t<double>(t->size, t->data(self))));
+                  return py::make_tuple(py::module_::import("gafro").attr("_reconstruct"),
+                                        py::make_tuple(cls, py::array_t<double>(t->size, t->data(self))));
               },
               py::doc("Pickling and copying: (gafro._reconstruct, (class, coefficients))."));
         }

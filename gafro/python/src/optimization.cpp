@@ -258,13 +258,15 @@ namespace gafro_python
         /// InverseKinematicsOptions: the parameters of the solver.
         void bindOptions(py::module_ &m)
         {
-            py::class_<Options> options(m, "InverseKinematicsOptions", "The parameters of the solver; the defaults are meant to be used as they are.");
+            py::class_<Options> options(m, "InverseKinematicsOptions",
+                                        "The parameters of the solver; the defaults are meant to be used as they are.");
             options.def(py::init([](py::kwargs kwargs) { return optionsOf(kwargs); }),
                         "The defaults, with any field given by keyword: InverseKinematicsOptions(tolerance=1e-12, restarts=10).");
             options.def_readwrite("max_iterations", &Options::max_iterations, "The most iterations of one start (default 100).");
             options.def_readwrite("tolerance", &Options::tolerance, "Convergence: |r| <= tolerance (default 1e-10).");
-            options.def_readwrite("initial_damping", &Options::initial_damping,
-                                  "Initial Levenberg-Marquardt damping, relative to the Gauss-Newton Hessian's largest diagonal entry (default 1e-2).");
+            options.def_readwrite(
+              "initial_damping", &Options::initial_damping,
+              "Initial Levenberg-Marquardt damping, relative to the Gauss-Newton Hessian's largest diagonal entry (default 1e-2).");
             options.def_readwrite("max_step", &Options::max_step,
                                   "Largest change of any joint in one step (radians or metres; default 1): a trust region.");
             options.def_readwrite("restarts", &Options::restarts,
@@ -276,8 +278,7 @@ namespace gafro_python
             options.def_readwrite("far_residual", &Options::far_residual,
                                   "The |r| above which a start is far from the target (default 1e-3; infinity: no early end).");
             options.def_readwrite("max_damping", &Options::max_damping, "A start has stalled when its damping passes max_damping (default 1e12).");
-            options.def_readwrite("max_damping_far", &Options::max_damping_far,
-                                  "The same while it is far and another start follows (default 1e6).");
+            options.def_readwrite("max_damping_far", &Options::max_damping_far, "The same while it is far and another start follows (default 1e6).");
             options.def_readwrite("min_relative_decrease", &Options::min_relative_decrease,
                                   "A start has stalled when an accepted step decreased 0.5 |r|^2 by less than this fraction (default 1e-9).");
             options.def_readwrite("min_relative_decrease_far", &Options::min_relative_decrease_far,
@@ -291,10 +292,11 @@ namespace gafro_python
               "__repr__",
               [](const Options &o) {
                   return "InverseKinematicsOptions(max_iterations=" + std::to_string(o.max_iterations) + ", tolerance=" + number(o.tolerance) +
-                         ", initial_damping=" + number(o.initial_damping) + ", max_step=" + number(o.max_step) + ", restarts=" + std::to_string(o.restarts) +
-                         ", progress_window=" + std::to_string(o.progress_window) + ", far_residual=" + number(o.far_residual) +
-                         ", max_damping=" + number(o.max_damping) + ", max_damping_far=" + number(o.max_damping_far) +
-                         ", min_relative_decrease=" + number(o.min_relative_decrease) + ", seed=" + std::to_string(o.seed) + ")";
+                         ", initial_damping=" + number(o.initial_damping) + ", max_step=" + number(o.max_step) +
+                         ", restarts=" + std::to_string(o.restarts) + ", progress_window=" + std::to_string(o.progress_window) +
+                         ", far_residual=" + number(o.far_residual) + ", max_damping=" + number(o.max_damping) +
+                         ", max_damping_far=" + number(o.max_damping_far) + ", min_relative_decrease=" + number(o.min_relative_decrease) +
+                         ", seed=" + std::to_string(o.seed) + ")";
               },
               "InverseKinematicsOptions(field=value, ...) of every field.");
         }
@@ -313,7 +315,8 @@ namespace gafro_python
                                 "|r| at q: above the tolerance unless converged, infinite for invalid input.");
             result.def_readonly("restarts", &InverseKinematicsSolution::restarts, "The number of further starts used.");
             result.def("converged", &InverseKinematicsSolution::converged, "Whether status is InverseKinematicsStatus.converged.");
-            result.def("__repr__", &resultRepresentation, "InverseKinematicsResult(status ..., iterations ..., residual ..., restarts ..., q [...]).");
+            result.def("__repr__", &resultRepresentation,
+                       "InverseKinematicsResult(status ..., iterations ..., residual ..., restarts ..., q [...]).");
 
             py::class_<InverseKinematicsBatch> batch(m, "InverseKinematicsBatchResult",
                                                      "The results of solveInverseKinematicsBatch, one entry per problem, as arrays.");
@@ -323,13 +326,16 @@ namespace gafro_python
             batch.def_property_readonly(
               "q", [](const InverseKinematicsBatch &b) { return numpyOrder(b.q); }, "The joint vectors, one row per problem: shape (n, dof).");
             batch.def_property_readonly(
-              "iterations", [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.iterations.size()), b.iterations.data()); },
+              "iterations",
+              [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.iterations.size()), b.iterations.data()); },
               "The iterations of each problem (all starts together), shape (n,).");
             batch.def_property_readonly(
-              "residual", [](const InverseKinematicsBatch &b) { return py::array_t<double>(static_cast<py::ssize_t>(b.residual.size()), b.residual.data()); },
+              "residual",
+              [](const InverseKinematicsBatch &b) { return py::array_t<double>(static_cast<py::ssize_t>(b.residual.size()), b.residual.data()); },
               "|r| at each q, shape (n,).");
             batch.def_property_readonly(
-              "restarts", [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.restarts.size()), b.restarts.data()); },
+              "restarts",
+              [](const InverseKinematicsBatch &b) { return py::array_t<int>(static_cast<py::ssize_t>(b.restarts.size()), b.restarts.data()); },
               "The further starts each problem used, shape (n,).");
             batch.def(
               "converged",
@@ -408,7 +414,8 @@ namespace gafro_python
               },
               py::arg("q"), "The cost 0.5 |r|^2 at q (joint positions, shape (dof,)), a number.");
             target.def(
-              "__repr__", [](const PyTarget &t) { return std::string("SingleManipulatorTarget(") + toolName(t.tool) + " onto " + targetName(t.target) + ")"; },
+              "__repr__",
+              [](const PyTarget &t) { return std::string("SingleManipulatorTarget(") + toolName(t.tool) + " onto " + targetName(t.target) + ")"; },
               "SingleManipulatorTarget(Tool onto Target).");
         }
 
@@ -420,8 +427,8 @@ namespace gafro_python
                   "matrix, shape (4, 4)) for the pose of the end effector in the base frame, or a SingleManipulatorTarget made for this "
                   "manipulator. q0: the start, shape (dof,); options: InverseKinematicsOptions or None for the defaults. Returns an "
                   "InverseKinematicsResult.");
-            m.def("solveInverseKinematicsBatch", &solveBatch,
-                  py::arg("manipulator"), py::arg("targets"), py::arg("q0"), py::arg("options") = py::none(),
+            m.def("solveInverseKinematicsBatch", &solveBatch, py::arg("manipulator"), py::arg("targets"), py::arg("q0"),
+                  py::arg("options") = py::none(),
                   "Solves n pose problems in C++ (without the GIL): targets as an array of rigid transformations, shape (n, 4, 4), or a "
                   "sequence of Motors (or (4, 4) matrices); q0 one start for all, shape (dof,), or one per problem, shape (n, dof); options: "
                   "InverseKinematicsOptions or None. Returns an InverseKinematicsBatchResult.");

@@ -93,11 +93,12 @@ namespace gafro_python
         /// Point: the conformal point of a Euclidean position.
         void bindPoint(py::module_ &m)
         {
-            auto point = defineMultivectorClass<Point>(m, "Point",
-                                                       "The conformal point P = e0 + x + 0.5 |x|^2 ei of the Euclidean position x (metres). A multiple "
-                                                       "w P has weight w (its e0 coefficient) and is the same point. The type stores any grade-1 "
-                                                       "element (dual spheres and planes have the same blades).",
-                                                       &pointRepresentation);
+            auto point = defineMultivectorClass<Point>(
+              m, "Point",
+              "The conformal point P = e0 + x + 0.5 |x|^2 ei of the Euclidean position x (metres). A multiple "
+              "w P has weight w (its e0 coefficient) and is the same point. The type stores any grade-1 "
+              "element (dual spheres and planes have the same blades).",
+              &pointRepresentation);
             point.def(py::init<>(), "The origin e0.");
             point.def(py::init([](py::object x, py::object y, py::object z) { return Point(toScalar(x, "x"), toScalar(y, "y"), toScalar(z, "z")); }),
                       py::arg("x"), py::arg("y"), py::arg("z"), "The unit-weight point of the position (x, y, z) (numbers, metres).");
@@ -148,16 +149,20 @@ namespace gafro_python
                                                      "the moment.",
                                                      [](const Line &x) {
                                                          return describedOr(x, "Line", [](const Line &l) {
-                                                             return "through " + tuple(l.getClosestPointToOrigin()) + ", direction " + tuple(l.getDirection());
+                                                             return "through " + tuple(l.getClosestPointToOrigin()) + ", direction " +
+                                                                    tuple(l.getDirection());
                                                          });
                                                      });
             line.def(py::init<>(), "Zero.");
-            line.def(py::init<const Point &, const Point &>(), py::arg("p1"), py::arg("p2"), "The line P1 ^ P2 ^ ei through two Points, from p1 towards p2.");
+            line.def(py::init<const Point &, const Point &>(), py::arg("p1"), py::arg("p2"),
+                     "The line P1 ^ P2 ^ ei through two Points, from p1 towards p2.");
             line.def(py::init([](py::object value) { return fromPoints<Line>(value, "Line"); }), py::arg("multivector"),
                      "From a multivector with the blades of a line (TypeError for other values).");
             line.def_static(
               "fromPointAndDirection",
-              [](py::object point, py::object direction) { return Line::fromPointAndDirection(toEigen<3>(point, "point"), toEigen<3>(direction, "direction")); },
+              [](py::object point, py::object direction) {
+                  return Line::fromPointAndDirection(toEigen<3>(point, "point"), toEigen<3>(direction, "direction"));
+              },
               py::arg("point"), py::arg("direction"),
               "The unit-weight line through a point along a direction (normalised; not zero). point, direction: shape (3,).");
             line.def(
@@ -198,7 +203,8 @@ namespace gafro_python
               "The circle of centre `center` (shape (3,)) in the plane through it with the normal `normal` (shape (3,), normalised; not "
               "zero), oriented by the right-hand rule about the normal, of squared radius `squared_radius` (negative: an imaginary circle).");
             circle.def(
-              "getCenter", [](const Circle &c) { return numpyOrder(c.getCenter()); }, "The centre, shape (3,); ValueError for a flat circle (collinear points).");
+              "getCenter", [](const Circle &c) { return numpyOrder(c.getCenter()); },
+              "The centre, shape (3,); ValueError for a flat circle (collinear points).");
             circle.def("getSquaredRadius", &Circle::getSquaredRadius, "The signed squared radius (negative for an imaginary circle).");
             circle.def("getRadius", &Circle::getRadius, "The radius (metres); ValueError for a flat or imaginary circle.");
             circle.def("getPlane", &Circle::getPlane, "The carrier plane C ^ ei.");
@@ -225,9 +231,10 @@ namespace gafro_python
                       "From a multivector with the blades of a plane (TypeError for other values).");
             plane.def_static(
               "fromNormalAndDistance",
-              [](py::object normal, py::object distance) { return Plane::fromNormalAndDistance(toEigen<3>(normal, "normal"), toScalar(distance, "distance")); },
-              py::arg("normal"), py::arg("distance"),
-              "The plane {x : n.x = distance} for a unit normal n (shape (3,)) and a distance (metres).");
+              [](py::object normal, py::object distance) {
+                  return Plane::fromNormalAndDistance(toEigen<3>(normal, "normal"), toScalar(distance, "distance"));
+              },
+              py::arg("normal"), py::arg("distance"), "The plane {x : n.x = distance} for a unit normal n (shape (3,)) and a distance (metres).");
             plane.def("getDual", &Plane::getDual, "The dual E* = -w (n + delta ei), a grade-1 element with the blades of a Point.");
             plane.def(
               "getNormal", [](const Plane &p) { return numpyOrder(p.getNormal()); },
@@ -238,14 +245,14 @@ namespace gafro_python
         /// Sphere: the sphere P1 ^ P2 ^ P3 ^ P4.
         void bindSphere(py::module_ &m)
         {
-            auto sphere = defineMultivectorClass<Sphere>(m, "Sphere",
-                                                         "The sphere P1 ^ P2 ^ P3 ^ P4 through four points; its dual is proportional to C - 0.5 r^2 ei "
-                                                         "for the centre C and the radius r.",
-                                                         [](const Sphere &x) {
-                                                             return describedOr(x, "Sphere", [](const Sphere &s) {
-                                                                 return "center " + tuple(s.getCenter()) + ", " + radiusText(s.getSquaredRadius());
-                                                             });
-                                                         });
+            auto sphere = defineMultivectorClass<Sphere>(
+              m, "Sphere",
+              "The sphere P1 ^ P2 ^ P3 ^ P4 through four points; its dual is proportional to C - 0.5 r^2 ei "
+              "for the centre C and the radius r.",
+              [](const Sphere &x) {
+                  return describedOr(x, "Sphere",
+                                     [](const Sphere &s) { return "center " + tuple(s.getCenter()) + ", " + radiusText(s.getSquaredRadius()); });
+              });
             sphere.def(py::init<>(), "Zero.");
             sphere.def(py::init<const Point &, const Point &, const Point &, const Point &>(), py::arg("p1"), py::arg("p2"), py::arg("p3"),
                        py::arg("p4"), "The sphere P1 ^ P2 ^ P3 ^ P4 through four Points.");
@@ -263,7 +270,8 @@ namespace gafro_python
               "express.");
             sphere.def("getDual", &Sphere::getDual, "The dual sphere S*, a grade-1 element (the blades of a Point).");
             sphere.def(
-              "getCenter", [](const Sphere &s) { return numpyOrder(s.getCenter()); }, "The centre, shape (3,); ValueError for a flat sphere (coplanar points).");
+              "getCenter", [](const Sphere &s) { return numpyOrder(s.getCenter()); },
+              "The centre, shape (3,); ValueError for a flat sphere (coplanar points).");
             sphere.def("getSquaredRadius", &Sphere::getSquaredRadius, "The signed squared radius (negative for an imaginary sphere).");
             sphere.def("getRadius", &Sphere::getRadius, "The radius (metres); ValueError for a flat or imaginary sphere.");
         }

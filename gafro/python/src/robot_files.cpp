@@ -66,13 +66,15 @@ namespace gafro_python
                   "The directory of the shipped robot files (panda.yaml, ur5.yaml): $GAFRO_ROBOT_DIRECTORY when set, else the one the CMake "
                   "target names, else <prefix>/share/gafro/robots beside the headers; RobotFileError naming the places tried.");
             m.def(
-              "toRobotFile", [](py::object s, const std::string &comment) { return gafro::toRobotFile(toSystem(s, "system"), comment); }, py::arg("system"),
-              py::arg("comment") = "",
+              "toRobotFile", [](py::object s, const std::string &comment) { return gafro::toRobotFile(toSystem(s, "system"), comment); },
+              py::arg("system"), py::arg("comment") = "",
               "The YAML robot file of a system (a System or a Manipulator), as a str; loadSystem (loadSystemFromString) reads it back into "
               "the same system up to rounding. `comment` (without '#') heads the file when given.");
             m.def(
               "saveSystem",
-              [](py::object s, py::object path, const std::string &comment) { gafro::saveSystem(toSystem(s, "system"), toPath(path, "path"), comment); },
+              [](py::object s, py::object path, const std::string &comment) {
+                  gafro::saveSystem(toSystem(s, "system"), toPath(path, "path"), comment);
+              },
               py::arg("system"), py::arg("path"), py::arg("comment") = "",
               "Writes toRobotFile(system, comment) to `path` (a str or os.PathLike) atomically: a temporary file beside it, renamed at the "
               "end; RobotFileError naming the path when it cannot.");

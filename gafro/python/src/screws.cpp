@@ -96,13 +96,15 @@ namespace gafro_python
         /// Twist: a spatial velocity.
         void bindTwist(py::module_ &m)
         {
-            auto twist = defineMultivectorClass<Twist>(m, "Twist",
-                                                       "A spatial velocity as a bivector in the layout of Motor.Generator (ScrewLayout): angular "
-                                                       "velocity w (rad/s) and linear velocity v (m/s) of the point at the frame origin. Motor.exp of "
-                                                       "(dt times) a twist is the motion it generates.");
+            auto twist = defineMultivectorClass<Twist>(
+              m, "Twist",
+              "A spatial velocity as a bivector in the layout of Motor.Generator (ScrewLayout): angular "
+              "velocity w (rad/s) and linear velocity v (m/s) of the point at the frame origin. Motor.exp of "
+              "(dt times) a twist is the motion it generates.");
             twist.def(py::init<>(), "Zero.");
-            twist.def(py::init([](py::object angular, py::object linear) { return Twist(toEigen<3>(angular, "angular"), toEigen<3>(linear, "linear")); }),
-                      py::arg("angular"), py::arg("linear"), "From the angular velocity w (shape (3,), rad/s) and the linear velocity v (shape (3,), m/s).");
+            twist.def(
+              py::init([](py::object angular, py::object linear) { return Twist(toEigen<3>(angular, "angular"), toEigen<3>(linear, "linear")); }),
+              py::arg("angular"), py::arg("linear"), "From the angular velocity w (shape (3,), rad/s) and the linear velocity v (shape (3,), m/s).");
             twist.def(py::init([](py::object value) { return toGenerator<Twist>(value, "coefficients"); }), py::arg("coefficients"),
                       "From the coefficients (e12, e13, e23, e1i, e2i, e3i), shape (6,), or from a multivector with these blades.");
             twist.def_static(
@@ -122,12 +124,14 @@ namespace gafro_python
         /// Wrench: a spatial force.
         void bindWrench(py::module_ &m)
         {
-            auto wrench = defineMultivectorClass<Wrench>(m, "Wrench",
-                                                         "A spatial force as a bivector in the layout of Twist (ScrewLayout): torque n (N m) about the "
-                                                         "frame origin and force f (N).");
+            auto wrench = defineMultivectorClass<Wrench>(
+              m, "Wrench",
+              "A spatial force as a bivector in the layout of Twist (ScrewLayout): torque n (N m) about the "
+              "frame origin and force f (N).");
             wrench.def(py::init<>(), "Zero.");
             wrench.def(py::init([](py::object torque, py::object force) { return Wrench(toEigen<3>(torque, "torque"), toEigen<3>(force, "force")); }),
-                       py::arg("torque"), py::arg("force"), "From the torque n (shape (3,), N m) about the frame origin and the force f (shape (3,), N).");
+                       py::arg("torque"), py::arg("force"),
+                       "From the torque n (shape (3,), N m) about the frame origin and the force f (shape (3,), N).");
             wrench.def(py::init([](py::object value) { return toGenerator<Wrench>(value, "coefficients"); }), py::arg("coefficients"),
                        "From the coefficients (e12, e13, e23, e1i, e2i, e3i), shape (6,), or from a multivector with these blades.");
             wrench.def_static(
@@ -157,7 +161,9 @@ namespace gafro_python
               "(e12, e13, e23) of a 3-vector, or the 3-vector of (e12, e13, e23): (v2, -v1, v0). v: shape (3,); returns shape (3,).");
             screw.def_static(
               "coefficients",
-              [](py::object angular, py::object linear) { return numpyOrder(Screw::coefficients(toEigen<3>(angular, "angular"), toEigen<3>(linear, "linear"))); },
+              [](py::object angular, py::object linear) {
+                  return numpyOrder(Screw::coefficients(toEigen<3>(angular, "angular"), toEigen<3>(linear, "linear")));
+              },
               py::arg("angular"), py::arg("linear"),
               "The six coefficients (e12, e13, e23, e1i, e2i, e3i), shape (6,), of the screw with angular part w and linear part v (each "
               "shape (3,)).");

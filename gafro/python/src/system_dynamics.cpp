@@ -25,8 +25,8 @@ namespace gafro_python
                 for (py::ssize_t k = 0; k < n; ++k)
                 {
                     using Map = Eigen::Map<const Eigen::VectorXd>;
-                    Eigen::Map<Eigen::VectorXd>(o + k * dof, dof) =
-                      f(Map(Q.data() + k * dof, dof), Map(A.data() + k * dof, dof), Map(B.data() + k * dof, dof));
+                    Eigen::Map<Eigen::VectorXd>(o + k * dof, dof) = f(Map(Q.data() + k * dof, dof), Map(A.data() + k * dof, dof),
+                                                                      Map(B.data() + k * dof, dof));
                 }
             }
             return out;
@@ -40,7 +40,7 @@ namespace gafro_python
               [](const System &s, py::object q, py::object dq, py::object ddq, py::object gravity, py::object wrenches) {
                   const auto n = s.getDoF();
                   return numpyOrder(s.computeJointTorques(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(ddq, n, "ddq"), toGravity(gravity),
-                                                       toWrenches(wrenches)));
+                                                          toWrenches(wrenches)));
               },
               py::arg("q"), py::arg("dq"), py::arg("ddq"), py::arg("gravity") = py::none(), py::arg("wrenches") = py::none(),
               "Inverse dynamics (RNEA): the joint torques, shape (dof,). q (radians or metres), dq, ddq: shape (dof,); gravity: shape (3,) "
@@ -51,7 +51,7 @@ namespace gafro_python
               [](const System &s, py::object q, py::object dq, py::object tau, py::object gravity, py::object wrenches) {
                   const auto n = s.getDoF();
                   return numpyOrder(s.computeJointAccelerations(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(tau, n, "tau"),
-                                                             toGravity(gravity), toWrenches(wrenches)));
+                                                                toGravity(gravity), toWrenches(wrenches)));
               },
               py::arg("q"), py::arg("dq"), py::arg("tau"), py::arg("gravity") = py::none(), py::arg("wrenches") = py::none(),
               "Forward dynamics (articulated-body algorithm): the joint accelerations, shape (dof,). q, dq, tau: shape (dof,); gravity "
@@ -68,9 +68,8 @@ namespace gafro_python
               "computeJointTorquesBatch",
               [](const System &s, py::object Q, py::object DQ, py::object DDQ, py::object gravity) {
                   const Eigen::Vector3d g = toGravity(gravity);
-                  return systemBatch(s, Q, DQ, DDQ, "DQ", "DDQ", [&](const auto &q, const auto &dq, const auto &ddq) {
-                      return s.computeJointTorques(q, dq, ddq, g);
-                  });
+                  return systemBatch(s, Q, DQ, DDQ, "DQ", "DDQ",
+                                     [&](const auto &q, const auto &dq, const auto &ddq) { return s.computeJointTorques(q, dq, ddq, g); });
               },
               py::arg("Q"), py::arg("DQ"), py::arg("DDQ"), py::arg("gravity") = py::none(),
               "RNEA for each row of Q, DQ, DDQ (shape (n, dof) each): the torques, shape (n, dof). gravity: shape (3,), None for (0, 0, "
@@ -79,9 +78,8 @@ namespace gafro_python
               "computeJointAccelerationsBatch",
               [](const System &s, py::object Q, py::object DQ, py::object TAU, py::object gravity) {
                   const Eigen::Vector3d g = toGravity(gravity);
-                  return systemBatch(s, Q, DQ, TAU, "DQ", "TAU", [&](const auto &q, const auto &dq, const auto &tau) {
-                      return s.computeJointAccelerations(q, dq, tau, g);
-                  });
+                  return systemBatch(s, Q, DQ, TAU, "DQ", "TAU",
+                                     [&](const auto &q, const auto &dq, const auto &tau) { return s.computeJointAccelerations(q, dq, tau, g); });
               },
               py::arg("Q"), py::arg("DQ"), py::arg("TAU"), py::arg("gravity") = py::none(),
               "ABA for each row of Q, DQ, TAU (shape (n, dof) each): the accelerations, shape (n, dof). gravity: shape (3,), None for (0, "
@@ -97,8 +95,8 @@ namespace gafro_python
                   py::gil_scoped_release release;
                   for (py::ssize_t k = 0; k < n; ++k)
                   {
-                      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(o + k * dof * dof, dof, dof) =
-                        s.getMassMatrix(Eigen::Map<const Eigen::VectorXd>(Q.data() + k * dof, dof));
+                      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                        o + k * dof * dof, dof, dof) = s.getMassMatrix(Eigen::Map<const Eigen::VectorXd>(Q.data() + k * dof, dof));
                   }
                   return out;
               },

@@ -39,7 +39,8 @@ namespace gafro_python
                         "centre of mass in body axes, shape (3, 3) (kg m^2).");
             inertia.def("mass", &Inertia::mass, "The mass (kg).");
             inertia.def(
-              "centerOfMass", [](const Inertia &i) { return numpyOrder(i.centerOfMass()); }, "The centre of mass c in the body frame, shape (3,) (metres).");
+              "centerOfMass", [](const Inertia &i) { return numpyOrder(i.centerOfMass()); },
+              "The centre of mass c in the body frame, shape (3,) (metres).");
             inertia.def(
               "tensorAboutCenterOfMass", [](const Inertia &i) { return numpyOrder(i.tensorAboutCenterOfMass()); },
               "The inertia tensor I_c about the centre of mass, in body axes, shape (3, 3) (kg m^2).");
@@ -58,13 +59,14 @@ namespace gafro_python
               "diagnose",
               [](const Inertia &i) {
                   const gafro::InertiaDiagnosis d = i.diagnose();
-                  const char *severity = d.severity == gafro::InertiaDiagnosis::Severity::valid ? "valid"
+                  const char *severity = d.severity == gafro::InertiaDiagnosis::Severity::valid    ? "valid"
                                          : d.severity == gafro::InertiaDiagnosis::Severity::slight ? "slight"
-                                                                                                    : "invalid";
+                                                                                                   : "invalid";
                   return py::make_tuple(severity, d.problem);
               },
               "('valid' | 'slight' | 'invalid', the problem): a slight violation of positive semi-definiteness or the triangle inequality.");
-            inertia.def("balanced", &Inertia::balanced, "The principal moments replaced by their mean where they are invalid (MuJoCo's balanceinertia).");
+            inertia.def("balanced", &Inertia::balanced,
+                        "The principal moments replaced by their mean where they are invalid (MuJoCo's balanceinertia).");
             inertia.def(
               "__add__", [](const Inertia &a, const Inertia &b) { return a + b; }, py::arg("other"), py::is_operator(),
               "Two rigidly joined bodies described in one frame: other is an Inertia in the same frame.");
@@ -79,12 +81,13 @@ namespace gafro_python
             py::class_<Limits> limits(m, "JointLimits",
                                       "The limits of a joint: position (radians, or metres for a prismatic joint), velocity and effort; "
                                       "infinite when absent.");
-            limits.def(py::init([](py::object lower, py::object upper, py::object velocity, py::object effort) {
-                           return Limits{ toScalar(lower, "lower"), toScalar(upper, "upper"), toScalar(velocity, "velocity"), toScalar(effort, "effort") };
-                       }),
-                       py::arg("lower") = -std::numeric_limits<double>::infinity(), py::arg("upper") = std::numeric_limits<double>::infinity(),
-                       py::arg("velocity") = std::numeric_limits<double>::infinity(), py::arg("effort") = std::numeric_limits<double>::infinity(),
-                       "Each limit a number; the ones not given are infinite (no limit).");
+            limits.def(
+              py::init([](py::object lower, py::object upper, py::object velocity, py::object effort) {
+                  return Limits{ toScalar(lower, "lower"), toScalar(upper, "upper"), toScalar(velocity, "velocity"), toScalar(effort, "effort") };
+              }),
+              py::arg("lower") = -std::numeric_limits<double>::infinity(), py::arg("upper") = std::numeric_limits<double>::infinity(),
+              py::arg("velocity") = std::numeric_limits<double>::infinity(), py::arg("effort") = std::numeric_limits<double>::infinity(),
+              "Each limit a number; the ones not given are infinite (no limit).");
             limits.def_readwrite("lower", &Limits::lower, "The lower position limit (radians, or metres for a prismatic joint).");
             limits.def_readwrite("upper", &Limits::upper, "The upper position limit (radians, or metres for a prismatic joint).");
             limits.def_readwrite("velocity", &Limits::velocity, "The velocity limit (rad/s or m/s), >= 0.");
@@ -123,7 +126,9 @@ namespace gafro_python
             joint.def("getLimits", &Joint::getLimits, "The JointLimits.");
             joint.def(
               "setMimic",
-              [](Joint &j, const std::string &master, double multiplier, double offset) { j.setMimic(gafro::JointMimic<double>{ master, multiplier, offset }); },
+              [](Joint &j, const std::string &master, double multiplier, double offset) {
+                  j.setMimic(gafro::JointMimic<double>{ master, multiplier, offset });
+              },
               py::arg("joint"), py::arg("multiplier") = 1.0, py::arg("offset") = 0.0,
               "Makes this joint follow the joint named `joint`: its position is multiplier * q_joint + offset (URDF's mimic; checked by "
               "System.finalize, ignored on a fixed joint).");
@@ -190,7 +195,8 @@ namespace gafro_python
 
             py::class_<gafro::KinematicChain<double>> chain(m, "KinematicChain", "The path of joints from the root link to a tip joint.");
             chain.def("getTip", &gafro::KinematicChain<double>::getTip, "The name of the tip joint.");
-            chain.def("getJoints", &gafro::KinematicChain<double>::getJoints, "The names of all joints from the root to the tip, fixed ones included.");
+            chain.def("getJoints", &gafro::KinematicChain<double>::getJoints,
+                      "The names of all joints from the root to the tip, fixed ones included.");
             chain.def("getMovingJoints", &gafro::KinematicChain<double>::getMovingJoints, "The names of the moving joints of the chain, root first.");
         }
 
@@ -218,7 +224,9 @@ namespace gafro_python
                        "its limits. Setting a name again replaces it.");
             system.def(
               "withJointsFixed",
-              [](const System &s, const std::vector<std::string> &joints, py::object q) { return s.withJointsFixed(joints, toVectorX(q, s.getDoF(), "q")); },
+              [](const System &s, const std::vector<std::string> &joints, py::object q) {
+                  return s.withJointsFixed(joints, toVectorX(q, s.getDoF(), "q"));
+              },
               py::arg("joints"), py::arg("q"),
               "A finalized copy with the named moving joints fixed at their positions for q (followers of a fixed joint fixed with it). "
               "joints: a list of names; q: joint positions, shape (dof,); RobotSystemError for a joint that does not exist or does not move.");

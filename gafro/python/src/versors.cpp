@@ -90,10 +90,11 @@ namespace gafro_python
         /// Rotor and Rotor.Generator: rotations about axes through the origin.
         py::class_<Rotor> bindRotor(py::module_ &m)
         {
-            auto rotor = defineMultivectorClass<Rotor>(m, "Rotor", "R = cos(angle / 2) - sin(angle / 2) B: a rotation about an axis through the origin.",
-                                                       &rotorRepresentation);
-            auto rotor_generator = defineMultivectorClass<Rotor::Generator>(rotor, "Generator", "The bivector b12 e12 + b13 e13 + b23 e23 of a rotation.",
-                                                                           [](const Rotor::Generator &g) { return defaultRepresentation(g, "Rotor.Generator"); });
+            auto rotor = defineMultivectorClass<Rotor>(
+              m, "Rotor", "R = cos(angle / 2) - sin(angle / 2) B: a rotation about an axis through the origin.", &rotorRepresentation);
+            auto rotor_generator = defineMultivectorClass<Rotor::Generator>(
+              rotor, "Generator", "The bivector b12 e12 + b13 e13 + b23 e23 of a rotation.",
+              [](const Rotor::Generator &g) { return defaultRepresentation(g, "Rotor.Generator"); });
             rotor_generator.def(py::init<>(), "Zero.");
             rotor_generator.def(py::init([](py::object e12, py::object e13, py::object e23) {
                                     return Rotor::Generator(toScalar(e12, "e12"), toScalar(e13, "e13"), toScalar(e23, "e23"));
@@ -118,9 +119,9 @@ namespace gafro_python
                       }),
                       py::arg("multivector"), "From a multivector with the blades of a rotor (scalar, e12, e13, e23); TypeError for other values.");
             rotor.def_static(
-              "fromAxisAngle", [](py::object axis, py::object angle) { return Rotor::fromAxisAngle(toEigen<3>(axis, "axis"), toScalar(angle, "angle")); },
-              py::arg("axis"), py::arg("angle"),
-              "Rotation by angle (radians) about the axis (shape (3,); right hand), the axis normalised first.");
+              "fromAxisAngle",
+              [](py::object axis, py::object angle) { return Rotor::fromAxisAngle(toEigen<3>(axis, "axis"), toScalar(angle, "angle")); },
+              py::arg("axis"), py::arg("angle"), "Rotation by angle (radians) about the axis (shape (3,); right hand), the axis normalised first.");
             rotor.def_static(
               "fromQuaternion",
               [](py::object wxyz) {
@@ -149,19 +150,22 @@ namespace gafro_python
         /// Translator and Translator.Generator: translations.
         py::class_<Translator> bindTranslator(py::module_ &m)
         {
-            auto translator = defineMultivectorClass<Translator>(m, "Translator", "T = 1 - 0.5 t ei: the translation by +t.", &translatorRepresentation);
+            auto translator = defineMultivectorClass<Translator>(m, "Translator", "T = 1 - 0.5 t ei: the translation by +t.",
+                                                                 &translatorRepresentation);
             auto translator_generator = defineMultivectorClass<Translator::Generator>(
               translator, "Generator", "The translation t as x e1i + y e2i + z e3i.",
               [](const Translator::Generator &g) { return defaultRepresentation(g, "Translator.Generator"); });
             translator_generator.def(py::init<>(), "Zero.");
-            translator_generator.def(
-              py::init([](py::object x, py::object y, py::object z) { return Translator::Generator(toScalar(x, "x"), toScalar(y, "y"), toScalar(z, "z")); }),
-              py::arg("x"), py::arg("y"), py::arg("z"), "The translation (x, y, z) (numbers, metres).");
+            translator_generator.def(py::init([](py::object x, py::object y, py::object z) {
+                                         return Translator::Generator(toScalar(x, "x"), toScalar(y, "y"), toScalar(z, "z"));
+                                     }),
+                                     py::arg("x"), py::arg("y"), py::arg("z"), "The translation (x, y, z) (numbers, metres).");
             translator_generator.def(py::init([](py::object value) { return toGenerator<Translator::Generator>(value, "translation"); }),
                                      py::arg("translation"), "From the translation, shape (3,) (metres), or from a multivector with these blades.");
 
             translator.def(py::init<>(), "The identity.");
-            translator.def(py::init<const Translator::Generator &>(), py::arg("translation"), "1 - 0.5 t ei for the translation t as a Translator.Generator.");
+            translator.def(py::init<const Translator::Generator &>(), py::arg("translation"),
+                           "1 - 0.5 t ei for the translation t as a Translator.Generator.");
             translator.def(py::init([](py::object value) {
                                return constructFrom<Translator>(value, "Translator",
                                                                 [](py::handle v) { return Translator(toEigen<3>(v, "translation")); });
@@ -169,8 +173,8 @@ namespace gafro_python
                            py::arg("translation"),
                            "The translation by t, shape (3,) (metres), or from a multivector with a translator's blades (scalar, e1i, e2i, e3i).");
             translator.def_static(
-              "exp", [](py::object generator) { return Translator::exp(toGenerator<Translator::Generator>(generator, "generator")); }, py::arg("generator"),
-              "exp(-0.5 t ei) = 1 - 0.5 t ei. generator: a Translator.Generator or the translation t, shape (3,) (metres).");
+              "exp", [](py::object generator) { return Translator::exp(toGenerator<Translator::Generator>(generator, "generator")); },
+              py::arg("generator"), "exp(-0.5 t ei) = 1 - 0.5 t ei. generator: a Translator.Generator or the translation t, shape (3,) (metres).");
             translator.def("log", &Translator::log, "The translation t, as a Translator.Generator.");
             translator.def(
               "getTranslation", [](const Translator &t) { return numpyOrder(t.getTranslation()); }, "The translation t, shape (3,) (metres).");
@@ -196,7 +200,8 @@ namespace gafro_python
                                 py::arg("e12"), py::arg("e13"), py::arg("e23"), py::arg("e1i"), py::arg("e2i"), py::arg("e3i"),
                                 "From the six coefficients (numbers): the angular part w = (e23, -e13, e12) (radians), the linear part v = "
                                 "(e1i, e2i, e3i) (metres).");
-            motor_generator.def(py::init([](py::object value) { return toGenerator<Motor::Generator>(value, "coefficients"); }), py::arg("coefficients"),
+            motor_generator.def(py::init([](py::object value) { return toGenerator<Motor::Generator>(value, "coefficients"); }),
+                                py::arg("coefficients"),
                                 "From the coefficients (e12, e13, e23, e1i, e2i, e3i), shape (6,), or from a multivector with these blades.");
 
             motor.def(py::init<>(), "The identity.");
@@ -222,7 +227,8 @@ namespace gafro_python
               "motion of the twist with angular part (g23, -g13, g12) (radians) and linear part (g1i, g2i, g3i) (metres).");
             motor.def("log", &Motor::log, "The generator g with exp(g) = M (rotation angle in [0, pi]); ValueError when M is no motion.");
             motor.def_static(
-              "expJacobian", [](py::object generator) { return numpyOrder(Motor::expJacobian(toGenerator<Motor::Generator>(generator, "generator"))); },
+              "expJacobian",
+              [](py::object generator) { return numpyOrder(Motor::expJacobian(toGenerator<Motor::Generator>(generator, "generator"))); },
               py::arg("generator"),
               "The right Jacobian J of exp, shape (6, 6): exp(g + d) = exp(g) * exp(J d) to first order in d. generator: a Motor.Generator or "
               "shape (6,).");
@@ -243,10 +249,11 @@ namespace gafro_python
         /// Dilator: scalings about the origin.
         py::class_<Dilator> bindDilator(py::module_ &m)
         {
-            auto dilator = defineMultivectorClass<Dilator>(m, "Dilator",
-                                                           "D = cosh(l / 2) + sinh(l / 2) e0i = exp(0.5 l e0i): the scaling of space by e^l about the "
-                                                           "origin.",
-                                                           &dilatorRepresentation);
+            auto dilator = defineMultivectorClass<Dilator>(
+              m, "Dilator",
+              "D = cosh(l / 2) + sinh(l / 2) e0i = exp(0.5 l e0i): the scaling of space by e^l about the "
+              "origin.",
+              &dilatorRepresentation);
             dilator.def(py::init<>(), "The identity.");
             dilator.def(py::init([](py::object value) {
                             return constructFrom<Dilator>(value, "Dilator", [](py::handle v) { return Dilator(toScalar(v, "factor")); });

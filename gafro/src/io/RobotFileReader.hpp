@@ -335,17 +335,20 @@ namespace gafro
                 return value;
             }
 
-            double number(const Field &field, const std::string &where, const std::string &label, const NumberRange *range, bool optional = false) const
+            double number(const Field &field, const std::string &where, const std::string &label, const NumberRange *range,
+                          bool optional = false) const
             {
                 return number(field.value, field.line, where, field.key, label, range, optional);
             }
 
             template <int n>
-            Eigen::Matrix<double, n, 1> numbers(const Field &field, const std::string &where, const std::string &label, const NumberRange *range) const
+            Eigen::Matrix<double, n, 1> numbers(const Field &field, const std::string &where, const std::string &label,
+                                                const NumberRange *range) const
             {
                 if (!field.value.IsSequence() || field.value.size() != n)
                 {
-                    fail(lineOf(field), where + ": key '" + field.key + "': expected a list of " + std::to_string(n) + " numbers, got " + describe(field.value));
+                    fail(lineOf(field),
+                         where + ": key '" + field.key + "': expected a list of " + std::to_string(n) + " numbers, got " + describe(field.value));
                 }
                 Eigen::Matrix<double, n, 1> v;
                 for (int k = 0; k < n; ++k)
@@ -444,7 +447,8 @@ namespace gafro
                 case InertiaPolicy::ignore:
                     break;
             }
-            warnings.push_back(problem + "; loaded as written (inertia policy '" + toString(policy) + "'; 'strict' refuses it, 'balance' balances it)");
+            warnings.push_back(problem + "; loaded as written (inertia policy '" + toString(policy) +
+                               "'; 'strict' refuses it, 'balance' balances it)");
             return inertia;
         }
     }  // namespace detail

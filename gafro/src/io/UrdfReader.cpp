@@ -312,8 +312,9 @@ namespace gafro
 
             [[noreturn]] void nameReadDifferently(int line, const std::string &element) const
             {
-                failUrdf(source_, line, element + ": urdfdom reads this name differently (an unescaped '&' or '<' in it?): write the name with "
-                                                  "XML escapes (&amp;) or without such characters");
+                failUrdf(source_, line,
+                         element + ": urdfdom reads this name differently (an unescaped '&' or '<' in it?): write the name with "
+                                   "XML escapes (&amp;) or without such characters");
             }
 
             /// The inertial block: mass and tensor checked, the origin's rotation applied, the inertia policy.
@@ -329,7 +330,8 @@ namespace gafro
                 tensor << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
                 const Inertia<double> local(i.mass, Eigen::Vector3d::Zero(), tensor);
                 const Inertia<double> inertia = local.transformed(motorFromUrdf<double>(i.origin));
-                return applyInertiaPolicy(inertia, options_.inertia, source_ + ":" + std::to_string(outline_.lineOf(element, "inertial")), element, warnings_);
+                return applyInertiaPolicy(inertia, options_.inertia, source_ + ":" + std::to_string(outline_.lineOf(element, "inertial")), element,
+                                          warnings_);
             }
 
             /// The visual shapes with geometry, in order, their sizes checked.
@@ -501,7 +503,8 @@ namespace gafro
                 catch (const SystemError &e)
                 {
                     const char *kind = e.element() == SystemError::Element::joint ? "joint '" : "link '";
-                    failUrdf(source_, e.element() == SystemError::Element::system ? outline_.robot_line : outline_.lineOf(kind + e.elementName() + "'"),
+                    failUrdf(source_,
+                             e.element() == SystemError::Element::system ? outline_.robot_line : outline_.lineOf(kind + e.elementName() + "'"),
                              e.what());
                 }
             }
@@ -543,11 +546,13 @@ namespace gafro
         const tinyxml2::XMLElement *robot = document.RootElement();
         if (robot == nullptr || std::string(robot->Name()) != "robot")
         {
-            detail::failUrdf(source, robot ? robot->GetLineNum() : 1, std::string("expected the root element <robot> of an SRDF, got <") + (robot ? robot->Name() : "") + ">");
+            detail::failUrdf(source, robot ? robot->GetLineNum() : 1,
+                             std::string("expected the root element <robot> of an SRDF, got <") + (robot ? robot->Name() : "") + ">");
         }
         // Group states of the same name (one per group: the arm's "ready", the hand's "open") are one configuration.
         std::map<std::string, std::map<std::string, std::pair<double, int>>> states;
-        for (const tinyxml2::XMLElement *state = robot->FirstChildElement("group_state"); state != nullptr; state = state->NextSiblingElement("group_state"))
+        for (const tinyxml2::XMLElement *state = robot->FirstChildElement("group_state"); state != nullptr;
+             state = state->NextSiblingElement("group_state"))
         {
             const char *name = state->Attribute("name");
             if (name == nullptr || *name == '\0')
@@ -560,14 +565,16 @@ namespace gafro
                 double value = 0;
                 if (joint_name == nullptr || joint->QueryDoubleAttribute("value", &value) != tinyxml2::XML_SUCCESS || !std::isfinite(value))
                 {
-                    detail::failUrdf(source, joint->GetLineNum(), std::string("group state '") + name + "': expected <joint name=\"...\" value=\"number\"/>");
+                    detail::failUrdf(source, joint->GetLineNum(),
+                                     std::string("group state '") + name + "': expected <joint name=\"...\" value=\"number\"/>");
                 }
                 auto &positions = states[name];
                 if (const auto seen = positions.find(joint_name); seen != positions.end() && seen->second.first != value)
                 {
-                    detail::failUrdf(source, joint->GetLineNum(), std::string("group state '") + name + "': joint '" + joint_name + "' is given " +
-                                                                    detail::boundText(seen->second.first) + " at line " + std::to_string(seen->second.second) +
-                                                                    " and " + detail::boundText(value) + " here");
+                    detail::failUrdf(source, joint->GetLineNum(),
+                                     std::string("group state '") + name + "': joint '" + joint_name + "' is given " +
+                                       detail::boundText(seen->second.first) + " at line " + std::to_string(seen->second.second) + " and " +
+                                       detail::boundText(value) + " here");
                 }
                 positions[joint_name] = { value, joint->GetLineNum() };
             }

@@ -67,7 +67,6 @@ namespace gafro
             return v;
         }
 
-
         /// A link's inertial block: mass, tensor about the centre of mass and the frame of both, under the
         /// inertia policy of `options`.
         template <class T>
@@ -187,7 +186,8 @@ namespace gafro
                     int k = 0;
                     for (const YAML::Node &v : visual->value)
                     {
-                        link.addVisual(readVisual<double>(v, RobotFileReader::lineOf(v, visual->line), r, "visual " + std::to_string(++k) + " of " + where));
+                        link.addVisual(
+                          readVisual<double>(v, RobotFileReader::lineOf(v, visual->line), r, "visual " + std::to_string(++k) + " of " + where));
                     }
                 }
                 else
@@ -212,7 +212,8 @@ namespace gafro
             const auto t = types.find(type);
             if (t == types.end())
             {
-                r.fail(RobotFileReader::lineOf(type_field), where + ": key 'type': unknown joint type '" + type + "' (expected fixed, revolute, continuous or prismatic)");
+                r.fail(RobotFileReader::lineOf(type_field),
+                       where + ": key 'type': unknown joint type '" + type + "' (expected fixed, revolute, continuous or prismatic)");
             }
             return t->second;
         }
@@ -241,7 +242,8 @@ namespace gafro
         JointLimits<double> readLimits(const Fields &f, int line, const RobotFileReader &r, const std::string &where, JointType type)
         {
             const bool bounded = type == JointType::revolute || type == JointType::prismatic;
-            const std::string needed = std::string(" (a ") + toString(type) + " joint needs limits: {lower: ..., upper: ...}; velocity and effort are optional)";
+            const std::string needed = std::string(" (a ") + toString(type) +
+                                       " joint needs limits: {lower: ..., upper: ...}; velocity and effort are optional)";
             const Field *limits_field = f.find("limits");
             JointLimits<double> limits;
             if (limits_field == nullptr)
@@ -255,7 +257,9 @@ namespace gafro
             const YAML::Node &value = limits_field->value;
             if (bounded && !value.IsMap())
             {
-                const std::string got = !value.IsDefined() || value.IsNull() ? "is empty" : value.IsSequence() ? "is a list" : "is '" + value.Scalar() + "'";
+                const std::string got = !value.IsDefined() || value.IsNull() ? "is empty"
+                                        : value.IsSequence()                 ? "is a list"
+                                                                             : "is '" + value.Scalar() + "'";
                 r.fail(limits_field->line, where + ": key 'limits' " + got + needed);
             }
             const std::string limits_where = "the limits of " + where;
@@ -271,16 +275,17 @@ namespace gafro
                 r.fail(limits_field->line, where + ": key 'limits' " + missing + needed);
             }
             const NumberRange position = positionRange(type == JointType::prismatic ? "m" : "rad"), rate = rateRange();
-            const std::pair<const char *, double JointLimits<double>::*> entries[] = {
-                { "lower", &JointLimits<double>::lower }, { "upper", &JointLimits<double>::upper },
-                { "velocity", &JointLimits<double>::velocity }, { "effort", &JointLimits<double>::effort }
-            };
+            const std::pair<const char *, double JointLimits<double>::*> entries[] = { { "lower", &JointLimits<double>::lower },
+                                                                                       { "upper", &JointLimits<double>::upper },
+                                                                                       { "velocity", &JointLimits<double>::velocity },
+                                                                                       { "effort", &JointLimits<double>::effort } };
             for (const auto &[key, member] : entries)
             {
                 if (const Field *entry = l.find(key))
                 {
                     const bool is_position = member == &JointLimits<double>::lower || member == &JointLimits<double>::upper;
-                    limits.*member = r.number(*entry, limits_where, std::string(key) + " limit", is_position ? &position : &rate, is_position ? !bounded : true);
+                    limits.*member = r.number(*entry, limits_where, std::string(key) + " limit", is_position ? &position : &rate,
+                                              is_position ? !bounded : true);
                 }
             }
             return limits;
@@ -319,8 +324,8 @@ namespace gafro
             const Field &list = r.require(top, key, "the robot file");
             if (!list.value.IsSequence() || (at_least_one && list.value.size() == 0))
             {
-                r.fail(RobotFileReader::lineOf(list), std::string("key '") + key + "': expected a list of " + key + (at_least_one ? " (at least one)" : "") +
-                                                        ", got " + RobotFileReader::describe(list.value));
+                r.fail(RobotFileReader::lineOf(list), std::string("key '") + key + "': expected a list of " + key +
+                                                        (at_least_one ? " (at least one)" : "") + ", got " + RobotFileReader::describe(list.value));
             }
             int index = 0;
             for (const YAML::Node &node : list.value)
@@ -395,9 +400,8 @@ namespace gafro
             readList(top, "links", "link", true, r, [&](const YAML::Node &node, int line, const std::string &entry) {
                 system.addLink(readLink(node, line, entry, r, options, state));
             });
-            readList(top, "joints", "joint", false, r, [&](const YAML::Node &node, int line, const std::string &entry) {
-                system.addJoint(readJoint(node, line, entry, r, state));
-            });
+            readList(top, "joints", "joint", false, r,
+                     [&](const YAML::Node &node, int line, const std::string &entry) { system.addJoint(readJoint(node, line, entry, r, state)); });
             system.setInertiaPolicy(options.inertia);
             finalizeAtLines(system, state, r.require(top, "joints", "the robot file").line, r);
             if (const Field *configurations = top.find("configurations"))

@@ -214,7 +214,9 @@ namespace gafro
             out << YAML::Key << "axis" << YAML::Value;
             emitNumbers(out, { a.x(), a.y(), a.z() });
             const JointLimits<double> &l = joint.getLimits();
-            const std::pair<const char *, double> entries[] = { { "lower", l.lower }, { "upper", l.upper }, { "velocity", l.velocity }, { "effort", l.effort } };
+            const std::pair<const char *, double> entries[] = {
+                { "lower", l.lower }, { "upper", l.upper }, { "velocity", l.velocity }, { "effort", l.effort }
+            };
             if (std::any_of(std::begin(entries), std::end(entries), [](const auto &e) { return std::isfinite(e.second); }))
             {
                 out << YAML::Key << "limits" << YAML::Value << YAML::Flow << YAML::BeginMap;

@@ -18,15 +18,15 @@
 // Denavit-Hartenberg chain (Eigen only) lies on the target by Euclidean geometry, within the joint limits.
 
 #include <gafro/gafro.hpp>
-#include <gafro_ros/conversions.hpp>
 #include <gafro/optimization.hpp>
+#include <gafro/robot.hpp>
+#include <gafro_msgs/PrimitivesStamped.h>
+#include <gafro_ros/conversions.hpp>
 #include <gafro_ros/inverse_kinematics_solver.hpp>
 #include <gafro_ros/joint_state.hpp>
 #include <gafro_ros/primitives.hpp>
 #include <gafro_ros/robot_description.hpp>
-#include <gafro/robot.hpp>
 #include <panda_dh_reference.hpp>
-#include <gafro_msgs/PrimitivesStamped.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <visualization_msgs/Marker.h>

@@ -1,24 +1,24 @@
 // The inverse-kinematics node: services, topics and parameters around a ManipulatorSolver.
 #pragma once
 
+#include <condition_variable>
 #include <gafro_msgs/ReachPrimitive.h>
 #include <gafro_msgs/SolveInverseKinematics.h>
-#include <condition_variable>
 #include <gafro_ros/inverse_kinematics_solver.hpp>
 #include <gafro_ros/primitives.hpp>
 #include <geometry_msgs/PoseStamped.h>
 #include <interactive_markers/interactive_marker_server.h>
 #include <interactive_markers/menu_handler.h>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
-#include <thread>
-#include <visualization_msgs/InteractiveMarkerFeedback.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
-#include <map>
+#include <thread>
+#include <visualization_msgs/InteractiveMarkerFeedback.h>
 
 namespace gafro_ros
 {

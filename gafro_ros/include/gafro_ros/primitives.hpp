@@ -21,8 +21,8 @@ namespace gafro_ros
     /// One entry of a gafro_msgs/Primitives message. The alternatives are in the order of the message's lists: the six
     /// typed primitives, then a general multivector, which stays the checked message it came as (its blades in the
     /// order given, listed zeros kept): no gafro type holds any set of blades.
-    using Primitive = std::variant<gafro::Point<double>, gafro::PointPair<double>, gafro::Line<double>, gafro::Circle<double>,
-                                   gafro::Plane<double>, gafro::Sphere<double>, gafro_msgs::Multivector>;
+    using Primitive = std::variant<gafro::Point<double>, gafro::PointPair<double>, gafro::Line<double>, gafro::Circle<double>, gafro::Plane<double>,
+                                   gafro::Sphere<double>, gafro_msgs::Multivector>;
 
     /// The kind of a primitive as the messages and the README name it: "point", "point pair", "line", "circle", "plane",
     /// "sphere" or "multivector".
@@ -85,12 +85,12 @@ namespace gafro_ros
         });
     }
 
-#define GAFRO_ROS_STAMPED(Entry, member)                                                                                                              \
-    template <>                                                                                                                                       \
-    struct Stamped<gafro_msgs::Entry>                                                                                                                 \
-    {                                                                                                                                                 \
-        using type = gafro_msgs::Entry##Stamped;                                                                                                      \
-        static constexpr auto entry = &type::member;                                                                                                  \
+#define GAFRO_ROS_STAMPED(Entry, member)                                                                                                             \
+    template <>                                                                                                                                      \
+    struct Stamped<gafro_msgs::Entry>                                                                                                                \
+    {                                                                                                                                                \
+        using type = gafro_msgs::Entry##Stamped;                                                                                                     \
+        static constexpr auto entry = &type::member;                                                                                                 \
     };
 
     GAFRO_ROS_STAMPED(Point, point)

@@ -73,7 +73,8 @@ int main(int argc, char **argv)
     try
     {
         gafro::System<double> system = gafro::loadSystemFromUrdf<double>(input, options);
-        if (const std::filesystem::path beside = std::filesystem::path(input).replace_extension(".srdf"); srdf.empty() && std::filesystem::is_regular_file(beside))
+        if (const std::filesystem::path beside = std::filesystem::path(input).replace_extension(".srdf");
+            srdf.empty() && std::filesystem::is_regular_file(beside))
         {
             srdf = beside.string();
         }

@@ -112,7 +112,8 @@ namespace gafro
             using Vector = Eigen::Matrix<T, N, 1>;
             using Matrix = Eigen::Matrix<T, N, N>;
 
-            LevenbergMarquardtStart(const Cost &c, const Vector &lower_limits, const Vector &upper_limits, const InverseKinematicsOptions<T> &o, int size);
+            LevenbergMarquardtStart(const Cost &c, const Vector &lower_limits, const Vector &upper_limits, const InverseKinematicsOptions<T> &o,
+                                    int size);
 
             /// Evaluates the start q; false (the result invalid) when its residual or Jacobian is not finite.
             bool evaluateStart(const Vector &q);

@@ -1,17 +1,17 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
+#include <gafro/algebra/cga/ScrewLayout.hpp>
 #include <gafro/physics/Inertia.hxx>
 #include <gafro/physics/Twist.hxx>
 #include <gafro/robot/Joint.hxx>
 #include <gafro/robot/Link.hxx>
-#include <gafro/algebra/cga/ScrewLayout.hpp>
 #include <gafro/robot/NearestNames.hxx>
 #include <gafro/robot/System.hpp>
 #include <gafro/robot/algorithm/RigidBodyModel.hxx>
 #include <set>
-#include <algorithm>
 #include <sstream>
 
 namespace gafro
@@ -178,7 +178,8 @@ namespace gafro
         }
         if (!link_index_.count(j.getParentLink()))
         {
-            failJoint(j, "its parent link '" + j.getParentLink() + "' does not exist" + detail::nearestNote(j.getParentLink(), detail::namesOf(links_)));
+            failJoint(j,
+                      "its parent link '" + j.getParentLink() + "' does not exist" + detail::nearestNote(j.getParentLink(), detail::namesOf(links_)));
         }
         if (!link_index_.count(j.getChildLink()))
         {
@@ -724,12 +725,13 @@ namespace gafro
             const Joint<T> &j = getJoint(joint);
             if (!j.isMoving())
             {
-                throw SystemError(where + "joint '" + joint + "' is " + toString(j.getType()) + ", not a moving joint", SystemError::Element::joint, joint);
+                throw SystemError(where + "joint '" + joint + "' is " + toString(j.getType()) + ", not a moving joint", SystemError::Element::joint,
+                                  joint);
             }
             if (j.isFollower())
             {
-                throw SystemError(where + "joint '" + joint + "' follows joint '" + j.getMimic()->joint + "' (a mimic joint): give the position of '" +
-                                    j.getMimic()->joint + "'",
+                throw SystemError(where + "joint '" + joint + "' follows joint '" + j.getMimic()->joint +
+                                    "' (a mimic joint): give the position of '" + j.getMimic()->joint + "'",
                                   SystemError::Element::joint, joint);
             }
             const auto value = valueOf(position);
@@ -768,7 +770,8 @@ namespace gafro
         const auto c = configurations_.find(name);
         if (c == configurations_.end())
         {
-            throw SystemError("System::getNamedConfiguration: " + unknownNameMessage("configuration", "configurations", name, getNamedConfigurationNames()));
+            throw SystemError("System::getNamedConfiguration: " +
+                              unknownNameMessage("configuration", "configurations", name, getNamedConfigurationNames()));
         }
         Vector q(getDoF());
         for (int i = 0; i < getDoF(); ++i)

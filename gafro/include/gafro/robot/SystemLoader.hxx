@@ -58,7 +58,6 @@ namespace gafro
                              "(<prefix>/share/gafro/robots of an installed gafro)");
     }
 
-
     // The readers are compiled once, for double, in gafro::io; other scalar types (float, an automatic-differentiation
     // scalar) read in double and convert (System::cast), so that a file means the same system in every type.
     template <class T>

@@ -507,7 +507,8 @@ namespace gafro::detail
     /// ABA, leaves to root: U = IA s, D = s^T U and u = tau - s^T pA per body, each articulated inertia and bias
     /// force passed on to the parent; throws SingularMassMatrixError at a pivot D that vanishes.
     template <class T, int N>
-    GAFRO_ALWAYS_INLINE void articulatedInertias(const RigidBodyModel<T, N> &model, const Eigen::Matrix<T, N, 1> &tau, ArticulatedBodyWorkspace<T, N> &w)
+    GAFRO_ALWAYS_INLINE void articulatedInertias(const RigidBodyModel<T, N> &model, const Eigen::Matrix<T, N, 1> &tau,
+                                                 ArticulatedBodyWorkspace<T, N> &w)
     {
         using Vector3 = Eigen::Matrix<T, 3, 1>;
         const int n = model.size();
@@ -549,7 +550,7 @@ namespace gafro::detail
     /// acceleration.
     template <class T, int N>
     GAFRO_ALWAYS_INLINE Eigen::Matrix<T, N, 1> articulatedAccelerations(const RigidBodyModel<T, N> &model, const Eigen::Matrix<T, 3, 1> &gravity,
-                                                                       ArticulatedBodyWorkspace<T, N> &w)
+                                                                        ArticulatedBodyWorkspace<T, N> &w)
     {
         using Vector3 = Eigen::Matrix<T, 3, 1>;
         const int n = model.size();
