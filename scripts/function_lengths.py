@@ -222,6 +222,20 @@ def declarator_end(head):
     return -1
 
 
+def template_arguments_start(text):
+    """The index of the `<` that opens the template argument list with which text ends (text ends with `>`)."""
+    depth, k = 0, len(text) - 1
+    while k >= 0:
+        if text[k] == ">":
+            depth += 1
+        elif text[k] == "<":
+            depth -= 1
+            if depth == 0:
+                break
+        k -= 1
+    return k
+
+
 def function_name(head, end):
     """(index, qualified name) of the name before the parameter list that ends at head[end - 1]; name "" if none."""
     open_at = skip_balanced_backward(head, end, "(", ")")
@@ -238,15 +252,7 @@ def function_name(head, end):
         # An explicit specialisation names its template arguments after the name: `load<double>(`.
         explicit = ""
         if before.endswith(">"):
-            depth, k = 0, len(before) - 1
-            while k >= 0:
-                if before[k] == ">":
-                    depth += 1
-                elif before[k] == "<":
-                    depth -= 1
-                    if depth == 0:
-                        break
-                k -= 1
+            k = template_arguments_start(before)
             explicit = re.sub(r"\s+", "", before[k:])
             before = before[:k].rstrip()
         m = re.search(r"(?:~\s*)?[A-Za-z_]\w*$", before)
@@ -261,15 +267,7 @@ def function_name(head, end):
         prefix = prefix[:-2].rstrip()
         arguments = ""
         if prefix.endswith(">"):
-            depth, k = 0, len(prefix) - 1
-            while k >= 0:
-                if prefix[k] == ">":
-                    depth += 1
-                elif prefix[k] == "<":
-                    depth -= 1
-                    if depth == 0:
-                        break
-                k -= 1
+            k = template_arguments_start(prefix)
             arguments = re.sub(r"\s+", " ", prefix[k:])
             prefix = prefix[:k].rstrip()
         m = re.search(r"[A-Za-z_]\w*$", prefix)

@@ -2,6 +2,7 @@
 
 #include <gafro/gafro.hpp>
 #include <gafro_ros/conversions.hpp>
+#include <gafro_ros/primitives.hpp>
 
 #include <cmath>
 #include <sstream>
@@ -280,7 +281,7 @@ namespace gafro_rviz_plugins
     Reading read(const gafro_msgs::Primitives &message)
     {
         Reading reading;
-        auto add = [&reading](const auto &list, const char *name) {
+        gafro_ros::forEachList(message, [&reading](const auto &list, const char *name) {
             for (std::size_t k = 0; k < list.size(); ++k)
             {
                 Reading one = read(list[k]);
@@ -290,14 +291,7 @@ namespace gafro_rviz_plugins
                     reading.problems.push_back(std::string(name) + "[" + std::to_string(k) + "]: " + p);
                 }
             }
-        };
-        add(message.points, "points");
-        add(message.point_pairs, "point_pairs");
-        add(message.lines, "lines");
-        add(message.circles, "circles");
-        add(message.planes, "planes");
-        add(message.spheres, "spheres");
-        add(message.multivectors, "multivectors");
+        });
         return reading;
     }
 

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <gafro/gafro.hpp>
 #include <gafro/robot/NearestNames.hxx>
 #include <gafro/robot/RobotFileLimits.hpp>
@@ -450,6 +451,19 @@ namespace gafro
             warnings.push_back(problem + "; loaded as written (inertia policy '" + toString(policy) +
                                "'; 'strict' refuses it, 'balance' balances it)");
             return inertia;
+        }
+
+        /// The whole text of a file; RobotFileError "path: cannot open the <what>" when it cannot be read.
+        inline std::string fileText(const std::string &path, const char *what)
+        {
+            std::ifstream file(path);
+            if (!file)
+            {
+                throw RobotFileError(path + ": cannot open the " + what);
+            }
+            std::stringstream content;
+            content << file.rdbuf();
+            return content.str();
         }
     }  // namespace detail
 

@@ -526,14 +526,7 @@ namespace gafro
     template <>
     System<double> loadSystemFromUrdf<double>(const std::string &path, const RobotFileOptions &options)
     {
-        std::ifstream file(path);
-        if (!file)
-        {
-            throw RobotFileError(path + ": cannot open the URDF file");
-        }
-        std::stringstream content;
-        content << file.rdbuf();
-        return loadSystemFromUrdfString<double>(content.str(), path, options);
+        return loadSystemFromUrdfString<double>(detail::fileText(path, "URDF file"), path, options);
     }
 
     void addNamedConfigurationsFromSrdfString(System<double> &system, const std::string &xml, const std::string &source)
@@ -600,14 +593,7 @@ namespace gafro
 
     void addNamedConfigurationsFromSrdf(System<double> &system, const std::string &path)
     {
-        std::ifstream file(path);
-        if (!file)
-        {
-            throw RobotFileError(path + ": cannot open the SRDF file");
-        }
-        std::stringstream content;
-        content << file.rdbuf();
-        addNamedConfigurationsFromSrdfString(system, content.str(), path);
+        addNamedConfigurationsFromSrdfString(system, detail::fileText(path, "SRDF file"), path);
     }
 
 }  // namespace gafro

@@ -449,14 +449,7 @@ namespace gafro
     template <>
     System<double> loadSystem<double>(const std::string &path, const RobotFileOptions &options)
     {
-        std::ifstream file(path);
-        if (!file)
-        {
-            throw RobotFileError(path + ": cannot open the robot file");
-        }
-        std::stringstream content;
-        content << file.rdbuf();
-        return loadSystemFromString<double>(content.str(), path, options);
+        return loadSystemFromString<double>(detail::fileText(path, "robot file"), path, options);
     }
 
 }  // namespace gafro
