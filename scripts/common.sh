@@ -14,7 +14,8 @@ export PATH="/usr/bin:/bin:/usr/sbin:/sbin:$PATH"
 CATKIN_ARGS=(-DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -DPython3_EXECUTABLE=/usr/bin/python3
   -DGAFRO_BUILD_BENCHMARKS="${GAFRO_BUILD_BENCHMARKS:-OFF}")
 
-log() { printf '\n==> %s\n' "$*"; }
+# Each step's heading says how long the script has run (bash's SECONDS), so that a log shows where the time goes.
+log() { printf '\n==> [%ds] %s\n' "$SECONDS" "$*"; }
 
 # Runs every test of the workspace in the current directory, built with the given catkin arguments: the
 # GoogleTest suites and rostests, then CTest (compile-fail tests, tutorial programs). Exits on any failure.
