@@ -54,23 +54,29 @@ if(GAFRO_HAS_URDF)
 endif()
 
 # The bindings' benchmark (benchmark/benchmark_bindings.py) times the same computations in plain C++: the extension
-# gafro._gafro_benchmark, built beside the module and not installed, so that the shipped module holds no benchmark
-# code. Its timings have the computations' flags, its glue the bindings' (below).
-add_library(_gafro_benchmark_timings OBJECT src/benchmark_timings.cpp)
-target_link_libraries(_gafro_benchmark_timings PRIVATE gafro::io)
-add_library(_gafro_benchmark_bindings OBJECT src/benchmark_module.cpp)
-target_link_libraries(_gafro_benchmark_bindings PRIVATE pybind11::module gafro::io)
-set_target_properties(_gafro_benchmark_timings _gafro_benchmark_bindings PROPERTIES
-  POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-pybind11_add_module(_gafro_benchmark MODULE NO_EXTRAS $<TARGET_OBJECTS:_gafro_benchmark_timings> $<TARGET_OBJECTS:_gafro_benchmark_bindings>)
-target_link_libraries(_gafro_benchmark PRIVATE gafro::io)
+# gafro._gafro_benchmark, built beside the module with the benchmarks (GAFRO_BUILD_BENCHMARKS, as run_benchmarks.sh
+# builds) and not installed, so that the shipped module holds no benchmark code and the test build does not compile
+# the Panda's timings once more. Its timings have the computations' flags, its glue the bindings' (below).
+set(GAFRO_PYTHON_BENCHMARK ${GAFRO_BUILD_BENCHMARKS})
+set(GAFRO_PYTHON_COMPUTATION_TARGETS _gafro_models)
+set(GAFRO_PYTHON_GLUE_TARGETS _gafro_bindings)
+if(GAFRO_PYTHON_BENCHMARK)
+  add_library(_gafro_benchmark_timings OBJECT src/benchmark_timings.cpp)
+  target_link_libraries(_gafro_benchmark_timings PRIVATE gafro::io)
+  add_library(_gafro_benchmark_bindings OBJECT src/benchmark_module.cpp)
+  target_link_libraries(_gafro_benchmark_bindings PRIVATE pybind11::module gafro::io)
+  set_target_properties(_gafro_benchmark_timings _gafro_benchmark_bindings PROPERTIES
+    POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  pybind11_add_module(_gafro_benchmark MODULE NO_EXTRAS $<TARGET_OBJECTS:_gafro_benchmark_timings> $<TARGET_OBJECTS:_gafro_benchmark_bindings>)
+  target_link_libraries(_gafro_benchmark PRIVATE gafro::io)
+  list(APPEND GAFRO_PYTHON_COMPUTATION_TARGETS _gafro_benchmark_timings)
+  list(APPEND GAFRO_PYTHON_GLUE_TARGETS _gafro_benchmark_bindings)
+endif()
 
 # Flags. The computations (manipulators, inverse kinematics) have the build type's flags, and -O3 -DNDEBUG when no build
 # type is chosen (a plain `cmake -S gafro -B build`). The binding units hold glue code, where size matters more than
 # speed: -Os except in Debug builds (pybind11's OPT_SIZE). The benchmark's timings are computations, its module glue.
 # The flags are recorded for the benchmark (gafro._gafro_benchmark.flags).
-set(GAFRO_PYTHON_COMPUTATION_TARGETS _gafro_models _gafro_benchmark_timings)
-set(GAFRO_PYTHON_GLUE_TARGETS _gafro_bindings _gafro_benchmark_bindings)
 get_property(GAFRO_PYTHON_MULTI_CONFIG GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GAFRO_PYTHON_BUILD_TYPE)
 if(NOT GAFRO_PYTHON_MULTI_CONFIG AND NOT CMAKE_BUILD_TYPE)
@@ -98,11 +104,15 @@ string(STRIP "${GAFRO_PYTHON_GLUE_FLAGS}" GAFRO_PYTHON_GLUE_FLAGS)
 set(GAFRO_PYTHON_FLAG_TEXT "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}; computations: ${GAFRO_PYTHON_MODEL_FLAGS}; bindings: ${GAFRO_PYTHON_GLUE_FLAGS}")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/generated/gafro_python_flags.hpp"
   "// Written at configure time: the flags the module was built with.\n#define GAFRO_PYTHON_FLAGS \"${GAFRO_PYTHON_FLAG_TEXT}\"\n")
-target_include_directories(_gafro_benchmark_bindings PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+if(GAFRO_PYTHON_BENCHMARK)
+  target_include_directories(_gafro_benchmark_bindings PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+endif()
 string(TOUPPER "${CMAKE_BUILD_TYPE}" GAFRO_PYTHON_BUILD_TYPE_UPPER)
 if(NOT GAFRO_PYTHON_BUILD_TYPE_UPPER MATCHES "DEBUG|RELWITHDEBINFO")
   pybind11_strip(_gafro)
-  pybind11_strip(_gafro_benchmark)
+  if(GAFRO_PYTHON_BENCHMARK)
+    pybind11_strip(_gafro_benchmark)
+  endif()
 endif()
 
 # Where the package directory is built and installed.
@@ -115,7 +125,10 @@ else()
     "Where `cmake --install` puts the Python package gafro, relative to the prefix")
 endif()
 set(GAFRO_PYTHON_PACKAGE_DIR "${GAFRO_PYTHON_PATH}/gafro")
-set_target_properties(_gafro _gafro_benchmark PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${GAFRO_PYTHON_PACKAGE_DIR}")
+set_target_properties(_gafro PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${GAFRO_PYTHON_PACKAGE_DIR}")
+if(GAFRO_PYTHON_BENCHMARK)
+  set_target_properties(_gafro_benchmark PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${GAFRO_PYTHON_PACKAGE_DIR}")
+endif()
 configure_file(gafro/__init__.py "${GAFRO_PYTHON_PACKAGE_DIR}/__init__.py" COPYONLY)
 
 # Installed, the package finds the installed robot files relative to itself.
@@ -130,8 +143,14 @@ install(FILES gafro/__init__.py "${CMAKE_CURRENT_BINARY_DIR}/installation/_insta
 
 # The pytest suite, a CTest test in both builds; it runs the module just built (and fails when it cannot import it).
 if(GAFRO_BUILD_TESTS AND (NOT GAFRO_CATKIN OR CATKIN_ENABLE_TESTING))
+  if(GAFRO_PYTHON_BENCHMARK)
+    set(GAFRO_PYTHON_BENCHMARK_BUILT 1)
+  else()
+    set(GAFRO_PYTHON_BENCHMARK_BUILT 0)
+  endif()
   set(GAFRO_PYTHON_TEST_ENVIRONMENT
-    "PYTHONPATH=${GAFRO_PYTHON_PATH}" "PYTHONDONTWRITEBYTECODE=1" "GAFRO_PYTHON_MODULE_DIRECTORY=${GAFRO_PYTHON_PACKAGE_DIR}")
+    "PYTHONPATH=${GAFRO_PYTHON_PATH}" "PYTHONDONTWRITEBYTECODE=1" "GAFRO_PYTHON_MODULE_DIRECTORY=${GAFRO_PYTHON_PACKAGE_DIR}"
+    "GAFRO_PYTHON_BENCHMARK_BUILT=${GAFRO_PYTHON_BENCHMARK_BUILT}")
   # A module built with AddressSanitizer (scripts/run_sanitizers.sh) loads into the uninstrumented interpreter only
   # with the sanitizer's runtime preloaded, and libstdc++ with it (the runtime finds the C++ exceptions' entry points
   # there); the interpreter's own allocations at exit are no leaks of the module.

@@ -19,7 +19,7 @@ import gafro
 try:
     from gafro import _gafro_benchmark
 except ImportError as error:  # an installed module: the benchmark's C++ timings stay in the build tree
-    raise SystemExit(f"gafro._gafro_benchmark is built beside the module in the build tree (PYTHONPATH=<build>/python): {error}")
+    raise SystemExit(f"gafro._gafro_benchmark is built beside the module with the benchmarks (GAFRO_BUILD_BENCHMARKS=ON, as scripts/run_benchmarks.sh builds; PYTHONPATH=<build>/python): {error}")
 
 # The numpy implementations are the test suite's references (forward kinematics and RNEA with 4x4 matrices).
 sys.dont_write_bytecode = True

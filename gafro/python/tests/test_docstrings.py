@@ -166,8 +166,8 @@ def test_the_deprecated_names_say_what_replaces_them():
 
 
 def test_the_benchmark_module_is_documented():
-    # Built beside the module in the build tree (which CTest names); an installed module has none.
-    if os.environ.get("GAFRO_PYTHON_MODULE_DIRECTORY"):
+    # Built beside the module in a build with the benchmarks (CTest says so); an installed module has none.
+    if os.environ.get("GAFRO_PYTHON_BENCHMARK_BUILT") == "1":
         benchmark = importlib.import_module("gafro._gafro_benchmark")
     else:
         benchmark = pytest.importorskip("gafro._gafro_benchmark")
