@@ -28,7 +28,9 @@ log "standalone CMake package: install with --prefix, move the installation, fin
 rm -rf "$WORKSPACE/standalone"
 mkdir -p "$WORKSPACE/standalone"
 # The README's commands: configure with the default prefix, choose the prefix at install time.
-cmake -S "$REPO/gafro" -B "$WORKSPACE/standalone/gafro" -DGAFRO_BUILD_TESTS=OFF -DGAFRO_BUILD_PYTHON=OFF >/dev/null
+# The library is built unoptimised (build type None: no flags): this checks the installation, and the robot file
+# it loads reads as fast either way.
+cmake -S "$REPO/gafro" -B "$WORKSPACE/standalone/gafro" -DGAFRO_BUILD_TESTS=OFF -DGAFRO_BUILD_PYTHON=OFF -DCMAKE_BUILD_TYPE=None >/dev/null
 cmake --build "$WORKSPACE/standalone/gafro" -j"$JOBS" >/dev/null
 cmake --install "$WORKSPACE/standalone/gafro" --prefix "$WORKSPACE/standalone/installed" >/dev/null
 # A moved installation must still find its robot files.

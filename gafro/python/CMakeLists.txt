@@ -42,6 +42,13 @@ if(GAFRO_HAS_URDF)
   target_compile_definitions(_gafro_bindings PRIVATE GAFRO_PYTHON_HAS_URDF)
 endif()
 set_target_properties(_gafro_bindings PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+# The binding files are one area each for the reader; the compiler gets them as two units (the algebra's, the
+# robots'), one per core of a small machine: each unit pays pybind11's and gafro's templates once, not per file.
+set_target_properties(_gafro_bindings PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(src/module.cpp src/conversions.cpp src/errors.cpp src/algebra.cpp src/multivector_interface.cpp
+  src/primitives.cpp src/versors.cpp src/screws.cpp src/incidence.cpp PROPERTIES UNITY_GROUP algebra)
+set_source_files_properties(src/system_structure.cpp src/system_dynamics.cpp src/robot_files.cpp src/manipulator_class.cpp
+  src/manipulator_kinematics.cpp src/manipulator_dynamics.cpp src/optimization.cpp PROPERTIES UNITY_GROUP robots)
 # The headers of pybind11 and gafro are parsed once for all binding units.
 target_precompile_headers(_gafro_bindings PRIVATE <pybind11/eigen.h> <pybind11/numpy.h> <pybind11/pybind11.h> <pybind11/stl.h> <gafro/optimization.hpp>)
 
