@@ -50,8 +50,8 @@ namespace gafro_ros
         template <class Message>
         Vector3 finiteVector(const Message &v, const char *field)
         {
-            Vector3 x;
-            tf2::fromMsg(v, x);
+            // Constructed from the fields, not through tf2::fromMsg: the benchmark measured that twice as slow here.
+            const Vector3 x(v.x, v.y, v.z);
             if (!x.allFinite())
             {
                 invalid(std::string(field) + ": expected finite coordinates, got (" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " +
@@ -210,8 +210,7 @@ namespace gafro_ros
         // The points x with normal . x = distance, for a normal of any non-zero length: the same plane as
         // (normal, distance) / |normal| (the length computed without under- or overflow).
         const Vector3 n = unitVector(message.normal, "gafro_msgs/Plane.normal");
-        Vector3 raw;
-        tf2::fromMsg(message.normal, raw);
+        const Vector3 raw(message.normal.x, message.normal.y, message.normal.z);
         const double largest = raw.cwiseAbs().maxCoeff();
         const double distance = finite(message.distance, "gafro_msgs/Plane.distance") / largest / (raw / largest).norm();
         if (!std::isfinite(distance))
