@@ -38,6 +38,14 @@ IDENTIFIER = re.compile(r"[A-Za-z_]\w*")
 RAW_STRING_START = re.compile(r'(?:u8|[uUL])?R"([^()\\\s]{0,16})\(')
 
 
+def quoted_end(text, i, quote):
+    """The index after the literal that opens with `quote` at text[i] (escapes skipped; a line end closes it)."""
+    n, j = len(text), i + 1
+    while j < n and text[j] != quote and text[j] != "\n":
+        j += 2 if text[j] == "\\" else 1
+    return min(j + 1, n)
+
+
 def strip_literals_and_comments(text):
     """The source with comments, string, character and raw string literals blanked (newlines kept)."""
     out = []
@@ -62,10 +70,7 @@ def strip_literals_and_comments(text):
                 out.append(re.sub(r"[^\n]", " ", text[i:j]))
                 i = j
             elif c == '"':
-                j = i + 1
-                while j < n and text[j] != '"' and text[j] != "\n":
-                    j += 2 if text[j] == "\\" else 1
-                j = min(j + 1, n)
+                j = quoted_end(text, i, '"')
                 out.append(" " * (j - i))
                 i = j
             else:
@@ -80,10 +85,7 @@ def strip_literals_and_comments(text):
                 out.append(c)
                 i += 1
                 continue
-            j = i + 1
-            while j < n and text[j] != "'" and text[j] != "\n":
-                j += 2 if text[j] == "\\" else 1
-            j = min(j + 1, n)
+            j = quoted_end(text, i, "'")
             out.append(" " * (j - i))
             i = j
         else:

@@ -30,6 +30,11 @@ function(gafro_add_benchmark name)
 endfunction()
 
 gafro_add_benchmark(gafro_benchmark_algebra SOURCES algebra_benchmark.cpp LIBRARIES benchmark::benchmark)
+# The hand-written small solvers (the inverse kinematics' Cholesky, the multivector inverse's elimination) beside
+# Eigen's on the same systems.
+if(GAFRO_HAS_YAML)
+  gafro_add_benchmark(gafro_benchmark_linear_solve SOURCES linear_solve_benchmark.cpp LIBRARIES benchmark::benchmark)
+endif()
 
 # The robot benchmark beside Orocos KDL and MuJoCo. The peers' translation unit is built once with -O3 and no
 # architecture flag (Debian's prebuilt KDL crashes in its destructors when Eigen's alignment differs); only plain

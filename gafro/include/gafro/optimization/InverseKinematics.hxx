@@ -32,7 +32,8 @@ namespace gafro
         /// positive. Fixed-size loops that the compiler unrolls, the rows of L read along their storage (a is
         /// symmetric: L(i, k) is kept in a(k, i)), no square root and one division per pivot, whose reciprocal
         /// the solves multiply by: the dependency chains of these small systems, not their arithmetic, set
-        /// their time.
+        /// their time. Written out because it is measured faster than Eigen's on the Panda's systems
+        /// (gafro/benchmark/linear_solve_benchmark.cpp: 146-151 ns, Eigen's LLT 174-185 ns, LDLT 196-208 ns).
         template <class T, int N>
         struct CholeskyWorkspace
         {

@@ -217,6 +217,9 @@ namespace gafro
         [[nodiscard]] Vector expandRates(const Vector &dq) const;
         [[nodiscard]] Vector reduceForces(const Vector &tau_all) const;
         void requireFinalized(const char *what) const;
+        /// The joint named `joint`, to be changed by `call` (the system is no longer finalized); SystemError naming the
+        /// nearest joints when there is none.
+        Joint<T> &jointToEdit(const std::string &joint, const char *call);
         void checkSize(const Vector &v, const char *what, const char *argument) const;
         [[nodiscard]] detail::BodyArray<detail::Vector6<T>, Eigen::Dynamic> externalForces(const std::map<std::string, Wrench<T>> &wrenches) const;
 

@@ -86,25 +86,26 @@ namespace gafro
     }
 
     template <class T>
-    void System<T>::setJointParent(const std::string &joint, const std::string &link)
+    Joint<T> &System<T>::jointToEdit(const std::string &joint, const char *call)
     {
         if (!joint_index_.count(joint))
         {
-            throw SystemError("System::setJointParent: " + unknownNameMessage("joint", "joints", joint, detail::namesOf(joints_)));
+            throw SystemError(std::string(call) + ": " + unknownNameMessage("joint", "joints", joint, detail::namesOf(joints_)));
         }
-        joints_[joint_index_.at(joint)].setParentLink(link);
         finalized_ = false;
+        return joints_[joint_index_.at(joint)];
+    }
+
+    template <class T>
+    void System<T>::setJointParent(const std::string &joint, const std::string &link)
+    {
+        jointToEdit(joint, "System::setJointParent").setParentLink(link);
     }
 
     template <class T>
     void System<T>::setJointChild(const std::string &joint, const std::string &link)
     {
-        if (!joint_index_.count(joint))
-        {
-            throw SystemError("System::setJointChild: " + unknownNameMessage("joint", "joints", joint, detail::namesOf(joints_)));
-        }
-        joints_[joint_index_.at(joint)].setChildLink(link);
-        finalized_ = false;
+        jointToEdit(joint, "System::setJointChild").setChildLink(link);
     }
 
     template <class T>
