@@ -33,8 +33,8 @@ namespace
     {
         std::mt19937 rng(5);
         std::normal_distribution<double> normal;
-        const gafro::Motor<double> m = gafro::Motor<double>::exp(gafro::Motor<double>::Generator(normal(rng), normal(rng), normal(rng), normal(rng),
-                                                                                                 normal(rng), normal(rng)));
+        const gafro::Motor<double> m = gafro::Motor<double>::exp(
+          gafro::Motor<double>::Generator(normal(rng), normal(rng), normal(rng), normal(rng), normal(rng), normal(rng)));
         Matrix32 a;
         for (int j = 0; j < 32; ++j)
         {
