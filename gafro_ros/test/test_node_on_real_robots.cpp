@@ -128,6 +128,19 @@ TEST(NodeOnRealRobots, SolvesEachChainCheckedByKdl)
         std::mt19937 rng(17);
         int solved = 0;
         const int trials = 50;
+        // A call that fails in transport (seen rarely while another rostest starts beside this one: the node reported
+        // "Buffer Overrun" deserializing a request) is repeated once and counted; a second failure, or more than one
+        // per robot, fails the test.
+        int transport_failures = 0;
+        const auto call = [&transport_failures](ros::ServiceClient &client, auto &srv) {
+            if (client.call(srv))
+            {
+                return true;
+            }
+            ++transport_failures;
+            ros::Duration(0.1).sleep();
+            return client.call(srv);
+        };
         for (int k = 0; k < trials; ++k)
         {
             const Eigen::Isometry3d target = oracle.pose(oracle.random(rng));
@@ -136,7 +149,7 @@ TEST(NodeOnRealRobots, SolvesEachChainCheckedByKdl)
                 gafro_msgs::SolveInverseKinematics srv;
                 srv.request.target.header.frame_id = robot.base_link;
                 srv.request.target.pose = gafro_ros_test::poseMsg(target);
-                ASSERT_TRUE(pose.call(srv));
+                ASSERT_TRUE(call(pose, srv));
                 if (srv.response.success)
                 {
                     ++solved;
@@ -153,7 +166,7 @@ TEST(NodeOnRealRobots, SolvesEachChainCheckedByKdl)
                 point.position.z = target.translation().z();
                 srv.request.target.primitives.points.push_back(point);
                 srv.request.tool.points.emplace_back();  // the tip frame's origin
-                ASSERT_TRUE(primitive.call(srv));
+                ASSERT_TRUE(call(primitive, srv));
                 if (srv.response.success)
                 {
                     ++solved;
@@ -162,6 +175,7 @@ TEST(NodeOnRealRobots, SolvesEachChainCheckedByKdl)
             }
         }
         EXPECT_GE(solved, trials - 1) << "of " << trials << " reachable targets";
+        EXPECT_LE(transport_failures, 1) << "service calls that failed in transport";
         // The last solution's state: every moving joint of the robot, finite.
         for (int wait = 0; wait < 100 && (!published || published->name.size() != robot.moving_joints); ++wait)
         {
