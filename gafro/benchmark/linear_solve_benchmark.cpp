@@ -1,8 +1,8 @@
 // gafro's small linear solves beside Eigen's on the same systems, so that a hand-written one keeps its place only
 // while it is measured faster: the inverse kinematics' root-free Cholesky (7 x 7 damped Gauss-Newton systems of the
-// Panda) against Eigen's LLT and LDLT; the multivector inverse's solve (32 x 32 left-multiplication matrices), which
-// is Eigen's PartialPivLU with a relative pivot test (measured faster than the elimination written out that it
-// replaced), against PartialPivLU alone (which reports no singular pivot) and FullPivLU (which does).
+// Panda) against Eigen's LLT and LDLT; the multivector inverse's elimination with a relative pivot test (32 x 32
+// left-multiplication matrices) against PartialPivLU (which reports no singular pivot; faster, kept out of the
+// headers for its compile time, see Multivector.hxx) and FullPivLU (which does).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>

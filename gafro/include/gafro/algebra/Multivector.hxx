@@ -1,7 +1,5 @@
 #pragma once
 
-#include <Eigen/LU>
-
 #include <algorithm>
 #include <cmath>
 #include <gafro/algebra/Expressions.hpp>
@@ -36,11 +34,12 @@ namespace gafro
 
     namespace detail
     {
-        /// Solves A x = b (x holds b on entry) with Eigen's LU of partial pivoting, which gafro/benchmark's
-        /// linear_solve_benchmark measured faster on the inverse's 32 x 32 systems than elimination written out (3.9 vs
-        /// 5.8 us); false when a pivot is zero relative to A's largest entry, which PartialPivLU does not report itself.
+        /// Solves A x = b by Gaussian elimination with partial pivoting; false when a pivot is (relatively) zero.
+        /// Written out although Eigen's PartialPivLU with the same pivot test measured faster on the inverse's 32 x 32
+        /// systems (gafro/benchmark/linear_solve_benchmark.cpp: 4.4 vs 5.8 us): instantiated in every unit that inverts
+        /// a multivector, Eigen's LU added 45 s to the test build on two cores, and the inverse is no hot path.
         template <class T, int n>
-        bool solveLinear(const Eigen::Matrix<T, n, n> &a, Eigen::Matrix<T, n, 1> &x, typename ScalarTraits<T>::Real relative_tolerance)
+        bool solveLinear(Eigen::Matrix<T, n, n> a, Eigen::Matrix<T, n, 1> &x, typename ScalarTraits<T>::Real relative_tolerance)
         {
             using std::abs;
             using Real = typename ScalarTraits<T>::Real;
@@ -56,15 +55,41 @@ namespace gafro
             {
                 return false;
             }
-            const Eigen::PartialPivLU<Eigen::Matrix<T, n, n>> lu(a);
             for (int k = 0; k < n; ++k)
             {
-                if (!(Real(abs(valueOf(lu.matrixLU()(k, k)))) > relative_tolerance * scale))
+                int pivot = k;
+                for (int i = k + 1; i < n; ++i)
+                {
+                    if (abs(valueOf(a(i, k))) > abs(valueOf(a(pivot, k))))
+                    {
+                        pivot = i;
+                    }
+                }
+                if (abs(valueOf(a(pivot, k))) <= relative_tolerance * scale)
                 {
                     return false;
                 }
+                a.row(k).swap(a.row(pivot));
+                std::swap(x(k), x(pivot));
+                for (int i = k + 1; i < n; ++i)
+                {
+                    const T f = a(i, k) / a(k, k);
+                    for (int j = k; j < n; ++j)
+                    {
+                        a(i, j) -= f * a(k, j);
+                    }
+                    x(i) -= f * x(k);
+                }
             }
-            x = lu.solve(x).eval();
+            for (int k = n - 1; k >= 0; --k)
+            {
+                T s = x(k);
+                for (int j = k + 1; j < n; ++j)
+                {
+                    s -= a(k, j) * x(j);
+                }
+                x(k) = s / a(k, k);
+            }
             return true;
         }
 
