@@ -32,15 +32,14 @@ target_compile_definitions(gafro INTERFACE
 target_compile_features(gafro INTERFACE cxx_std_20)
 
 # Robot files: gafro::io, a compiled library (static, position-independent, so that it links into executables,
-# shared libraries and the Python module alike) holding the YAML reader and writer (yaml-cpp) and, where urdfdom and
-# tinyxml2 are found, the URDF reader. loadSystem, toRobotFile, FrankaEmikaRobot and UR5 need it; the algebra, the
+# shared libraries and the Python module alike) holding the YAML reader and writer (yaml-cpp) and, where tinyxml2 is
+# found, the URDF reader (its own element readers on one tinyxml2 document). loadSystem, toRobotFile, FrankaEmikaRobot and UR5 need it; the algebra, the
 # systems built in code and the algorithms (gafro::gafro) need neither yaml-cpp nor XML. gafro::urdf, kept for the
 # projects that name it, is gafro::io with its URDF reader.
 find_package(yaml-cpp QUIET)
-find_package(urdfdom QUIET)
 find_package(tinyxml2 QUIET)
 set(GAFRO_HAS_YAML ${yaml-cpp_FOUND})
-if(GAFRO_HAS_YAML AND urdfdom_FOUND AND tinyxml2_FOUND)
+if(GAFRO_HAS_YAML AND tinyxml2_FOUND)
   set(GAFRO_HAS_URDF ON)
 else()
   set(GAFRO_HAS_URDF OFF)
@@ -60,19 +59,26 @@ else()
   message(STATUS "gafro: yaml-cpp not found (libyaml-cpp-dev), gafro::io (robot files, FrankaEmikaRobot, UR5) not built")
 endif()
 if(GAFRO_HAS_URDF)
-  target_link_libraries(gafro_io PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
+  target_link_libraries(gafro_io PRIVATE tinyxml2::tinyxml2)
   add_library(gafro_urdf INTERFACE)
   add_library(gafro::urdf ALIAS gafro_urdf)
   set_target_properties(gafro_urdf PROPERTIES EXPORT_NAME urdf)
   target_link_libraries(gafro_urdf INTERFACE gafro_io)
-  message(STATUS "gafro: urdfdom and tinyxml2 found, gafro::io reads URDF (gafro::urdf)")
+  message(STATUS "gafro: tinyxml2 found, gafro::io reads URDF (gafro::urdf)")
 else()
-  message(STATUS "gafro: urdfdom or tinyxml2 not found (liburdfdom-dev, libtinyxml2-dev), gafro::io without its URDF reader")
+  message(STATUS "gafro: tinyxml2 not found (libtinyxml2-dev), gafro::io without its URDF reader")
 endif()
 
 if(GAFRO_CATKIN)
   if(GAFRO_HAS_YAML)
-    catkin_package(INCLUDE_DIRS include LIBRARIES gafro_io DEPENDS EIGEN3)
+    # gafro_io is static: a catkin package built against this one links what it links, by absolute path.
+    find_library(GAFRO_YAML_CPP_LIBRARY NAMES yaml-cpp REQUIRED)
+    set(GAFRO_CATKIN_LIBRARIES gafro_io ${GAFRO_YAML_CPP_LIBRARY})
+    if(GAFRO_HAS_URDF)
+      find_library(GAFRO_TINYXML2_LIBRARY NAMES tinyxml2 REQUIRED)
+      list(APPEND GAFRO_CATKIN_LIBRARIES ${GAFRO_TINYXML2_LIBRARY})
+    endif()
+    catkin_package(INCLUDE_DIRS include LIBRARIES ${GAFRO_CATKIN_LIBRARIES} DEPENDS EIGEN3)
   else()
     catkin_package(INCLUDE_DIRS include DEPENDS EIGEN3)
   endif()
@@ -98,7 +104,7 @@ if(GAFRO_HAS_YAML)
   set(GAFRO_PC_LIBS "-L\${libdir} -lgafro_io")
   set(GAFRO_PC_REQUIRES "yaml-cpp")
   if(GAFRO_HAS_URDF)
-    set(GAFRO_PC_REQUIRES "yaml-cpp urdfdom tinyxml2")
+    set(GAFRO_PC_REQUIRES "yaml-cpp tinyxml2")
   endif()
 endif()
 configure_file(cmake/gafro.pc.in ${CMAKE_CURRENT_BINARY_DIR}/gafro.pc @ONLY)

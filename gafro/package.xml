@@ -9,7 +9,6 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
-  <depend>urdfdom</depend>
   <depend>tinyxml2</depend>
   <!-- the Python module gafro (built when pybind11 is found) -->
   <build_depend>pybind11-dev</build_depend>
@@ -18,6 +17,8 @@
   <test_depend>gtest</test_depend>
   <test_depend>orocos_kdl</test_depend>
   <test_depend>kdl_parser</test_depend>
+  <!-- the independent URDF reader the tests compare gafro's with -->
+  <test_depend>urdfdom</test_depend>
   <test_depend>python3-pytest</test_depend>
 
   <export>

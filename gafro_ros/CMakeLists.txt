@@ -9,7 +9,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 find_package(catkin REQUIRED COMPONENTS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs visualization_msgs tf2 tf2_ros
   tf2_eigen interactive_markers)
 if(NOT TARGET gafro::urdf)
-  message(FATAL_ERROR "gafro_ros: gafro was built without its URDF loader (install liburdfdom-dev and libtinyxml2-dev)")
+  message(FATAL_ERROR "gafro_ros: gafro was built without its URDF loader (install libtinyxml2-dev)")
 endif()
 
 # gafro_ros is three libraries, each over the conversions: gafro_ros_conversions (messages, tf2, joint states, robots

@@ -25,7 +25,7 @@ cmake --build "$BUILD" -j"$JOBS" --target $(printf 'fuzz_%s ' "${targets[@]}") >
 python3 "$REPO/fuzz/make_seeds.py"
 
 export ASAN_OPTIONS="detect_leaks=1:allocator_may_return_null=1"
-# Leaks inside libraries that are not ours (urdfdom's partial model of a file it refuses): scripts/sanitizers.supp.
+# Leaks inside libraries that are not ours: scripts/sanitizers.supp.
 export LSAN_OPTIONS="suppressions=$REPO/scripts/sanitizers.supp"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 run_one() {  # target

@@ -87,7 +87,9 @@ if(GAFRO_HAS_YAML)
     if(GAFRO_HAS_URDF)
       gafro_add_robot_gtest(gafro_test_urdf test_urdf.cpp)
       target_include_directories(gafro_test_urdf PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS})
-      target_link_libraries(gafro_test_urdf ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
+      # urdfdom (what robot_state_publisher and kdl_parser read URDF with) is the independent reader it is compared with.
+      find_package(urdfdom REQUIRED)
+      target_link_libraries(gafro_test_urdf ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES} urdfdom::urdfdom_model)
       target_compile_definitions(gafro_test_urdf PRIVATE GAFRO_TEST_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}"
                                                      GAFRO_FUZZ_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}/../../fuzz")
       # The real vendors' files of robots/real (SOURCES.md) and edge cases of real files against KDL's tree.

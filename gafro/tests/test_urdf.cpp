@@ -338,3 +338,245 @@ TEST(UrdfLoader, SrdfGroupStatesAreNamedConfigurations)
     EXPECT_EQ(error("<robot><group_state name=\"a\">").rfind("bad.srdf:1: not well-formed XML", 0), 0u);
     EXPECT_EQ(error("<model/>").rfind("bad.srdf:1: expected the root element <robot> of an SRDF, got <model>", 0), 0u);
 }
+
+// The reader against urdfdom (Debian's liburdfdom: the URDF reader of robot_state_publisher, kdl_parser and rviz),
+// an independent reading of the same texts: the shipped and real vendors' files, the test arm, the malformed corpus
+// and the fuzz corpus. What urdfdom refuses gafro refuses; what urdfdom reads without a complaint gafro reads (or
+// refuses for a value a robot cannot have, never as "not valid URDF"), and what both read they read alike: names,
+// kinds, links, frames, axes, limits, mimics, inertias, visual shapes.
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+namespace
+{
+    /// What urdfdom reads of a text, and whether it complained while reading (it drops a broken <inertial> or
+    /// <visual> with an error message and returns the rest).
+    struct UrdfdomReading
+    {
+        urdf::ModelInterfaceSharedPtr model;
+        bool complained = false;
+    };
+
+    class ComplaintCounter : public console_bridge::OutputHandler
+    {
+      public:
+        void log(const std::string &, console_bridge::LogLevel level, const char *, int) override
+        {
+            complaints += level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR ? 1 : 0;
+        }
+        int complaints = 0;
+    };
+
+    UrdfdomReading readWithUrdfdom(const std::string &xml)
+    {
+        ComplaintCounter counter;
+        console_bridge::useOutputHandler(&counter);
+        UrdfdomReading reading;
+        try
+        {
+            reading.model = urdf::parseURDF(xml);
+        }
+        catch (const std::exception &)
+        {
+            reading.model.reset();
+        }
+        console_bridge::restorePreviousOutputHandler();
+        reading.complained = counter.complaints > 0;
+        return reading;
+    }
+
+    Eigen::Matrix3d rotationOf(const urdf::Rotation &r)
+    {
+        return Eigen::Quaterniond(r.w, r.x, r.y, r.z).normalized().toRotationMatrix();
+    }
+
+    void expectSamePose(const Motor<double> &m, const urdf::Pose &p, const std::string &what)
+    {
+        EXPECT_LT((m.getTranslation() - Eigen::Vector3d(p.position.x, p.position.y, p.position.z)).norm(), 1e-12) << what;
+        EXPECT_LT((m.getRotor().toRotationMatrix() - rotationOf(p.rotation)).cwiseAbs().maxCoeff(), 1e-12) << what;
+    }
+
+    void expectSameJoint(const Joint<double> &j, const urdf::Joint &u, const std::string &what)
+    {
+        static const std::map<int, JointType> kinds = { { urdf::Joint::FIXED, JointType::fixed },
+                                                        { urdf::Joint::REVOLUTE, JointType::revolute },
+                                                        { urdf::Joint::CONTINUOUS, JointType::continuous },
+                                                        { urdf::Joint::PRISMATIC, JointType::prismatic } };
+        ASSERT_TRUE(kinds.count(u.type)) << what;
+        EXPECT_EQ(j.getType(), kinds.at(u.type)) << what;
+        EXPECT_EQ(j.getParentLink(), u.parent_link_name) << what;
+        EXPECT_EQ(j.getChildLink(), u.child_link_name) << what;
+        expectSamePose(j.getFrame(), u.parent_to_joint_origin_transform, what + " origin");
+        if (!j.isMoving())
+        {
+            return;
+        }
+        const Eigen::Vector3d axis = Eigen::Vector3d(u.axis.x, u.axis.y, u.axis.z).normalized();
+        EXPECT_LT((j.getAxis() - axis).norm(), 1e-15) << what;
+        if (u.limits)
+        {
+            EXPECT_EQ(j.getLimits().velocity, u.limits->velocity) << what;
+            EXPECT_EQ(j.getLimits().effort, u.limits->effort) << what;
+            if (u.type != urdf::Joint::CONTINUOUS)
+            {
+                EXPECT_EQ(j.getLimits().lower, u.limits->lower) << what;
+                EXPECT_EQ(j.getLimits().upper, u.limits->upper) << what;
+            }
+        }
+        ASSERT_EQ(j.getMimic().has_value(), u.mimic != nullptr) << what;
+        if (u.mimic)
+        {
+            EXPECT_EQ(j.getMimic()->joint, u.mimic->joint_name) << what;
+            EXPECT_EQ(j.getMimic()->multiplier, u.mimic->multiplier) << what;
+            EXPECT_EQ(j.getMimic()->offset, u.mimic->offset) << what;
+        }
+    }
+
+    void expectSameLink(const Link<double> &l, const urdf::Link &u, const std::string &what)
+    {
+        if (u.inertial)
+        {
+            const urdf::Inertial &i = *u.inertial;
+            const Inertia<double> &inertia = l.getInertia();
+            EXPECT_EQ(inertia.mass(), i.mass) << what;
+            if (i.mass > 0)
+            {
+                // The tensor about the centre of mass in the link's axes: R I R^T, R the inertial origin's rotation.
+                Eigen::Matrix3d tensor;
+                tensor << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
+                const Eigen::Matrix3d r = rotationOf(i.origin.rotation);
+                const double scale = std::max(1.0, tensor.cwiseAbs().maxCoeff());
+                EXPECT_LT((inertia.tensorAboutCenterOfMass() - r * tensor * r.transpose()).cwiseAbs().maxCoeff(), 1e-12 * scale) << what;
+                EXPECT_LT((inertia.centerOfMass() - Eigen::Vector3d(i.origin.position.x, i.origin.position.y, i.origin.position.z)).norm(), 1e-12)
+                  << what;
+            }
+        }
+        std::vector<std::string> kinds;
+        for (const urdf::VisualSharedPtr &v : u.visual_array)
+        {
+            static const std::map<int, std::string> names = { { urdf::Geometry::BOX, "box" },
+                                                              { urdf::Geometry::CYLINDER, "cylinder" },
+                                                              { urdf::Geometry::SPHERE, "sphere" },
+                                                              { urdf::Geometry::MESH, "mesh" } };
+            kinds.push_back(names.at(v->geometry->type));
+        }
+        std::vector<std::string> gafro_kinds;
+        for (const LinkVisual<double> &v : l.getVisuals())
+        {
+            gafro_kinds.push_back(v.type);
+        }
+        EXPECT_EQ(gafro_kinds, kinds) << what;
+        for (std::size_t k = 0; k < std::min(kinds.size(), l.getVisuals().size()); ++k)
+        {
+            expectSamePose(l.getVisuals()[k].origin, u.visual_array[k]->origin, what + " visual " + std::to_string(k + 1));
+        }
+    }
+
+    /// The comparison of one text; returns what happened ("both read", "both refuse", ...) for the tally.
+    std::string compareWithUrdfdom(const std::string &xml, const std::string &what)
+    {
+        const UrdfdomReading reference = readWithUrdfdom(xml);
+        std::optional<System<double>> system;
+        std::string refusal;
+        try
+        {
+            system = loadSystemFromUrdfString<double>(xml, "x.urdf");
+        }
+        catch (const RobotFileError &e)
+        {
+            refusal = e.what();
+        }
+        if (!reference.model)
+        {
+            EXPECT_FALSE(system.has_value()) << what << ": urdfdom refuses it, gafro read it";
+            return "both refuse";
+        }
+        if (!system)
+        {
+            EXPECT_TRUE(reference.complained || refusal.find("not a valid URDF robot") == std::string::npos)
+              << what << ": urdfdom reads it without a complaint, gafro calls it not URDF: " << refusal;
+            return reference.complained ? "urdfdom drops a part, gafro refuses" : "gafro refuses a value";
+        }
+        if (reference.complained)
+        {
+            return "urdfdom drops a part, gafro reads it";
+        }
+        EXPECT_EQ(system->getName(), reference.model->getName()) << what;
+        EXPECT_EQ(system->getLinks().size(), reference.model->links_.size()) << what;
+        EXPECT_EQ(system->getJoints().size(), reference.model->joints_.size()) << what;
+        for (const auto &[name, joint] : reference.model->joints_)
+        {
+            EXPECT_TRUE(system->hasJoint(name)) << what << ": joint " << name;
+            if (system->hasJoint(name))
+            {
+                expectSameJoint(system->getJoint(name), *joint, what + ": joint '" + name + "'");
+            }
+        }
+        for (const auto &[name, link] : reference.model->links_)
+        {
+            EXPECT_TRUE(system->hasLink(name)) << what << ": link " << name;
+            if (system->hasLink(name))
+            {
+                expectSameLink(system->getLink(name), *link, what + ": link '" + name + "'");
+            }
+        }
+        return "both read";
+    }
+
+    std::string textOf(const std::filesystem::path &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    }
+}  // namespace
+
+TEST(UrdfAgainstUrdfdom, TheShippedAndRealFilesAreReadAlike)
+{
+    std::vector<std::filesystem::path> files = { test_arm, robotDirectory() + "/panda.urdf", robotDirectory() + "/ur5.urdf" };
+    for (const auto &entry : std::filesystem::directory_iterator(std::string(GAFRO_TEST_DIRECTORY) + "/robots/real"))
+    {
+        if (entry.path().extension() == ".urdf")
+        {
+            files.push_back(entry.path());
+        }
+    }
+    ASSERT_GE(files.size(), 8u);
+    for (const auto &file : files)
+    {
+        EXPECT_EQ(compareWithUrdfdom(textOf(file), file.filename().string()), "both read") << file;
+    }
+}
+
+TEST(UrdfAgainstUrdfdom, TheMalformedCorpusIsRefusedWhereUrdfdomRefusesIt)
+{
+    for (const MalformedCase &c : malformedCorpus())
+    {
+        compareWithUrdfdom(c.xml, c.what);
+    }
+}
+
+TEST(UrdfAgainstUrdfdom, TheFuzzCorpusIsReadAlike)
+{
+    const std::filesystem::path fuzz(GAFRO_FUZZ_DIRECTORY);
+    if (!std::filesystem::is_directory(fuzz))
+    {
+        GTEST_SKIP() << "no fuzz directory beside the package";
+    }
+    std::map<std::string, int> tally;
+    for (const auto &directory : { fuzz / "corpus" / "urdf_loader", fuzz / "regressions" / "urdf_loader" })
+    {
+        for (const auto &entry : std::filesystem::directory_iterator(directory))
+        {
+            if (entry.is_regular_file() && entry.path().filename().string()[0] != '.')
+            {
+                ++tally[compareWithUrdfdom(textOf(entry.path()), entry.path().filename().string())];
+            }
+        }
+    }
+    for (const auto &[outcome, count] : tally)
+    {
+        std::printf("[ URDFDOM  ] %d inputs: %s\n", count, outcome.c_str());
+    }
+    EXPECT_GT(tally["both read"], 10);
+    EXPECT_GT(tally["both refuse"], 10);
+}

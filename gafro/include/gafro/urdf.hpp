@@ -1,4 +1,4 @@
-// gafro's URDF loader (target gafro::urdf, built where urdfdom is found): System from URDF files and text.
+// gafro's URDF loader (target gafro::urdf, built where tinyxml2 is found): System from URDF files and text.
 #pragma once
 
 #include <gafro/robot.hpp>

@@ -1,82 +1,24 @@
-// The URDF reader of gafro::io (urdfdom and tinyxml2): the description's elements with their lines, then the
-// system urdfdom reads, checked as the YAML reader checks.
+// The URDF reader of gafro::io: one reading of the XML (tinyxml2), an element reader per part of the format
+// (origin, inertial, visual, limit, safety controller, mimic, joint, link), every problem at the line of the element
+// it is about.
 #include "RobotFileReader.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <console_bridge/console.h>
-#include <fstream>
 #include <gafro/robot/System.hxx>
 #include <gafro/robot/UrdfLoader.hpp>
 #include <map>
-#include <mutex>
-#include <sstream>
+#include <optional>
+#include <set>
+#include <string>
 #include <tinyxml2.h>
-#include <urdf_parser/urdf_parser.h>
 #include <vector>
 
 namespace gafro
 {
     namespace detail
     {
-        /// Collects what urdfdom reports through console_bridge while it parses, instead of printing it.
-        class UrdfMessageCollector : public console_bridge::OutputHandler
-        {
-          public:
-            /// console_bridge's handler is one per process: one collector at a time.
-            UrdfMessageCollector() : lock_(mutex())
-            {
-                console_bridge::useOutputHandler(this);
-            }
-            ~UrdfMessageCollector() override
-            {
-                console_bridge::restorePreviousOutputHandler();
-            }
-            UrdfMessageCollector(const UrdfMessageCollector &) = delete;
-            UrdfMessageCollector &operator=(const UrdfMessageCollector &) = delete;
-
-            void log(const std::string &text, console_bridge::LogLevel level, const char *, int) override
-            {
-                if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
-                {
-                    errors_ += (errors_.empty() ? "" : "; ") + text;
-                }
-            }
-            const std::string &errors() const
-            {
-                return errors_;
-            }
-
-          private:
-            static std::mutex &mutex()
-            {
-                static std::mutex m;
-                return m;
-            }
-            std::lock_guard<std::mutex> lock_;
-            std::string errors_;
-        };
-
-        /// The elements of a URDF document in document order, with their lines, read with tinyxml2 before
-        /// urdfdom sees the text: urdfdom neither reports lines nor keeps the order of links and joints.
-        struct UrdfOutline
-        {
-            int robot_line = 1;
-            std::vector<std::pair<std::string, int>> links, joints;
-            std::map<std::string, int> line;  // "link 'x'", "joint 'x'", and their parts "joint 'x'/limit", "link 'x'/inertial/mass" -> line
-
-            /// The line of `element` ("joint 'x'") or of its part `path` ("limit", "inertial/mass") when the
-            /// document has it, else of the element, else of <robot>.
-            int lineOf(const std::string &element, const std::string &path = "") const
-            {
-                if (const auto part = line.find(element + "/" + path); !path.empty() && part != line.end())
-                {
-                    return part->second;
-                }
-                const auto whole = line.find(element);
-                return whole != line.end() ? whole->second : robot_line;
-            }
-        };
+        using XmlElement = tinyxml2::XMLElement;
 
         [[noreturn]] inline void failUrdf(const std::string &source, int line, const std::string &message)
         {
@@ -85,12 +27,12 @@ namespace gafro
 
         /// Unexpanded xacro is an error at its element: elements or attributes in the xacro namespace, or ${...}
         /// expressions.
-        inline void refuseXacro(const tinyxml2::XMLElement *robot, const std::string &source)
+        inline void refuseXacro(const XmlElement *robot, const std::string &source)
         {
-            std::vector<const tinyxml2::XMLElement *> stack = { robot };
+            std::vector<const XmlElement *> stack = { robot };
             while (!stack.empty())
             {
-                const tinyxml2::XMLElement *e = stack.back();
+                const XmlElement *e = stack.back();
                 stack.pop_back();
                 const std::string name = e->Name();
                 bool xacro = name.rfind("xacro:", 0) == 0;
@@ -105,146 +47,143 @@ namespace gafro
                     failUrdf(source, e->GetLineNum(),
                              "<" + name + "> is xacro, not URDF: expand the file first (xacro robot.urdf.xacro > robot.urdf)");
                 }
-                for (const tinyxml2::XMLElement *c = e->LastChildElement(); c != nullptr; c = c->PreviousSiblingElement())
+                for (const XmlElement *c = e->LastChildElement(); c != nullptr; c = c->PreviousSiblingElement())
                 {
                     stack.push_back(c);
                 }
             }
         }
 
-        inline UrdfOutline outlineUrdf(const std::string &xml, const std::string &source)
+        /// UTF-8 of a character reference (&#233; &#xE9;); false for a code point XML does not allow.
+        inline bool appendCodePoint(unsigned long c, std::string &out)
         {
-            tinyxml2::XMLDocument document;
-            if (document.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+            if (c == 0 || c > 0x10FFFF || (c >= 0xD800 && c <= 0xDFFF))
             {
-                failUrdf(source, document.ErrorLineNum(), std::string("not well-formed XML: ") + document.ErrorStr());
+                return false;
             }
-            const tinyxml2::XMLElement *robot = document.RootElement();
-            if (robot == nullptr || std::string(robot->Name()) != "robot")
+            if (c < 0x80)
             {
-                failUrdf(source, robot ? robot->GetLineNum() : 0,
-                         std::string("expected the root element <robot>, got <") + (robot ? robot->Name() : "") + ">");
+                out += static_cast<char>(c);
             }
-            UrdfOutline outline;
-            outline.robot_line = robot->GetLineNum();
-            refuseXacro(robot, source);
-            for (const tinyxml2::XMLElement *e = robot->FirstChildElement(); e != nullptr; e = e->NextSiblingElement())
+            else if (c < 0x800)
             {
-                const std::string kind = e->Name();
-                if (kind != "link" && kind != "joint")
+                out += static_cast<char>(0xC0 | (c >> 6));
+                out += static_cast<char>(0x80 | (c & 0x3F));
+            }
+            else if (c < 0x10000)
+            {
+                out += static_cast<char>(0xE0 | (c >> 12));
+                out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+                out += static_cast<char>(0x80 | (c & 0x3F));
+            }
+            else
+            {
+                out += static_cast<char>(0xF0 | (c >> 18));
+                out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
+                out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
+                out += static_cast<char>(0x80 | (c & 0x3F));
+            }
+            return true;
+        }
+
+        /// An attribute's text as XML means it: the five named entities and character references replaced. The
+        /// document is parsed without entity processing because tinyxml2 keeps a bare '&' as it stands, which
+        /// XML forbids and other URDF readers read differently: nullopt for such a value.
+        inline std::optional<std::string> decodeXmlText(const std::string &raw)
+        {
+            static const std::pair<const char *, char> named[] = { { "amp", '&' }, { "lt", '<' }, { "gt", '>' }, { "quot", '"' }, { "apos", '\'' } };
+            std::string out;
+            out.reserve(raw.size());
+            for (std::size_t i = 0; i < raw.size(); ++i)
+            {
+                if (raw[i] != '&')
                 {
+                    out += raw[i];
                     continue;
                 }
-                const char *name = e->Attribute("name");
-                if (name == nullptr || std::string(name).empty())
+                const std::size_t end = raw.find(';', i);
+                if (end == std::string::npos || end == i + 1)
                 {
-                    failUrdf(source, e->GetLineNum(), "<" + kind + "> without a name");
+                    return std::nullopt;
                 }
-                const std::string key = kind + " '" + name + "'";
-                if (outline.line.count(key) != 0)
+                const std::string entity = raw.substr(i + 1, end - i - 1);
+                bool known = false;
+                for (const auto &[name, c] : named)
                 {
-                    failUrdf(source, e->GetLineNum(), key + " is defined twice (first at line " + std::to_string(outline.line[key]) + ")");
-                }
-                outline.line[key] = e->GetLineNum();
-                (kind == "link" ? outline.links : outline.joints).emplace_back(name, e->GetLineNum());
-                // The lines of the parts that values are read from (the first of each, as urdfdom reads it;
-                // visuals numbered from 1 in order).
-                int visual = 0;
-                for (const tinyxml2::XMLElement *c = e->FirstChildElement(); c != nullptr; c = c->NextSiblingElement())
-                {
-                    const std::string part = std::string(c->Name()) == "visual" ? "visual" + std::to_string(++visual) : c->Name();
-                    outline.line.emplace(key + "/" + part, c->GetLineNum());
-                    for (const tinyxml2::XMLElement *g = c->FirstChildElement(); g != nullptr; g = g->NextSiblingElement())
+                    if (entity == name)
                     {
-                        outline.line.emplace(key + "/" + part + "/" + g->Name(), g->GetLineNum());
+                        out += c;
+                        known = true;
                     }
                 }
-                if (kind == "joint")
+                if (!known && entity.size() > 1 && entity[0] == '#')
                 {
-                    const char *type = e->Attribute("type");
-                    const std::string t = type ? type : "";
-                    if (t == "floating" || t == "planar")
-                    {
-                        failUrdf(source, e->GetLineNum(),
-                                 key + ": " + t + " joints are not supported (gafro models fixed, revolute, continuous and prismatic joints)");
-                    }
+                    const bool hex = entity[1] == 'x';
+                    const std::string digits = entity.substr(hex ? 2 : 1);
+                    const bool valid = !digits.empty() && digits.size() <= 8 &&
+                                       digits.find_first_not_of(hex ? "0123456789abcdefABCDEF" : "0123456789") == std::string::npos;
+                    known = valid && appendCodePoint(std::stoul(digits, nullptr, hex ? 16 : 10), out);
                 }
+                if (!known)
+                {
+                    return std::nullopt;
+                }
+                i = end;
             }
-            return outline;
+            return out;
         }
 
         template <class T>
-        Motor<T> motorFromUrdf(const urdf::Pose &pose)
+        Motor<T> motorFromPose(const Eigen::Vector3d &xyz, const Eigen::Vector3d &rpy)
         {
-            Eigen::Quaterniond q(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z);
-            q.normalize();
+            // URDF's roll, pitch, yaw: about the fixed x, y, z axes in that order.
+            const Eigen::Quaterniond q = Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                                         Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX());
             const Eigen::Quaternion<T> qt(T(q.w()), T(q.x()), T(q.y()), T(q.z()));
-            return Motor<T>(Translator<T>(Eigen::Matrix<T, 3, 1>(T(pose.position.x), T(pose.position.y), T(pose.position.z))), Rotor<T>(qt));
-        }
-
-        template <class T>
-        LinkVisual<T> visualFromUrdf(const urdf::Visual &visual)
-        {
-            LinkVisual<T> v;
-            v.origin = motorFromUrdf<T>(visual.origin);
-            const urdf::Geometry &g = *visual.geometry;
-            switch (g.type)
-            {
-                case urdf::Geometry::BOX: {
-                    const auto &box = static_cast<const urdf::Box &>(g);
-                    v.type = "box";
-                    v.parameters["size"] = { T(box.dim.x), T(box.dim.y), T(box.dim.z) };
-                    break;
-                }
-                case urdf::Geometry::CYLINDER: {
-                    const auto &cylinder = static_cast<const urdf::Cylinder &>(g);
-                    v.type = "cylinder";
-                    v.parameters["radius"] = { T(cylinder.radius) };
-                    v.parameters["length"] = { T(cylinder.length) };
-                    break;
-                }
-                case urdf::Geometry::SPHERE: {
-                    v.type = "sphere";
-                    v.parameters["radius"] = { T(static_cast<const urdf::Sphere &>(g).radius) };
-                    break;
-                }
-                case urdf::Geometry::MESH: {
-                    const auto &mesh = static_cast<const urdf::Mesh &>(g);
-                    v.type = "mesh";
-                    v.filename = mesh.filename;
-                    if (mesh.scale.x != 1 || mesh.scale.y != 1 || mesh.scale.z != 1)
-                    {
-                        v.parameters["scale"] = { T(mesh.scale.x), T(mesh.scale.y), T(mesh.scale.z) };
-                    }
-                    break;
-                }
-            }
-            return v;
+            return Motor<T>(Translator<T>(Eigen::Matrix<T, 3, 1>(T(xyz.x()), T(xyz.y()), T(xyz.z()))), Rotor<T>(qt));
         }
     }  // namespace detail
 
     namespace detail
     {
-        /// One reading of a URDF text: the outline (elements and lines), urdfdom's model, and the system built from it
-        /// step by step, every problem at the line of its element.
+        /// One reading of a URDF text: the document, its links and joints in order with their lines, and the
+        /// system built from them element by element. What is not URDF (a missing required attribute, a word
+        /// where a number belongs, a joint to a link that does not exist) is "not a valid URDF robot: ...";
+        /// what URDF allows but a robot cannot have (RobotFileLimits, inertias, what finalize finds) names the
+        /// link or joint. <collision>, <material>, <gazebo> and <transmission> are not read.
         class UrdfReading
         {
           public:
             UrdfReading(const std::string &xml, const std::string &source, const RobotFileOptions &options)
-              : source_(source), options_(options), outline_(outlineUrdf(xml, source)), model_(parseModel(xml))
-            {}
+              : source_(source), options_(options), document_(false, tinyxml2::PRESERVE_WHITESPACE)
+            {
+                if (document_.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+                {
+                    failUrdf(source_, document_.ErrorLineNum(), std::string("not well-formed XML: ") + document_.ErrorStr());
+                }
+                requireOneRoot();
+                robot_ = document_.RootElement();
+                if (robot_ == nullptr || std::string(robot_->Name()) != "robot")
+                {
+                    failUrdf(source_, robot_ ? robot_->GetLineNum() : 0,
+                             std::string("expected the root element <robot>, got <") + (robot_ ? robot_->Name() : "") + ">");
+                }
+                refuseXacro(robot_, source_);
+                outline();
+            }
 
             System<double> system()
             {
-                System<double> system(model_->getName());
-                for (const auto &[name, line] : outline_.links)
+                System<double> system(requiredText(robot_, "name", "<robot>"));
+                for (const XmlElement *e : links_)
                 {
-                    system.addLink(link(name, line));
+                    system.addLink(link(e));
                 }
-                for (const auto &[name, line] : outline_.joints)
+                for (const XmlElement *e : joints_)
                 {
-                    system.addJoint(joint(name, line));
+                    system.addJoint(joint(e));
                 }
+                checkTree();
                 finalizeAtLines(system);
                 for (std::string &w : warnings_)
                 {
@@ -254,242 +193,487 @@ namespace gafro
             }
 
           private:
-            /// urdfdom's model; what it rejects, at the line of the first element its messages name.
-            urdf::ModelInterfaceSharedPtr parseModel(const std::string &xml) const
+            /// XML has one element at the top, and nothing but comments, declarations and white space beside it
+            /// (tinyxml2 lets text or a second element pass).
+            void requireOneRoot() const
             {
-                urdf::ModelInterfaceSharedPtr model;
-                std::string errors;
+                int elements = 0;
+                for (const tinyxml2::XMLNode *n = document_.FirstChild(); n != nullptr; n = n->NextSibling())
                 {
-                    UrdfMessageCollector collector;
-                    try
+                    const tinyxml2::XMLText *text = n->ToText();
+                    if (text != nullptr && std::string(text->Value()).find_first_not_of(" \t\r\n") != std::string::npos)
                     {
-                        model = urdf::parseURDF(xml);
+                        failUrdf(source_, n->GetLineNum(), "not well-formed XML: text outside the root element");
                     }
-                    catch (const std::exception &e)
+                    if (n->ToElement() != nullptr && ++elements > 1)
                     {
-                        model.reset();
-                        errors = e.what();
+                        failUrdf(source_, n->GetLineNum(), std::string("not well-formed XML: a second root element <") + n->Value() + ">");
                     }
-                    errors = collector.errors() + (errors.empty() || collector.errors().empty() ? "" : "; ") + errors;
-                }
-                if (!model)
-                {
-                    // urdfdom names elements as "Link [x]" or "joint [x]"; find the line of the first one it names.
-                    int line = 0;
-                    for (const auto *elements : { &outline_.joints, &outline_.links })
-                    {
-                        for (const auto &[name, l] : *elements)
-                        {
-                            if (line == 0 && errors.find("[" + name + "]") != std::string::npos)
-                            {
-                                line = l;
-                            }
-                        }
-                    }
-                    // urdfdom's messages do not name the element for every problem (two roots): then the <robot> line.
-                    failUrdf(source_, line > 0 ? line : outline_.robot_line,
-                             "not a valid URDF robot: " + (errors.empty() ? std::string("urdfdom rejected it") : errors));
-                }
-                return model;
-            }
-
-            /// A value urdfdom accepts but a robot cannot have (RobotFileLimits), at the line of its element.
-            void check(double value, const NumberRange &range, const std::string &element, const std::string &path, const std::string &label) const
-            {
-                if (!std::isfinite(value) || !inRange(value, range))
-                {
-                    failUrdf(source_, outline_.lineOf(element, path), element + ": " + rangeProblem(label, range, boundText(value)));
                 }
             }
 
-            void checkPosition(const urdf::Vector3 &p, const std::string &element, const std::string &path, const std::string &label) const
+            /// The <link> and <joint> elements of <robot> in document order, each name once, with its line.
+            void outline()
             {
-                for (const double x : { p.x, p.y, p.z })
+                for (const XmlElement *e = robot_->FirstChildElement(); e != nullptr; e = e->NextSiblingElement())
                 {
-                    check(x, coordinateRange(), element, path, label);
-                }
-            }
-
-            [[noreturn]] void nameReadDifferently(int line, const std::string &element) const
-            {
-                failUrdf(source_, line,
-                         element + ": urdfdom reads this name differently (an unescaped '&' or '<' in it?): write the name with "
-                                   "XML escapes (&amp;) or without such characters");
-            }
-
-            /// The inertial block: mass and tensor checked, the origin's rotation applied, the inertia policy.
-            Inertia<double> inertia(const urdf::Inertial &i, const std::string &element)
-            {
-                check(i.mass, massRange(), element, "inertial/mass", "mass");
-                for (const double x : { i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz })
-                {
-                    check(x, inertiaRange(), element, "inertial/inertia", "inertia");
-                }
-                checkPosition(i.origin.position, element, "inertial/origin", "inertial origin xyz");
-                Eigen::Matrix3d tensor;
-                tensor << i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz;
-                const Inertia<double> local(i.mass, Eigen::Vector3d::Zero(), tensor);
-                const Inertia<double> inertia = local.transformed(motorFromUrdf<double>(i.origin));
-                return applyInertiaPolicy(inertia, options_.inertia, source_ + ":" + std::to_string(outline_.lineOf(element, "inertial")), element,
-                                          warnings_);
-            }
-
-            /// The visual shapes with geometry, in order, their sizes checked.
-            void visuals(const urdf::Link &l, const std::string &element, Link<double> &link) const
-            {
-                int index = 0;
-                for (const urdf::VisualSharedPtr &visual : l.visual_array)
-                {
-                    const std::string part = "visual" + std::to_string(++index);
-                    if (!visual || !visual->geometry)
+                    const std::string kind = e->Name();
+                    if (kind != "link" && kind != "joint")
                     {
                         continue;
                     }
-                    checkPosition(visual->origin.position, element, part + "/origin", "visual origin xyz");
-                    const LinkVisual<double> v = visualFromUrdf<double>(*visual);
-                    for (const auto &[key, values] : v.parameters)
+                    const std::optional<std::string> name = text(e, "name", "<" + kind + ">");
+                    if (!name || name->empty())
                     {
-                        for (const double x : values)
-                        {
-                            check(x, key == "scale" ? scaleRange() : sizeRange(), element, part + "/geometry", "visual " + key);
-                        }
+                        failUrdf(source_, e->GetLineNum(), "<" + kind + "> without a name");
                     }
-                    link.addVisual(v);
+                    const std::string key = kind + " '" + *name + "'";
+                    if (const auto seen = line_.find(key); seen != line_.end())
+                    {
+                        failUrdf(source_, e->GetLineNum(), key + " is defined twice (first at line " + std::to_string(seen->second) + ")");
+                    }
+                    line_[key] = e->GetLineNum();
+                    (kind == "link" ? links_ : joints_).push_back(e);
+                }
+                if (links_.empty())
+                {
+                    invalid(robot_, "<robot>", "it has no <link>");
                 }
             }
 
-            Link<double> link(const std::string &name, int line)
+            [[noreturn]] void invalid(const XmlElement *e, const std::string &element, const std::string &problem) const
             {
-                const urdf::LinkConstSharedPtr l = model_->getLink(name);
+                failUrdf(source_, e->GetLineNum(), "not a valid URDF robot: " + element + ": " + problem);
+            }
+
+            /// An attribute's text, XML entities replaced; nullopt when absent. A bare '&' is an error.
+            std::optional<std::string> text(const XmlElement *e, const char *attribute, const std::string &element) const
+            {
+                const char *raw = e->Attribute(attribute);
+                if (raw == nullptr)
+                {
+                    return std::nullopt;
+                }
+                std::optional<std::string> decoded = decodeXmlText(raw);
+                if (!decoded)
+                {
+                    const bool name = std::string(attribute) == "name";
+                    const std::string what = name ? std::string(e->Name()) + " '" + raw + "'" : element + ": <" + e->Name() + " " + attribute + ">";
+                    failUrdf(source_, e->GetLineNum(),
+                             what + ": urdfdom reads this " + (name ? "name" : "value") +
+                               " differently (a bare '&' is not XML, so robot_state_publisher and KDL would see another text): write it with XML "
+                               "escapes (&amp;) or without such characters");
+                }
+                return decoded;
+            }
+
+            std::string requiredText(const XmlElement *e, const char *attribute, const std::string &element) const
+            {
+                std::optional<std::string> value = text(e, attribute, element);
+                if (!value)
+                {
+                    invalid(e, element, "<" + std::string(e->Name()) + "> without its " + attribute + " attribute");
+                }
+                return *value;
+            }
+
+            /// The numbers of an attribute ("0 0.1 0.2"), exactly `count` of them, finite; `fallback` when absent
+            /// (none: the attribute is required).
+            std::vector<double> numbers(const XmlElement *e, const char *attribute, std::size_t count, const std::string &element,
+                                        const std::optional<std::vector<double>> &fallback = std::nullopt) const
+            {
+                const std::optional<std::string> value = text(e, attribute, element);
+                const std::string tag = "<" + std::string(e->Name()) + " " + attribute + ">";
+                if (!value)
+                {
+                    if (!fallback)
+                    {
+                        invalid(e, element,
+                                tag + " is missing (" + (count == 1 ? std::string("a number") : std::to_string(count) + " numbers") + ")");
+                    }
+                    return *fallback;
+                }
+                std::vector<double> result;
+                // One number is the whole attribute; several are separated by white space (as urdfdom reads them).
+                std::istringstream words(*value);
+                if (count == 1 && value->find_first_of(" \t\r\n") != std::string::npos)
+                {
+                    invalid(e, element, tag + ": expected a number, got '" + *value + "'");
+                }
+                for (std::string word; words >> word;)
+                {
+                    double x = 0;
+                    if (parseNumber(word, x) != NumberText::number || !std::isfinite(x))
+                    {
+                        invalid(e, element, tag + ": expected a finite number, got '" + word + "'");
+                    }
+                    result.push_back(x);
+                }
+                if (result.size() != count)
+                {
+                    invalid(e, element,
+                            tag + ": expected " + std::to_string(count) + (count == 1 ? " number" : " numbers") + ", got '" + *value + "'");
+                }
+                return result;
+            }
+
+            double number(const XmlElement *e, const char *attribute, const std::string &element, std::optional<double> fallback = std::nullopt) const
+            {
+                return numbers(e, attribute, 1, element,
+                               fallback ? std::optional<std::vector<double>>(std::vector<double>{ *fallback }) : std::nullopt)
+                  .front();
+            }
+
+            /// A value URDF allows but a robot cannot have (RobotFileLimits), at the line of its element.
+            void check(double value, const NumberRange &range, const XmlElement *e, const std::string &element, const std::string &label) const
+            {
+                if (!std::isfinite(value) || !inRange(value, range))
+                {
+                    failUrdf(source_, e->GetLineNum(), element + ": " + rangeProblem(label, range, boundText(value)));
+                }
+            }
+
+            /// The first <origin> of `e` (xyz and rpy, each 0 0 0 when absent), its position checked; identity without one.
+            Motor<double> origin(const XmlElement *e, const std::string &element, const std::string &label) const
+            {
+                const XmlElement *o = e->FirstChildElement("origin");
+                if (o == nullptr)
+                {
+                    return Motor<double>();
+                }
+                const std::vector<double> xyz = numbers(o, "xyz", 3, element, std::vector<double>{ 0, 0, 0 });
+                const std::vector<double> rpy = numbers(o, "rpy", 3, element, std::vector<double>{ 0, 0, 0 });
+                for (const double x : xyz)
+                {
+                    check(x, coordinateRange(), o, element, label);
+                }
+                return motorFromPose<double>(Eigen::Vector3d(xyz[0], xyz[1], xyz[2]), Eigen::Vector3d(rpy[0], rpy[1], rpy[2]));
+            }
+
+            /// <inertial>: <mass value> and the six moments of <inertia>, required and checked, about the origin's
+            /// frame; the inertia policy applied.
+            Inertia<double> inertia(const XmlElement *inertial, const std::string &element)
+            {
+                const XmlElement *mass = inertial->FirstChildElement("mass");
+                const XmlElement *moments = inertial->FirstChildElement("inertia");
+                if (mass == nullptr || moments == nullptr)
+                {
+                    invalid(inertial, element, std::string("<inertial> without <") + (mass == nullptr ? "mass" : "inertia") + ">");
+                }
+                const double m = number(mass, "value", element);
+                check(m, massRange(), mass, element, "mass");
+                double i[6];
+                const char *names[6] = { "ixx", "ixy", "ixz", "iyy", "iyz", "izz" };
+                for (int k = 0; k < 6; ++k)
+                {
+                    i[k] = number(moments, names[k], element);
+                    check(i[k], inertiaRange(), moments, element, "inertia");
+                }
+                const Motor<double> frame = origin(inertial, element, "inertial origin xyz");
+                Eigen::Matrix3d tensor;
+                tensor << i[0], i[1], i[2], i[1], i[3], i[4], i[2], i[4], i[5];
+                const Inertia<double> local(m, Eigen::Vector3d::Zero(), tensor);
+                return applyInertiaPolicy(local.transformed(frame), options_.inertia, source_ + ":" + std::to_string(inertial->GetLineNum()), element,
+                                          warnings_);
+            }
+
+            /// A <visual>'s shape (box size, cylinder radius and length, sphere radius, mesh filename and scale),
+            /// sizes checked; nullopt with a warning for a shape URDF does not define (a <capsule>).
+            std::optional<LinkVisual<double>> visual(const XmlElement *v, const std::string &element, int index)
+            {
+                const XmlElement *geometry = v->FirstChildElement("geometry");
+                const XmlElement *shape = geometry ? geometry->FirstChildElement() : nullptr;
+                if (shape == nullptr)
+                {
+                    invalid(geometry ? geometry : v, element, "visual " + std::to_string(index) + " has no shape (<geometry> with a <box>, ...)");
+                }
+                LinkVisual<double> visual;
+                visual.origin = origin(v, element, "visual origin xyz");
+                visual.type = shape->Name();
+                const auto size = [&](const char *key, const char *attribute, std::size_t count) {
+                    visual.parameters[key] = numbers(shape, attribute, count, element);
+                };
+                if (visual.type == "box")
+                {
+                    size("size", "size", 3);
+                }
+                else if (visual.type == "cylinder")
+                {
+                    size("radius", "radius", 1);
+                    size("length", "length", 1);
+                }
+                else if (visual.type == "sphere")
+                {
+                    size("radius", "radius", 1);
+                }
+                else if (visual.type == "mesh")
+                {
+                    visual.filename = requiredText(shape, "filename", element);
+                    const std::vector<double> scale = numbers(shape, "scale", 3, element, std::vector<double>{ 1, 1, 1 });
+                    if (scale != std::vector<double>{ 1, 1, 1 })
+                    {
+                        visual.parameters["scale"] = scale;
+                    }
+                }
+                else
+                {
+                    warnings_.push_back(source_ + ":" + std::to_string(shape->GetLineNum()) + ": " + element + ": visual " + std::to_string(index) +
+                                        ": <" + visual.type + "> is not a URDF shape (box, cylinder, sphere, mesh); the visual is left out");
+                    return std::nullopt;
+                }
+                for (const auto &[key, values] : visual.parameters)
+                {
+                    for (const double x : values)
+                    {
+                        check(x, key == "scale" ? scaleRange() : sizeRange(), shape, element, "visual " + key);
+                    }
+                }
+                return visual;
+            }
+
+            Link<double> link(const XmlElement *e)
+            {
+                const std::string name = *text(e, "name", "<link>");
                 const std::string element = "link '" + name + "'";
-                if (!l)
-                {
-                    nameReadDifferently(line, element);
-                }
                 Link<double> link(name);
-                if (l->inertial)
+                if (const XmlElement *inertial = e->FirstChildElement("inertial"))
                 {
-                    link.setInertia(inertia(*l->inertial, element));
+                    link.setInertia(inertia(inertial, element));
                 }
-                visuals(*l, element, link);
+                int index = 0;
+                for (const XmlElement *v = e->FirstChildElement("visual"); v != nullptr; v = v->NextSiblingElement("visual"))
+                {
+                    if (std::optional<LinkVisual<double>> shape = visual(v, element, ++index))
+                    {
+                        link.addVisual(*shape);
+                    }
+                }
                 return link;
             }
 
-            JointType jointType(const urdf::Joint &j, int line, const std::string &where) const
+            JointType jointType(const XmlElement *e, const std::string &where) const
             {
-                switch (j.type)
+                const std::string type = requiredText(e, "type", where);
+                if (type == "fixed")
                 {
-                    case urdf::Joint::FIXED:
-                        return JointType::fixed;
-                    case urdf::Joint::REVOLUTE:
-                        return JointType::revolute;
-                    case urdf::Joint::CONTINUOUS:
-                        return JointType::continuous;
-                    case urdf::Joint::PRISMATIC:
-                        return JointType::prismatic;
-                    default:
-                        failUrdf(source_, line, where + ": unsupported joint type (gafro models fixed, revolute, continuous and prismatic joints)");
+                    return JointType::fixed;
                 }
+                if (type == "revolute")
+                {
+                    return JointType::revolute;
+                }
+                if (type == "continuous")
+                {
+                    return JointType::continuous;
+                }
+                if (type == "prismatic")
+                {
+                    return JointType::prismatic;
+                }
+                if (type == "floating" || type == "planar")
+                {
+                    failUrdf(source_, e->GetLineNum(),
+                             where + ": " + type + " joints are not supported (gafro models fixed, revolute, continuous and prismatic joints)");
+                }
+                invalid(e, where, "unknown joint type '" + type + "' (URDF's are fixed, revolute, continuous, prismatic, floating and planar)");
             }
 
-            /// <limit>: position limits (not for a continuous joint), velocity and effort, each checked.
-            JointLimits<double> limits(const urdf::Joint &j, JointType type, const std::string &where) const
+            /// The link named by <parent link> or <child link>.
+            std::string linkOf(const XmlElement *e, const char *tag, const std::string &where) const
+            {
+                const XmlElement *c = e->FirstChildElement(tag);
+                if (c == nullptr)
+                {
+                    invalid(e, where, std::string("no <") + tag + " link=\"...\"/>");
+                }
+                return requiredText(c, "link", where);
+            }
+
+            /// <limit>: effort and velocity required, lower and upper 0 when absent (as URDF says); positions
+            /// are not kept for a continuous joint. Every value checked.
+            JointLimits<double> limits(const XmlElement *limit, JointType type, const std::string &where) const
             {
                 JointLimits<double> limits;
-                if (!j.limits)
-                {
-                    return limits;
-                }
+                const double lower = number(limit, "lower", where, 0.0), upper = number(limit, "upper", where, 0.0);
+                const double effort = number(limit, "effort", where), velocity = number(limit, "velocity", where);
                 if (type != JointType::continuous)
                 {
                     const NumberRange position = positionRange(type == JointType::prismatic ? "m" : "rad");
-                    check(j.limits->lower, position, where, "limit", "lower limit");
-                    check(j.limits->upper, position, where, "limit", "upper limit");
-                    limits.lower = j.limits->lower;
-                    limits.upper = j.limits->upper;
+                    check(lower, position, limit, where, "lower limit");
+                    check(upper, position, limit, where, "upper limit");
+                    limits.lower = lower;
+                    limits.upper = upper;
                 }
-                check(j.limits->velocity, rateRange(), where, "limit", "velocity limit");
-                check(j.limits->effort, rateRange(), where, "limit", "effort limit");
-                limits.velocity = j.limits->velocity;
-                limits.effort = j.limits->effort;
+                check(velocity, rateRange(), limit, where, "velocity limit");
+                check(effort, rateRange(), limit, where, "effort limit");
+                limits.velocity = velocity;
+                limits.effort = effort;
                 return limits;
             }
 
             /// The soft range of <safety_controller> a real robot's controller accepts, within the hard one.
-            void softLimits(const urdf::Joint &j, JointType type, const std::string &where, JointLimits<double> &limits)
+            void softLimits(const XmlElement *safety, JointType type, const std::string &where, bool has_limit, JointLimits<double> &limits)
             {
+                const double soft_lower = number(safety, "soft_lower_limit", where, 0.0), soft_upper = number(safety, "soft_upper_limit", where, 0.0);
                 const NumberRange position = positionRange(type == JointType::prismatic ? "m" : "rad");
-                check(j.safety->soft_lower_limit, position, where, "safety_controller", "soft lower limit");
-                check(j.safety->soft_upper_limit, position, where, "safety_controller", "soft upper limit");
-                const int line = outline_.lineOf(where, "safety_controller");
-                if (!(j.safety->soft_lower_limit < j.safety->soft_upper_limit))
+                check(soft_lower, position, safety, where, "soft lower limit");
+                check(soft_upper, position, safety, where, "soft upper limit");
+                const std::string line = std::to_string(safety->GetLineNum());
+                if (!(soft_lower < soft_upper))
                 {
-                    warnings_.push_back(source_ + ":" + std::to_string(line) + ": " + where + ": the safety controller's soft range [" +
-                                        boundText(j.safety->soft_lower_limit) + ", " + boundText(j.safety->soft_upper_limit) +
+                    warnings_.push_back(source_ + ":" + line + ": " + where + ": the safety controller's soft range [" + boundText(soft_lower) +
+                                        ", " + boundText(soft_upper) +
                                         "] is empty (missing soft_lower_limit/soft_upper_limit read as 0); the <limit> range is used");
                     return;
                 }
-                const double hard_lower = j.limits ? j.limits->lower : -std::numeric_limits<double>::infinity();
-                const double hard_upper = j.limits ? j.limits->upper : std::numeric_limits<double>::infinity();
-                const double lower = std::max(hard_lower, j.safety->soft_lower_limit);
-                const double upper = std::min(hard_upper, j.safety->soft_upper_limit);
+                const double hard_lower = has_limit ? limits.lower : -std::numeric_limits<double>::infinity();
+                const double hard_upper = has_limit ? limits.upper : std::numeric_limits<double>::infinity();
+                const double lower = std::max(hard_lower, soft_lower);
+                const double upper = std::min(hard_upper, soft_upper);
                 if (!(lower <= upper))
                 {
-                    failUrdf(source_, line,
-                             where + ": the soft range [" + boundText(j.safety->soft_lower_limit) + ", " + boundText(j.safety->soft_upper_limit) +
+                    failUrdf(source_, safety->GetLineNum(),
+                             where + ": the soft range [" + boundText(soft_lower) + ", " + boundText(soft_upper) +
                                "] lies outside the limit range [" + boundText(hard_lower) + ", " + boundText(hard_upper) + "]");
                 }
                 limits.lower = lower;
                 limits.upper = upper;
             }
 
-            /// A moving joint's axis (normalised by setAxis, as URDF parsers and KDL do; only a zero or non-finite axis
-            /// is an error), limits and mimic.
-            void motion(const urdf::Joint &j, JointType type, const std::string &where, Joint<double> &joint)
+            /// The parts of a joint gafro does not model, read as URDF defines them so that a file other URDF readers
+            /// refuse is refused here too: <safety_controller k_velocity>, <calibration>, <dynamics damping|friction>.
+            void checkUnmodelledParts(const XmlElement *e, const std::string &where) const
             {
-                const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
-                if (!axis.allFinite() || axis.isZero(0))
+                if (const XmlElement *safety = e->FirstChildElement("safety_controller"))
                 {
-                    failUrdf(source_, outline_.lineOf(where, "axis"),
-                             where + ": the axis must be a non-zero finite vector, got (" + boundText(axis.x()) + ", " + boundText(axis.y()) + ", " +
-                               boundText(axis.z()) + ")");
+                    number(safety, "k_velocity", where);
+                    number(safety, "k_position", where, 0.0);
+                    number(safety, "soft_lower_limit", where, 0.0);
+                    number(safety, "soft_upper_limit", where, 0.0);
                 }
-                joint.setAxis(axis);
-                JointLimits<double> l = limits(j, type, where);
-                if (options_.soft_limits && j.safety && type != JointType::continuous)
+                if (const XmlElement *calibration = e->FirstChildElement("calibration"))
                 {
-                    softLimits(j, type, where, l);
+                    number(calibration, "rising", where, 0.0);
+                    number(calibration, "falling", where, 0.0);
                 }
-                joint.setLimits(l);
-                if (j.mimic)
+                if (const XmlElement *dynamics = e->FirstChildElement("dynamics"))
                 {
-                    // A follower: multiplier * q_master + offset (URDF's defaults 1 and 0). On a fixed joint a
-                    // mimic has nothing to couple and is ignored, as urdfdom and KDL do.
-                    check(j.mimic->multiplier, mimicMultiplierRange(), where, "mimic", "mimic multiplier");
-                    check(j.mimic->offset, positionRange(type == JointType::prismatic ? "m" : "rad"), where, "mimic", "mimic offset");
-                    joint.setMimic(JointMimic<double>{ j.mimic->joint_name, j.mimic->multiplier, j.mimic->offset });
+                    if (dynamics->Attribute("damping") == nullptr && dynamics->Attribute("friction") == nullptr)
+                    {
+                        invalid(dynamics, where, "<dynamics> with neither damping nor friction");
+                    }
+                    number(dynamics, "damping", where, 0.0);
+                    number(dynamics, "friction", where, 0.0);
                 }
             }
 
-            Joint<double> joint(const std::string &name, int line)
+            /// A moving joint's axis (1 0 0 without <axis>; normalised by setAxis, as URDF parsers and KDL do; only
+            /// a zero or non-finite axis is an error), limits, soft limits and mimic.
+            void motion(const XmlElement *e, JointType type, const std::string &where, Joint<double> &joint)
             {
-                const urdf::JointConstSharedPtr j = model_->getJoint(name);
-                const std::string where = "joint '" + name + "'";
-                if (!j)
+                // An <axis> without xyz is read as 0 0 0 by urdfdom: the zero axis it is.
+                const XmlElement *axis_element = e->FirstChildElement("axis");
+                const std::vector<double> a = axis_element ? numbers(axis_element, "xyz", 3, where, std::vector<double>{ 0, 0, 0 })
+                                                           : std::vector<double>{ 1, 0, 0 };
+                const Eigen::Vector3d axis(a[0], a[1], a[2]);
+                if (axis.isZero(0))
                 {
-                    nameReadDifferently(line, where);
+                    failUrdf(source_, axis_element->GetLineNum(),
+                             where + ": the axis must be a non-zero finite vector, got (0, 0, 0)" +
+                               (axis_element->Attribute("xyz") ? "" : " (<axis> without xyz)"));
                 }
-                const JointType type = jointType(*j, line, where);
+                joint.setAxis(axis);
+                const XmlElement *limit = e->FirstChildElement("limit");
+                JointLimits<double> l = limit ? limits(limit, type, where) : JointLimits<double>();
+                const XmlElement *safety = e->FirstChildElement("safety_controller");
+                if (options_.soft_limits && safety && type != JointType::continuous)
+                {
+                    softLimits(safety, type, where, limit != nullptr, l);
+                }
+                joint.setLimits(l);
+                if (const XmlElement *mimic = e->FirstChildElement("mimic"))
+                {
+                    // A follower: multiplier * q_master + offset (URDF's defaults 1 and 0).
+                    const std::string master = requiredText(mimic, "joint", where);
+                    const double multiplier = number(mimic, "multiplier", where, 1.0), offset = number(mimic, "offset", where, 0.0);
+                    check(multiplier, mimicMultiplierRange(), mimic, where, "mimic multiplier");
+                    check(offset, positionRange(type == JointType::prismatic ? "m" : "rad"), mimic, where, "mimic offset");
+                    joint.setMimic(JointMimic<double>{ master, multiplier, offset });
+                }
+            }
+
+            Joint<double> joint(const XmlElement *e)
+            {
+                const std::string name = *text(e, "name", "<joint>");
+                const std::string where = "joint '" + name + "'";
+                const JointType type = jointType(e, where);
                 Joint<double> joint(name, type);
-                joint.setParentLink(j->parent_link_name);
-                joint.setChildLink(j->child_link_name);
-                checkPosition(j->parent_to_joint_origin_transform.position, where, "origin", "origin xyz");
-                joint.setFrame(motorFromUrdf<double>(j->parent_to_joint_origin_transform));
+                joint.setParentLink(linkOf(e, "parent", where));
+                joint.setChildLink(linkOf(e, "child", where));
+                joint.setFrame(origin(e, where, "origin xyz"));
+                if ((type == JointType::revolute || type == JointType::prismatic) && e->FirstChildElement("limit") == nullptr)
+                {
+                    invalid(e, where,
+                            std::string("a ") + (type == JointType::revolute ? "revolute" : "prismatic") + " joint needs <limit effort velocity>");
+                }
+                if (const XmlElement *limit = e->FirstChildElement("limit"); limit != nullptr && !joint.isMoving())
+                {
+                    limits(limit, JointType::continuous, where);  // read as URDF defines it; a fixed joint does not use it
+                }
+                checkUnmodelledParts(e, where);
                 if (joint.isMoving())
                 {
-                    motion(*j, type, where, joint);
+                    motion(e, type, where, joint);
+                }
+                else if (const XmlElement *mimic = e->FirstChildElement("mimic"))
+                {
+                    requiredText(mimic, "joint", where);  // on a fixed joint a mimic couples nothing and is ignored, as KDL does
                 }
                 return joint;
+            }
+
+            /// URDF's tree: every joint between links of the robot, one root. (finalize checks the rest: a link
+            /// with two parents, mimics.)
+            void checkTree() const
+            {
+                std::set<std::string> links, children;
+                for (const XmlElement *e : links_)
+                {
+                    links.insert(*text(e, "name", "<link>"));
+                }
+                for (const XmlElement *e : joints_)
+                {
+                    const std::string where = "joint '" + *text(e, "name", "<joint>") + "'";
+                    for (const char *tag : { "parent", "child" })
+                    {
+                        const std::string l = linkOf(e, tag, where);
+                        if (links.count(l) == 0)
+                        {
+                            invalid(e, where,
+                                    std::string("its ") + tag + " link '" + l + "' is not a <link> of the robot" +
+                                      nearestNote(l, std::vector<std::string>(links.begin(), links.end())));
+                        }
+                    }
+                    children.insert(linkOf(e, "child", where));
+                }
+                std::vector<const XmlElement *> roots;
+                for (const XmlElement *e : links_)
+                {
+                    if (children.count(*text(e, "name", "<link>")) == 0)
+                    {
+                        roots.push_back(e);
+                    }
+                }
+                if (roots.empty())
+                {
+                    invalid(robot_, "<robot>", "no root link: every link is the child of a joint, so the joints form a cycle");
+                }
+                if (roots.size() > 1)
+                {
+                    failUrdf(source_, roots[0]->GetLineNum(),
+                             "not a valid URDF robot: Failed to find root link: Two root links found: [" + *text(roots[0], "name", "<link>") +
+                               "] and [" + *text(roots[1], "name", "<link>") + "]");
+                }
             }
 
             /// What finalize() finds is about a link, a joint or the whole system: the line of its element.
@@ -503,16 +687,18 @@ namespace gafro
                 catch (const SystemError &e)
                 {
                     const char *kind = e.element() == SystemError::Element::joint ? "joint '" : "link '";
-                    failUrdf(source_,
-                             e.element() == SystemError::Element::system ? outline_.robot_line : outline_.lineOf(kind + e.elementName() + "'"),
+                    const auto line = line_.find(kind + e.elementName() + "'");
+                    failUrdf(source_, e.element() != SystemError::Element::system && line != line_.end() ? line->second : robot_->GetLineNum(),
                              e.what());
                 }
             }
 
             const std::string &source_;
             const RobotFileOptions &options_;
-            const UrdfOutline outline_;
-            const urdf::ModelInterfaceSharedPtr model_;
+            tinyxml2::XMLDocument document_;
+            const XmlElement *robot_ = nullptr;
+            std::vector<const XmlElement *> links_, joints_;
+            std::map<std::string, int> line_;  // "link 'x'", "joint 'x'" -> line
             std::vector<std::string> warnings_;
         };
     }  // namespace detail

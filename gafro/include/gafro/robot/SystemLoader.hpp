@@ -25,7 +25,7 @@ namespace gafro
         InertiaPolicy inertia = InertiaPolicy::warn;
         /// URDF only: a joint's `<safety_controller soft_lower_limit soft_upper_limit>` (the range a real robot's
         /// controller accepts, tighter than `<limit>` on a Franka) become its position limits, intersected with
-        /// `<limit>`. A safety controller with an empty soft range (urdfdom reads missing attributes as 0) is
+        /// `<limit>`. A safety controller with an empty soft range (URDF reads missing attributes as 0) is
         /// ignored with a warning (System::getWarnings); an intersection that is empty is an error.
         bool soft_limits = false;
     };

@@ -1,4 +1,4 @@
-// Loading systems from URDF robot descriptions (compiled in gafro::io where urdfdom and tinyxml2 are found; target gafro::urdf).
+// Loading systems from URDF robot descriptions (compiled in gafro::io where tinyxml2 is found; target gafro::urdf).
 #pragma once
 
 #include <gafro/robot/SystemLoader.hpp>
@@ -16,9 +16,9 @@ namespace gafro
     ///
     /// Every problem throws RobotFileError whose message starts with `file:line:`, the line of the element
     /// (or of its part: <limit>, <mass>) it is about, and names the element: XML that is not well formed, a
-    /// root element that is not `robot`, unexpanded xacro, what urdfdom rejects (its own messages, which name
-    /// the link or joint), values outside RobotFileLimits (a coordinate beyond 1e6 m, a negative velocity
-    /// limit), invalid inertias, and what System::finalize finds (lower above upper), at its element's line.
+    /// root element that is not `robot`, unexpanded xacro, what is not URDF ("not a valid URDF robot: ...": a
+    /// required attribute missing, a word for a number, a joint to a missing link, no root or two), values outside RobotFileLimits (a coordinate
+    /// beyond 1e6 m, a negative velocity limit), invalid inertias, and what System::finalize finds (lower above upper), at its element's line.
     template <class T>
     System<T> loadSystemFromUrdf(const std::string &path, const RobotFileOptions &options = {});
 
