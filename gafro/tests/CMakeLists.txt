@@ -18,6 +18,13 @@ function(gafro_add_gtest name)
     add_test(NAME ${name} COMMAND ${name})
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # In an optimised build the suites compile at -O1: the same arithmetic as the build's -O2/-O3 (no fast-math, no FMA
+  # contraction on generic x86-64) for a quarter less compile time (53 s -> 39 s for test_versors). The code at the
+  # build's own flags is what the examples' --check runs, the ROS tests and the Python tests exercise; the vectorised
+  # kernels' suites, whose subject is the optimised code, keep the build's flags.
+  if(NOT name MATCHES "^gafro_test_vector_kernels")
+    target_compile_options(${name} PRIVATE $<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:-O1>)
+  endif()
 endfunction()
 
 # The suites of robots and robot files link gafro::io (the readers and the writer); the algebra's link gafro::gafro
