@@ -1,0 +1,1 @@
+[{type: point, position: [1, 2, 3]}, {type: point_pair, first: [0, 0, 0], second: [1, 0, 0]}, {type: line, point: [0, 0, 0.3], direction: [1, 0, 0], topic: edge, frame: table}, {type: circle, center: [0, 0, 1], normal: [0, 0, 1], radius: 0.2}, {type: plane, normal: [0, 0, 1], distance: 0.5}, {type: multivector, blades: [0, 6], values: [1, 0.5], topic: m}]

@@ -1,0 +1,1 @@
+[{type: sphere, center: [0.5, 0, 0.4], radius: 0.1}]
