@@ -97,6 +97,15 @@ namespace gafro
             requires(N != Eigen::Dynamic);
         using System<T>::computeJointTorques;
 
+        /// The torques of computeJointTorques, with the same arguments, and their analytic partial derivatives d tau / dq
+        /// and d tau / d(dq) (see System::computeJointTorquesDerivatives), on fixed-size matrices without allocation. The
+        /// end-effector wrench stays fixed in the end-effector frame as q changes, and its share -J^T f is differentiated.
+        [[nodiscard]] JointTorquesDerivatives<T, N> computeJointTorquesDerivatives(const Vector &q, const Vector &dq, const Vector &ddq,
+                                                                                   const Vector3 &gravity = Vector3(0, 0, -9.81),
+                                                                                   const Wrench<T> *end_effector_wrench = nullptr) const
+          requires(N != Eigen::Dynamic);
+        using System<T>::computeJointTorquesDerivatives;
+
         /// ABA, same options; the accelerations of System::computeJointAccelerations.
         [[nodiscard]] Vector computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau,
                                                        const Vector3 &gravity = Vector3(0, 0, -9.81),
@@ -104,10 +113,23 @@ namespace gafro
             requires(N != Eigen::Dynamic);
         using System<T>::computeJointAccelerations;
 
+        /// The accelerations of computeJointAccelerations, with the same arguments, and their partial derivatives
+        /// d ddq / dq = -M^-1 d tau / dq, d ddq / d(dq) = -M^-1 d tau / d(dq) and d ddq / d tau = M^-1 (see
+        /// System::computeJointAccelerationsDerivatives), on fixed-size matrices without allocation.
+        [[nodiscard]] JointAccelerationsDerivatives<T, N> computeJointAccelerationsDerivatives(const Vector &q, const Vector &dq, const Vector &tau,
+                                                                                               const Vector3 &gravity = Vector3(0, 0, -9.81),
+                                                                                               const Wrench<T> *end_effector_wrench = nullptr) const
+          requires(N != Eigen::Dynamic);
+        using System<T>::computeJointAccelerationsDerivatives;
+
         /// CRBA; the matrix of System::getMassMatrix.
         [[nodiscard]] Matrix getMassMatrix(const Vector &q) const
             requires(N != Eigen::Dynamic);
         using System<T>::getMassMatrix;
+
+        /// M(q)^-1 by the articulated-body recursion of System::computeMinverse, fixed-size, without allocation.
+        [[nodiscard]] Matrix computeMinverse(const Vector &q) const requires(N != Eigen::Dynamic);
+        using System<T>::computeMinverse;
 
       private:
         /// For the run-time size: std::invalid_argument when q has not dof() entries (a fixed size checks at compile time).

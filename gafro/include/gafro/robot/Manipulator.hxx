@@ -5,6 +5,7 @@
 #include <gafro/algebra/cga/Motor.hxx>
 #include <gafro/robot/Manipulator.hpp>
 #include <gafro/robot/System.hxx>
+#include <gafro/robot/algorithm/RigidBodyDerivatives.hxx>
 
 namespace gafro
 {
@@ -358,6 +359,44 @@ namespace gafro
         requires(N != Eigen::Dynamic)
     {
         return chain_.massMatrix(q);
+    }
+
+    template <class T, int N>
+    auto Manipulator<T, N>::computeJointTorquesDerivatives(const Vector &q, const Vector &dq, const Vector &ddq, const Vector3 &gravity,
+                                                           const Wrench<T> *wrench) const -> JointTorquesDerivatives<T, N>
+        requires(N != Eigen::Dynamic)
+    {
+        JointTorquesDerivatives<T, N> out;
+        if (!wrench)
+        {
+            out.tau = detail::inverseDynamicsDerivatives(chain_, q, dq, ddq, gravity, nullptr, out.dq, out.dv);
+            return out;
+        }
+        const auto forces = endEffectorForces(*wrench);
+        out.tau = detail::inverseDynamicsDerivatives(chain_, q, dq, ddq, gravity, &forces, out.dq, out.dv);
+        return out;
+    }
+
+    template <class T, int N>
+    auto Manipulator<T, N>::computeJointAccelerationsDerivatives(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity,
+                                                                 const Wrench<T> *wrench) const -> JointAccelerationsDerivatives<T, N>
+        requires(N != Eigen::Dynamic)
+    {
+        JointAccelerationsDerivatives<T, N> out;
+        if (!wrench)
+        {
+            detail::forwardDynamicsDerivatives(chain_, q, dq, tau, gravity, nullptr, out.ddq, out.dq, out.dv, out.dtau);
+            return out;
+        }
+        const auto forces = endEffectorForces(*wrench);
+        detail::forwardDynamicsDerivatives(chain_, q, dq, tau, gravity, &forces, out.ddq, out.dq, out.dv, out.dtau);
+        return out;
+    }
+
+    template <class T, int N>
+    auto Manipulator<T, N>::computeMinverse(const Vector &q) const -> Matrix requires(N != Eigen::Dynamic)
+    {
+        return detail::inverseMassMatrix(chain_, q);
     }
 
 }  // namespace gafro

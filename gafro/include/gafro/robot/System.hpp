@@ -7,6 +7,7 @@
 #include <gafro/robot/Joint.hpp>
 #include <gafro/robot/KinematicChain.hpp>
 #include <gafro/robot/Link.hpp>
+#include <gafro/robot/algorithm/RigidBodyDerivatives.hpp>
 #include <gafro/robot/algorithm/RigidBodyModel.hpp>
 #include <map>
 #include <stdexcept>
@@ -52,6 +53,28 @@ namespace gafro
         /// The end-effector origin with the root's axes: the velocity of the end-effector origin and the angular
         /// velocity in root axes (KDL's ChainJntToJacSolver, with its rows (v, w) reordered to the Twist layout).
         local_world_aligned,
+    };
+
+    /// The torques of inverse dynamics with their partial derivatives, in the order of the joint vectors:
+    /// dq(k, j) = d tau_k / d q_j (N m / rad, or N / m and the like for prismatic joints) and dv(k, j) = d tau_k / d dq_j
+    /// (N m s / rad, ...). d tau / d ddq is the mass matrix (getMassMatrix). N is the number of joints, or Eigen::Dynamic.
+    template <class T, int N = Eigen::Dynamic>
+    struct JointTorquesDerivatives
+    {
+        Eigen::Matrix<T, N, 1> tau;
+        Eigen::Matrix<T, N, N> dq;
+        Eigen::Matrix<T, N, N> dv;
+    };
+
+    /// The accelerations of forward dynamics with their partial derivatives, in the order of the joint vectors:
+    /// dq(k, j) = d ddq_k / d q_j, dv(k, j) = d ddq_k / d dq_j and dtau(k, j) = d ddq_k / d tau_j, which is M^-1.
+    template <class T, int N = Eigen::Dynamic>
+    struct JointAccelerationsDerivatives
+    {
+        Eigen::Matrix<T, N, 1> ddq;
+        Eigen::Matrix<T, N, N> dq;
+        Eigen::Matrix<T, N, N> dv;
+        Eigen::Matrix<T, N, N> dtau;
     };
 
     /// A tree of links connected by joints. Links and joints are added by value; each joint names its
@@ -172,14 +195,38 @@ namespace gafro
         [[nodiscard]] Vector computeJointTorques(const Vector &q, const Vector &dq, const Vector &ddq, const Vector3 &gravity = Vector3(0, 0, -9.81),
                                    const std::map<std::string, Wrench<T>> &wrenches = {}) const;
 
+        /// The torques of computeJointTorques, with the same arguments, and their partial derivatives d tau / dq and
+        /// d tau / d(dq) (JointTorquesDerivatives), analytic: one recursion in O(n^2) beside RNEA's, no finite
+        /// differences. Gravity is in the root frame; each wrench stays fixed in its link frame as q changes (it turns
+        /// with the link), and its share -J^T f of the torques is differentiated with it. With followers, the
+        /// derivatives are in the independent coordinates: G^T (d tau_all / d q_all) G and G^T (d tau_all / d dq_all) G.
+        [[nodiscard]] JointTorquesDerivatives<T> computeJointTorquesDerivatives(const Vector &q, const Vector &dq, const Vector &ddq,
+                                                                                const Vector3 &gravity = Vector3(0, 0, -9.81),
+                                                                                const std::map<std::string, Wrench<T>> &wrenches = {}) const;
+
         /// Forward dynamics (articulated-body algorithm, O(n); with followers, the independent coordinates'
         /// mass matrix G^T M G is factorised). Throws SingularMassMatrixError, naming the joint and its link,
         /// when a joint moves a body without inertia along its axis (the mass matrix is singular).
         [[nodiscard]] Vector computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity = Vector3(0, 0, -9.81),
                                          const std::map<std::string, Wrench<T>> &wrenches = {}) const;
 
+        /// The accelerations of computeJointAccelerations, with the same arguments, and their partial derivatives
+        /// (JointAccelerationsDerivatives): from tau(q, dq, ddq(q, dq, tau)) = tau, d ddq / dq = -M^-1 d tau / dq,
+        /// d ddq / d(dq) = -M^-1 d tau / d(dq) and d ddq / d tau = M^-1, with the torque derivatives of
+        /// computeJointTorquesDerivatives at ddq and M^-1 of computeMinverse. With followers, ddq is that of
+        /// computeJointAccelerations and M^-1 is (G^T M G)^-1 by Eigen's Cholesky factorisation (LLT). Throws
+        /// SingularMassMatrixError as computeJointAccelerations does.
+        [[nodiscard]] JointAccelerationsDerivatives<T> computeJointAccelerationsDerivatives(
+          const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity = Vector3(0, 0, -9.81),
+          const std::map<std::string, Wrench<T>> &wrenches = {}) const;
+
         /// Joint-space inertia matrix (CRBA).
         [[nodiscard]] Matrix getMassMatrix(const Vector &q) const;
+
+        /// The inverse of the joint-space inertia matrix, M(q)^-1 (symmetric), without forming M: an articulated-body
+        /// recursion in O(n^2). With followers, (G^T M G)^-1 by Eigen's Cholesky factorisation (LLT) of getMassMatrix.
+        /// Throws SingularMassMatrixError as computeJointAccelerations does.
+        [[nodiscard]] Matrix computeMinverse(const Vector &q) const;
 
         /// For a link: the body it belongs to (-1: the fixed base) and its pose in that body's frame.
         [[nodiscard]] std::pair<int, Motor<T>> getLinkPlacement(const std::string &link) const;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -10,6 +11,7 @@
 #include <gafro/robot/Link.hxx>
 #include <gafro/robot/NearestNames.hxx>
 #include <gafro/robot/System.hpp>
+#include <gafro/robot/algorithm/RigidBodyDerivatives.hxx>
 #include <gafro/robot/algorithm/RigidBodyModel.hxx>
 #include <set>
 #include <sstream>
@@ -943,6 +945,31 @@ namespace gafro
     }
 
     template <class T>
+    auto System<T>::computeJointTorquesDerivatives(const Vector &q, const Vector &dq, const Vector &ddq, const Vector3 &gravity,
+                                                   const std::map<std::string, Wrench<T>> &wrenches) const -> JointTorquesDerivatives<T>
+    {
+        checkSize(q, "System::computeJointTorquesDerivatives", "q");
+        checkSize(dq, "System::computeJointTorquesDerivatives", "dq");
+        checkSize(ddq, "System::computeJointTorquesDerivatives", "ddq");
+        const auto forces = wrenches.empty() ? detail::BodyArray<detail::Vector6<T>, Eigen::Dynamic>() : externalForces(wrenches);
+        const auto *external = wrenches.empty() ? nullptr : &forces;
+        JointTorquesDerivatives<T> out;
+        if (!has_followers_)
+        {
+            out.tau = detail::inverseDynamicsDerivatives(model_, q, dq, ddq, gravity, external, out.dq, out.dv);
+            return out;
+        }
+        // q_all = G q + offset, dq_all = G dq, ddq_all = G ddq and tau = G^T tau_all: the chain rule gives G^T (.) G.
+        Matrix dq_all, dv_all;
+        out.tau = reduceForces(detail::inverseDynamicsDerivatives(model_, getMovingJointPositions(q), expandRates(dq), expandRates(ddq), gravity,
+                                                                  external, dq_all, dv_all));
+        const Matrix g = getCouplingMatrix();
+        out.dq = g.transpose() * dq_all * g;
+        out.dv = g.transpose() * dv_all * g;
+        return out;
+    }
+
+    template <class T>
     auto System<T>::computeJointAccelerations(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity,
                                               const std::map<std::string, Wrench<T>> &wrenches) const -> Vector
     {
@@ -962,6 +989,31 @@ namespace gafro
     }
 
     template <class T>
+    auto System<T>::computeJointAccelerationsDerivatives(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity,
+                                                         const std::map<std::string, Wrench<T>> &wrenches) const -> JointAccelerationsDerivatives<T>
+    {
+        checkSize(q, "System::computeJointAccelerationsDerivatives", "q");
+        checkSize(dq, "System::computeJointAccelerationsDerivatives", "dq");
+        checkSize(tau, "System::computeJointAccelerationsDerivatives", "tau");
+        JointAccelerationsDerivatives<T> out;
+        if (!has_followers_)
+        {
+            const auto forces = wrenches.empty() ? detail::BodyArray<detail::Vector6<T>, Eigen::Dynamic>() : externalForces(wrenches);
+            const auto *external = wrenches.empty() ? nullptr : &forces;
+            detail::forwardDynamicsDerivatives(model_, q, dq, tau, gravity, external, out.ddq, out.dq, out.dv, out.dtau);
+            return out;
+        }
+        // In the independent coordinates: ddq as computeJointAccelerations finds it (which checks G^T M G and names a
+        // singular joint), the torques' derivatives there, and (G^T M G)^-1 by Eigen's Cholesky factorisation.
+        out.ddq = computeJointAccelerations(q, dq, tau, gravity, wrenches);
+        const JointTorquesDerivatives<T> torques = computeJointTorquesDerivatives(q, dq, out.ddq, gravity, wrenches);
+        out.dtau = Eigen::LLT<Matrix>(getMassMatrix(q)).solve(Matrix::Identity(getDoF(), getDoF()));
+        out.dq.noalias() = -out.dtau * torques.dq;
+        out.dv.noalias() = -out.dtau * torques.dv;
+        return out;
+    }
+
+    template <class T>
     auto System<T>::getMassMatrix(const Vector &q) const -> Matrix
     {
         checkSize(q, "System::getMassMatrix", "q");
@@ -971,6 +1023,21 @@ namespace gafro
         }
         const Matrix g = getCouplingMatrix();
         return g.transpose() * model_.massMatrix(getMovingJointPositions(q)) * g;
+    }
+
+    template <class T>
+    auto System<T>::computeMinverse(const Vector &q) const -> Matrix
+    {
+        checkSize(q, "System::computeMinverse", "q");
+        if (!has_followers_)
+        {
+            return detail::inverseMassMatrix(model_, q);
+        }
+        // G^T M G, checked as computeJointAccelerations checks it (the same Cholesky pivots, the same error naming the
+        // joint), then inverted by Eigen's Cholesky factorisation.
+        const Matrix m = getMassMatrix(q);
+        (void)detail::solveMassMatrix(m, Vector(Vector::Zero(m.rows())), joint_names_);
+        return Eigen::LLT<Matrix>(m).solve(Matrix::Identity(m.rows(), m.cols()));
     }
 
     template <class T>
