@@ -100,6 +100,10 @@ if(GAFRO_HAS_YAML)
       target_include_directories(gafro_test_dynamic_manipulator PRIVATE ${orocos_kdl_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS})
       target_link_libraries(gafro_test_dynamic_manipulator ${orocos_kdl_LIBRARIES} ${kdl_parser_LIBRARIES})
       target_compile_definitions(gafro_test_dynamic_manipulator PRIVATE GAFRO_TEST_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}")
+      # The analytic derivatives of the dynamics and M^-1 against finite differences, automatic differentiation and
+      # the mass matrix, on the shipped robots and the real ones of robots/real.
+      gafro_add_robot_gtest(gafro_test_dynamics_derivatives test_dynamics_derivatives.cpp)
+      target_compile_definitions(gafro_test_dynamics_derivatives PRIVATE GAFRO_TEST_DIRECTORY="${CMAKE_CURRENT_SOURCE_DIR}")
     endif()
   else()
     message(FATAL_ERROR "gafro: Orocos KDL and kdl_parser are needed for the robot tests (liborocos-kdl-dev, libkdl-parser-dev)")
