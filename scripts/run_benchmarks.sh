@@ -11,6 +11,7 @@ for build in "" _native; do
   log "gafro benchmarks${build:+ (-march=native)}"
   "$WORKSPACE/devel/lib/gafro/gafro_benchmark_algebra$build" "$@"
   "$WORKSPACE/devel/lib/gafro/gafro_benchmark_robot$build" "$@"
+  "$WORKSPACE/devel/lib/gafro/gafro_benchmark_dynamics_derivatives$build" "$@"
   "$WORKSPACE/devel/lib/gafro/gafro_benchmark_inverse_kinematics$build"
 done
 

@@ -34,6 +34,9 @@ gafro_add_benchmark(gafro_benchmark_algebra SOURCES algebra_benchmark.cpp LIBRAR
 # Eigen's on the same systems.
 if(GAFRO_HAS_YAML)
   gafro_add_benchmark(gafro_benchmark_linear_solve SOURCES linear_solve_benchmark.cpp LIBRARIES benchmark::benchmark)
+  # The analytic derivatives of the dynamics and M^-1 beside RNEA and ABA, automatic differentiation and finite
+  # differences (the Panda, fixed size and System).
+  gafro_add_benchmark(gafro_benchmark_dynamics_derivatives SOURCES dynamics_derivatives_benchmark.cpp LIBRARIES benchmark::benchmark)
 endif()
 
 # The robot benchmark beside Orocos KDL and MuJoCo. The peers' translation unit is built once with -O3 and no
