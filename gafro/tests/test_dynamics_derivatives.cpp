@@ -26,8 +26,10 @@ namespace
     constexpr int finite_difference_states = 200;
     /// Random states of the Panda checked against automatic differentiation.
     constexpr int panda_automatic_states = 1000;
-    /// The step of the central differences.
-    constexpr double step = 1e-6;
+    /// The step of the central differences in q. In dq and tau the accelerations are a polynomial of degree two and
+    /// one, which central differences of any step reproduce exactly: there a large step keeps the rounding small.
+    constexpr double test_step = 1e-6;
+    constexpr double polynomial_step = 1e-2;
 
     using Wrenches = std::map<std::string, Wrench<double>>;
 
@@ -80,7 +82,7 @@ namespace
 
     /// Central differences of f at x, a column per coordinate.
     template <class F>
-    Eigen::MatrixXd centralDifferences(const F &f, const Eigen::VectorXd &x)
+    Eigen::MatrixXd centralDifferences(const F &f, const Eigen::VectorXd &x, double step = test_step)
     {
         const Eigen::VectorXd at = f(x);
         Eigen::MatrixXd j(at.size(), x.size());
@@ -94,9 +96,11 @@ namespace
         return j;
     }
 
-    /// d tau / dq and d tau / d(dq) of System::computeJointTorques by automatic differentiation, six columns a pass
-    /// (the width of the scalar): each pass seeds six coordinates of q, or of dq, with unit derivatives.
-    std::pair<Eigen::MatrixXd, Eigen::MatrixXd> automaticTorqueDerivatives(const System<AutoDiff> &system, const State &s)
+    /// The derivatives in q and dq of System::computeJointTorques (given ddq) or, with `accelerations`, of
+    /// computeJointAccelerations (given the torques `third`) by automatic differentiation, six columns a pass (the width
+    /// of the scalar): each pass seeds six coordinates of q, or of dq, with unit derivatives.
+    std::pair<Eigen::MatrixXd, Eigen::MatrixXd> automaticDerivatives(const System<AutoDiff> &system, const State &s, const Eigen::VectorXd &third,
+                                                                     bool accelerations)
     {
         const Eigen::Index n = s.q.size();
         std::map<std::string, Wrench<AutoDiff>> wrenches;
@@ -117,9 +121,10 @@ namespace
                     const bool seed = i >= first && i < first + 6;
                     q(i) = seed && seeded == 0 ? AutoDiff(s.q(i), 6, static_cast<int>(i - first)) : AutoDiff(s.q(i));
                     dq(i) = seed && seeded == 1 ? AutoDiff(s.dq(i), 6, static_cast<int>(i - first)) : AutoDiff(s.dq(i));
-                    ddq(i) = AutoDiff(s.ddq(i));
+                    ddq(i) = AutoDiff(third(i));
                 }
-                const Eigen::Matrix<AutoDiff, Eigen::Dynamic, 1> tau = system.computeJointTorques(q, dq, ddq, gravity, wrenches);
+                const Eigen::Matrix<AutoDiff, Eigen::Dynamic, 1> tau = accelerations ? system.computeJointAccelerations(q, dq, ddq, gravity, wrenches)
+                                                                                     : system.computeJointTorques(q, dq, ddq, gravity, wrenches);
                 for (Eigen::Index c = first; c < std::min<Eigen::Index>(n, first + 6); ++c)
                 {
                     for (Eigen::Index r = 0; r < n; ++r)
@@ -147,7 +152,7 @@ namespace
         EXPECT_TRUE(agrees(d.dv, centralDifferences(of_dq, s.dq), 1e-6, 1e-2)) << "d tau / d dq against central differences";
         if (automatic != nullptr)
         {
-            const auto [by_q, by_dq] = automaticTorqueDerivatives(*automatic, s);
+            const auto [by_q, by_dq] = automaticDerivatives(*automatic, s, s.ddq, false);
             EXPECT_TRUE(agrees(d.dq, by_q, 1e-9)) << "d tau / dq against automatic differentiation";
             EXPECT_TRUE(agrees(d.dv, by_dq, 1e-9)) << "d tau / d dq against automatic differentiation";
         }
@@ -155,7 +160,7 @@ namespace
 
     /// M^-1 against M, and the accelerations' derivatives against central differences, in joint space and mapped by M
     /// into torques (where the rounding of a badly conditioned M does not enter).
-    void checkAccelerations(const System<double> &system, const State &s)
+    void checkAccelerations(const System<double> &system, const System<AutoDiff> *automatic, const State &s)
     {
         const Eigen::Index n = s.q.size();
         const Eigen::MatrixXd m = system.getMassMatrix(s.q);
@@ -176,7 +181,15 @@ namespace
         const auto of_tau = [&](const Eigen::VectorXd &x) {
             return Eigen::VectorXd(system.computeJointAccelerations(s.q, s.dq, x, s.gravity, s.wrenches));
         };
-        const Eigen::MatrixXd by_q = centralDifferences(of_q, s.q), by_dq = centralDifferences(of_dq, s.dq), by_tau = centralDifferences(of_tau, tau);
+        const Eigen::MatrixXd by_q = centralDifferences(of_q, s.q), by_dq = centralDifferences(of_dq, s.dq, polynomial_step),
+                              by_tau = centralDifferences(of_tau, tau, polynomial_step);
+        if (automatic != nullptr)
+        {
+            // The same recursion's rounding on both sides: 1e-9 relative, as for the torques, widened by M's condition.
+            const auto [ad_q, ad_dq] = automaticDerivatives(*automatic, s, tau, true);
+            EXPECT_TRUE(agrees(d.dq, ad_q, 1e-9 * factor)) << "d ddq / dq against automatic differentiation";
+            EXPECT_TRUE(agrees(d.dv, ad_dq, 1e-9 * factor)) << "d ddq / d dq against automatic differentiation";
+        }
         EXPECT_TRUE(agrees(d.dq, by_q, 1e-6 * factor, 1)) << "d ddq / dq against central differences";
         EXPECT_TRUE(agrees(d.dv, by_dq, 1e-6 * factor, 1)) << "d ddq / d dq against central differences";
         EXPECT_TRUE(agrees(d.dtau, by_tau, 1e-6 * factor, 1)) << "d ddq / d tau against central differences";
@@ -188,7 +201,7 @@ namespace
     {
         SCOPED_TRACE(label);
         checkTorques(system, automatic, s);
-        checkAccelerations(system, s);
+        checkAccelerations(system, automatic, s);
     }
 
     /// Uniform within the limits of each independent joint; [-pi, pi] (or [-1, 1] m) where a limit is infinite.
@@ -301,9 +314,12 @@ namespace
             }
             else
             {
-                const auto [by_q, by_dq] = automaticTorqueDerivatives(automatic, s);
+                const auto [by_q, by_dq] = automaticDerivatives(automatic, s, s.ddq, false);
                 ASSERT_TRUE(agrees(fixed.dq, by_q, 1e-9)) << "d tau / dq against automatic differentiation";
                 ASSERT_TRUE(agrees(fixed.dv, by_dq, 1e-9)) << "d tau / d dq against automatic differentiation";
+                const auto [ddq_by_q, ddq_by_dq] = automaticDerivatives(automatic, s, Eigen::VectorXd(tau), true);
+                ASSERT_TRUE(agrees(forward.dq, ddq_by_q, 1e-9)) << "d ddq / dq against automatic differentiation";
+                ASSERT_TRUE(agrees(forward.dv, ddq_by_dq, 1e-9)) << "d ddq / d dq against automatic differentiation";
             }
             if (::testing::Test::HasFailure())
             {
