@@ -76,6 +76,9 @@ if(GAFRO_HAS_YAML)
   # It reads the shipped files with yaml-cpp too, to compare them key by key.
   target_link_libraries(gafro_test_robot_files yaml-cpp)
   gafro_add_robot_gtest(gafro_test_inverse_kinematics test_inverse_kinematics.cpp)
+  # Optimal control of the Panda: the integrator's Jacobians and the costs' gradients against finite differences,
+  # box-FDDP reaching every tool/target pair within the limits, an infeasible warm start, model predictive control.
+  gafro_add_robot_gtest(gafro_test_optimal_control test_optimal_control.cpp)
   # The facts the tutorials about robots show, against closed forms and references computed without gafro.
   gafro_add_robot_gtest(gafro_test_closed_form_arm test_closed_form_arm.cpp)
   gafro_add_robot_gtest(gafro_test_robot_file_references test_robot_file_references.cpp)
