@@ -13,6 +13,7 @@ for build in "" _native; do
   "$WORKSPACE/devel/lib/gafro/gafro_benchmark_robot$build" "$@"
   "$WORKSPACE/devel/lib/gafro/gafro_benchmark_dynamics_derivatives$build" "$@"
   "$WORKSPACE/devel/lib/gafro/gafro_benchmark_inverse_kinematics$build"
+  "$WORKSPACE/devel/lib/gafro/gafro_benchmark_optimal_control$build"
 done
 
 log "gafro_ros: conversions and URDF loading (catkin Release flags)"

@@ -37,6 +37,9 @@ if(GAFRO_HAS_YAML)
   # The analytic derivatives of the dynamics and M^-1 beside RNEA and ABA, automatic differentiation and finite
   # differences (the Panda, fixed size and System).
   gafro_add_benchmark(gafro_benchmark_dynamics_derivatives SOURCES dynamics_derivatives_benchmark.cpp LIBRARIES benchmark::benchmark)
+  # Box-FDDP on the Panda: one iteration per phase per node, reaching rates of every tool/target pair, model
+  # predictive control ticks (not a Google Benchmark: phases, rates and distributions).
+  gafro_add_benchmark(gafro_benchmark_optimal_control SOURCES optimal_control_benchmark.cpp)
 endif()
 
 # The robot benchmark beside Orocos KDL and MuJoCo. The peers' translation unit is built once with -O3 and no
