@@ -35,7 +35,8 @@ set(GAFRO_EXAMPLES
   inverse_kinematics_point_plane
   inverse_kinematics_point_sphere
   inverse_kinematics_line_point
-  inverse_kinematics_line_line)
+  inverse_kinematics_line_line
+  optimal_control_reaching)
 
 # Each tutorial is a program of its own source file. Compiled one translation unit per program they take
 # four times as long as compiled together: most of their compile time is the instantiation of the same gafro
@@ -46,7 +47,9 @@ set(GAFRO_EXAMPLES
 # tutorial would. The demo is always built alone: scripts/run_demo.sh builds only what it runs.
 option(GAFRO_EXAMPLES_UNITY "Compile the tutorial programs in two shared translation units" ON)
 set(GAFRO_TUTORIALS ${GAFRO_EXAMPLES})
-list(REMOVE_ITEM GAFRO_TUTORIALS demo)
+# The optimal-control tutorial has no Python counterpart (the Python module does not bind the solver): it is built
+# alone, as the demo, and its script is not required.
+list(REMOVE_ITEM GAFRO_TUTORIALS demo optimal_control_reaching)
 if(GAFRO_EXAMPLES_UNITY)
   set(GAFRO_TUTORIAL_GROUP_0)
   set(GAFRO_TUTORIAL_GROUP_1)
@@ -95,6 +98,8 @@ else()
 endif()
 add_executable(demo src/demo.cpp)
 target_link_libraries(demo PRIVATE gafro::io)
+add_executable(optimal_control_reaching src/optimal_control_reaching.cpp)
+target_link_libraries(optimal_control_reaching PRIVATE gafro::io)
 foreach(example IN LISTS GAFRO_EXAMPLES)
   install(TARGETS ${example} RUNTIME DESTINATION lib/gafro_examples)
 endforeach()
@@ -142,6 +147,7 @@ set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_point_sphere "status: converged" "di
 set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_line_point "status: converged" "distance of the target from it 0 m")
 set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_line_line "status: converged"
     "gripper axis at the solution: along (-0.6406, -0.7049, -0.3046), through (-0.3095, 0.1702, 0.257)")
+set(GAFRO_EXAMPLE_OUTPUT_optimal_control_reaching "tool within 0.1 mm of the sphere: yes")
 if(NOT DEFINED CATKIN_ENABLE_TESTING OR CATKIN_ENABLE_TESTING)
   enable_testing()
   foreach(example IN LISTS GAFRO_EXAMPLES)
