@@ -137,7 +137,7 @@ namespace gafro
         [[nodiscard]] const BoxFddpOptions<T> &getOptions() const;
         void setOptions(const BoxFddpOptions<T> &options);
 
-        /// Solves from the problem's rest warm start (restWarmStart).
+        /// Solves from the problem's task warm start (taskWarmStart: inverse kinematics and a quintic towards it).
         Result solve(const Problem &problem);
         /// Solves from the states xs (nodes + 1; xs[0] is replaced by the initial state) and the controls us (nodes,
         /// clamped into the box), which need not be consistent with the dynamics.

@@ -155,7 +155,7 @@ namespace gafro
     {
         std::vector<State> xs;
         std::vector<Vector> us;
-        problem.restWarmStart(xs, us);
+        problem.taskWarmStart(xs, us);
         return solve(problem, xs, us);
     }
 

@@ -30,9 +30,11 @@ namespace gafro
         /// The width of that band (rad, m); a range narrower than twice the margin is reduced to its middle.
         T joint_limit_margin = T(0.05);
         /// Running nodes: the task residual. Small: the task pulls along the way, the terminal node reaches.
-        T running_task = T(1e-2);
-        /// The terminal node: the task residual. Large: the reach.
-        T terminal_task = T(1e6);
+        T running_task = T(1e-1);
+        /// The terminal node: the task residual. Large: the reach. Chosen on 40 random reaches of four tool/target pairs
+        /// (all within 1e-4, the largest residual 2.6e-6, 8.2 iterations on average): 1e5 and above make the problem
+        /// stiff enough that some line-to-point reaches stall at 1e-3 within 50 iterations.
+        T terminal_task = T(1e4);
         /// The terminal node: r = v, the arm at rest at the end of the horizon.
         T terminal_velocity = T(10);
     };
@@ -152,6 +154,12 @@ namespace gafro
         /// The default warm start: every control the gravity compensation of the initial configuration (clamped into the
         /// box) and its rollout, which rests at x0 when x0 is at rest.
         void restWarmStart(std::vector<State> &xs, std::vector<Vector> &us) const;
+        /// The solver's default warm start: the inverse kinematics of the task from the initial configuration (within
+        /// the joint-limit band), a quintic in joint space from x0 to it over the horizon (at rest at both ends), and
+        /// the torques of inverse dynamics along it (clamped into the box) for the accelerations of the integrator's
+        /// differences. The states are the quintic's: where a clamp or the start's velocity breaks the dynamics the
+        /// warm start has gaps, which the feasibility-driven solver closes.
+        void taskWarmStart(std::vector<State> &xs, std::vector<Vector> &us) const;
         /// The total cost of states (nodes + 1) and controls (nodes).
         [[nodiscard]] T totalCost(const std::vector<State> &xs, const std::vector<Vector> &us) const;
         /// |r| of the task at the configuration of x.

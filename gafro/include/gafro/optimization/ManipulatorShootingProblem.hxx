@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <gafro/optimization/InverseKinematics.hxx>
 #include <gafro/optimization/ManipulatorShootingProblem.hpp>
 #include <gafro/robot/Manipulator.hxx>
 #include <limits>
@@ -372,6 +373,39 @@ namespace gafro
         const Vector hold = gravityTorques(q).cwiseMax(u_lower_).cwiseMin(u_upper_);
         us.assign(static_cast<std::size_t>(options_.nodes), hold);
         rollout(us, xs);
+    }
+
+    template <class T, int N, class Task>
+    void ManipulatorShootingProblem<T, N, Task>::taskWarmStart(std::vector<State> &xs, std::vector<Vector> &us) const
+    {
+        const int n = options_.nodes;
+        const Vector q0 = x0_.template head<N>();
+        const Vector start = q0.cwiseMax(band_lower_).cwiseMin(band_upper_);
+        const Vector goal = solveInverseKinematics(*manipulator_, task_, start).q;
+        const Vector delta = goal.cwiseMax(band_lower_).cwiseMin(band_upper_) - q0;
+        std::vector<Vector> qs(static_cast<std::size_t>(n + 2));
+        for (int k = 0; k <= n + 1; ++k)
+        {
+            // s(t) = 10 t^3 - 15 t^4 + 6 t^5: zero velocity and acceleration at both ends; one node at rest after the end.
+            const T t = std::min(T(1), T(k) / T(n));
+            qs[static_cast<std::size_t>(k)] = q0 + (t * t * t * (T(10) + t * (T(-15) + T(6) * t))) * delta;
+        }
+        xs.assign(static_cast<std::size_t>(n + 1), x0_);
+        us.assign(static_cast<std::size_t>(n), Vector::Zero());
+        const T dt = options_.dt;
+        for (int k = 1; k <= n; ++k)
+        {
+            const std::size_t i = static_cast<std::size_t>(k);
+            xs[i] << qs[i], (qs[i] - qs[i - 1]) / dt;
+        }
+        for (int k = 0; k < n; ++k)
+        {
+            // Semi-implicit Euler: v_{k+1} = v_k + dt a_k, so a_k = (v_{k+1} - v_k) / dt.
+            const std::size_t i = static_cast<std::size_t>(k);
+            const Vector v = xs[i].template tail<N>();
+            const Vector a = (Vector(xs[i + 1].template tail<N>()) - v) / dt;
+            us[i] = manipulator_->computeJointTorques(Vector(xs[i].template head<N>()), v, a, options_.gravity).cwiseMax(u_lower_).cwiseMin(u_upper_);
+        }
     }
 
     template <class T, int N, class Task>
