@@ -143,16 +143,29 @@ namespace
         solveOne(tool_line, gafro::Plane<double>(at(x), at(x + d), at(x + u)), stats["line-plane"]);
     }
 
-    void reachingRates(int targets)
+    /// A configuration within reach of a one-second motion from "ready" (as test_optimal_control draws them): each joint
+    /// uniform within 0.5 rad of it and 0.1 rad inside its limits.
+    Eigen::Matrix<double, 7, 1> nearReady(std::mt19937 &rng)
+    {
+        using Vector7 = Eigen::Matrix<double, 7, 1>;
+        std::uniform_real_distribution<double> offset(-0.5, 0.5);
+        const Vector7 lower = robot().getJointLimitsMin().array() + 0.1, upper = robot().getJointLimitsMax().array() - 0.1;
+        const Vector7 ready = robot().getNamedConfiguration("ready");
+        return (ready + Vector7::NullaryExpr([&] { return offset(rng); })).cwiseMax(lower).cwiseMin(upper);
+    }
+
+    /// near: targets within a second's reach of ready (nearReady); else anywhere within the limits.
+    void reachingRates(int targets, bool near)
     {
         std::map<std::string, Stats> stats;
         std::mt19937 rng(4);
         for (int k = 0; k < targets; ++k)
         {
-            solveEveryPair(robot().getRandomConfiguration(rng), stats);
+            solveEveryPair(near ? nearReady(rng) : Eigen::Matrix<double, 7, 1>(robot().getRandomConfiguration(rng)), stats);
         }
-        std::cout << "\nreaching from rest at ready, " << targets << " random reachable targets per pair (reached: the task residual at the "
-                  << "terminal node <= 1e-4)\n";
+        std::cout << "\nreaching from rest at ready, " << targets << " random reachable targets per pair, "
+                  << (near ? "each joint within 0.5 rad of ready" : "anywhere within the limits (often beyond a second's reach)")
+                  << " (reached: the task residual at the terminal node <= 1e-4)\n";
         std::cout << std::left << std::setw(18) << "pair" << std::right << std::setw(10) << "reached" << std::setw(12) << "iterations" << std::setw(8)
                   << "p95" << std::setw(12) << "median ms" << std::setw(10) << "p95 ms"
                   << "\n";
@@ -218,6 +231,7 @@ int main(int argc, char **argv)
     std::cout << "gafro built with " << GAFRO_BENCHMARK_FLAGS << "; Franka Emika Panda, box-FDDP with the default options\n";
     iterationTimings();
     mpcTicks();
-    reachingRates(targets);
+    reachingRates(targets, true);
+    reachingRates(targets, false);
     return 0;
 }

@@ -25,7 +25,7 @@ int main()
 
     // The tool: a point 5 cm beyond the TCP along the tool z axis. The target: a sphere of 5 cm radius.
     const Point<double> tool(0.0, 0.0, 0.05);
-    const Sphere<double> target(Point<double>(0.5, 0.2, 0.3), 0.05);
+    const Sphere<double> target(Point<double>(0.4, 0.2, 0.5), 0.05);
     using Task = SingleManipulatorTarget<double, 7, Point<double>, Sphere<double>>;
     const ManipulatorShootingProblem<double, 7, Task> problem(robot, Task(robot, tool, target), x0);
     std::cout << "tool point " << str(tool.getEuclideanPoint()) << " -> sphere, centre " << str(target.getCenter()) << ", radius "
