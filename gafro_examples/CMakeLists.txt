@@ -47,9 +47,7 @@ set(GAFRO_EXAMPLES
 # tutorial would. The demo is always built alone: scripts/run_demo.sh builds only what it runs.
 option(GAFRO_EXAMPLES_UNITY "Compile the tutorial programs in two shared translation units" ON)
 set(GAFRO_TUTORIALS ${GAFRO_EXAMPLES})
-# The optimal-control tutorial has no Python counterpart (the Python module does not bind the solver): it is built
-# alone, as the demo, and its script is not required.
-list(REMOVE_ITEM GAFRO_TUTORIALS demo optimal_control_reaching)
+list(REMOVE_ITEM GAFRO_TUTORIALS demo)
 if(GAFRO_EXAMPLES_UNITY)
   set(GAFRO_TUTORIAL_GROUP_0)
   set(GAFRO_TUTORIAL_GROUP_1)
@@ -98,8 +96,6 @@ else()
 endif()
 add_executable(demo src/demo.cpp)
 target_link_libraries(demo PRIVATE gafro::io)
-add_executable(optimal_control_reaching src/optimal_control_reaching.cpp)
-target_link_libraries(optimal_control_reaching PRIVATE gafro::io)
 foreach(example IN LISTS GAFRO_EXAMPLES)
   install(TARGETS ${example} RUNTIME DESTINATION lib/gafro_examples)
 endforeach()
@@ -170,6 +166,8 @@ endif()
 # one of GAFRO_PYTHON_EXAMPLES, each of which has a test: a script without a test, or a tutorial without a
 # script, fails the configuration.
 set(GAFRO_PYTHON_EXAMPLES ${GAFRO_TUTORIALS})
+# The optimal-control tutorial has no Python counterpart yet (the module does not bind the solver).
+list(REMOVE_ITEM GAFRO_PYTHON_EXAMPLES optimal_control_reaching)
 file(GLOB GAFRO_PYTHON_EXAMPLE_SCRIPTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/python CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/python/*.py)
 list(REMOVE_ITEM GAFRO_PYTHON_EXAMPLE_SCRIPTS example_support.py inverse_kinematics_example.py)

@@ -8,7 +8,8 @@ log "house rules: the lines the last change touches are formatted (.clang-format
 "$REPO/scripts/format.sh" --check
 python3 "$REPO/scripts/function_lengths.py"
 "$REPO/scripts/make_docs.sh" "$WORKSPACE/docs" >/dev/null
-"$REPO/scripts/build.sh"
+# Everything and the test programs in one make: the two cores stay busy across the end of the libraries' build.
+"$REPO/scripts/build.sh" all tests
 cd "$WORKSPACE"
 
 run_catkin_tests "${CATKIN_ARGS[@]}"

@@ -129,6 +129,8 @@ if(GAFRO_HAS_YAML AND EXISTS ${GAFRO_README})
   gafro_readme_snippets(${GAFRO_README} ${CMAKE_CURRENT_BINARY_DIR} GAFRO_README_SNIPPETS "#include <gafro/" "gafro_ros")
   add_library(gafro_readme_snippets OBJECT ${GAFRO_README_SNIPPETS})
   target_link_libraries(gafro_readme_snippets PRIVATE gafro::io)
+  # Compiled, never run: unoptimised (42 s at -O3 with the optimal-control block, the back end's time).
+  target_compile_options(gafro_readme_snippets PRIVATE -O0)
 endif()
 
 # Compile-fail tests: each source must fail to compile with the stated diagnostic when
