@@ -282,17 +282,7 @@ namespace gafro::detail
     template <class T, int N>
     void growInverseMassWorkspace(InverseMassWorkspace<T, N> &shared, int size)
     {
-        ArticulatedBodyWorkspace<T, N> &b = shared.bodies;
-        b.rotation.resize(size);
-        b.position.resize(size);
-        for (auto *x : { &b.s, &b.v, &b.c, &b.pa, &b.ua, &b.a })
-        {
-            x->resize(size);
-        }
-        b.ia.resize(size);
-        b.d.resize(size);
-        b.u.resize(size);
-        b.transforms.resize(size);
+        shared.bodies.resize(size);
         shared.force.resize(size);
         shared.motion.resize(size);
         for (int i = 0; i < size; ++i)

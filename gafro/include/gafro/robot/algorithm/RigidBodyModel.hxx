@@ -440,6 +440,21 @@ namespace gafro::detail
         BodyArray<BlockInertia<T>, N> ia;
         BodyArray<T, N> d, u;
         BodyArray<SpatialTransform<T>, N> transforms;
+
+        /// Every array of `size` bodies (the run-time size's per-thread workspace).
+        void resize(int size)
+        {
+            rotation.resize(size);
+            position.resize(size);
+            for (auto *x : { &s, &v, &c, &pa, &ua, &a })
+            {
+                x->resize(size);
+            }
+            ia.resize(size);
+            d.resize(size);
+            u.resize(size);
+            transforms.resize(size);
+        }
     };
 
     /// ABA, root to leaves: each body's pose, motion subspace s, velocity v, velocity-product acceleration c, rigid
@@ -580,18 +595,7 @@ namespace gafro::detail
         // with no change of coordinates, which saves the 6x6 congruence per body that body coordinates need.
         const int n = size();
         ArticulatedBodyWorkspace<T, N> stack;
-        ArticulatedBodyWorkspace<T, N> &w = algorithmWorkspace<N>(stack, n, [](auto &shared, int size) {
-            shared.rotation.resize(size);
-            shared.position.resize(size);
-            for (auto *x : { &shared.s, &shared.v, &shared.c, &shared.pa, &shared.ua, &shared.a })
-            {
-                x->resize(size);
-            }
-            shared.ia.resize(size);
-            shared.d.resize(size);
-            shared.u.resize(size);
-            shared.transforms.resize(size);
-        });
+        ArticulatedBodyWorkspace<T, N> &w = algorithmWorkspace<N>(stack, n, [](auto &shared, int size) { shared.resize(size); });
         for (int i = 0; i < n; ++i)
         {
             w.transforms[i] = jointTransform(i, q(i));  // all first: see inverseDynamics
