@@ -35,7 +35,8 @@ set(GAFRO_EXAMPLES
   inverse_kinematics_point_plane
   inverse_kinematics_point_sphere
   inverse_kinematics_line_point
-  inverse_kinematics_line_line)
+  inverse_kinematics_line_line
+  optimal_control_reaching)
 
 # Each tutorial is a program of its own source file. Compiled one translation unit per program they take
 # four times as long as compiled together: most of their compile time is the instantiation of the same gafro
@@ -142,6 +143,7 @@ set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_point_sphere "status: converged" "di
 set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_line_point "status: converged" "distance of the target from it 0 m")
 set(GAFRO_EXAMPLE_OUTPUT_inverse_kinematics_line_line "status: converged"
     "gripper axis at the solution: along (-0.6406, -0.7049, -0.3046), through (-0.3095, 0.1702, 0.257)")
+set(GAFRO_EXAMPLE_OUTPUT_optimal_control_reaching "tool within 0.1 mm of the sphere: yes")
 if(NOT DEFINED CATKIN_ENABLE_TESTING OR CATKIN_ENABLE_TESTING)
   enable_testing()
   foreach(example IN LISTS GAFRO_EXAMPLES)
@@ -164,6 +166,8 @@ endif()
 # one of GAFRO_PYTHON_EXAMPLES, each of which has a test: a script without a test, or a tutorial without a
 # script, fails the configuration.
 set(GAFRO_PYTHON_EXAMPLES ${GAFRO_TUTORIALS})
+# The optimal-control tutorial has no Python counterpart yet (the module does not bind the solver).
+list(REMOVE_ITEM GAFRO_PYTHON_EXAMPLES optimal_control_reaching)
 file(GLOB GAFRO_PYTHON_EXAMPLE_SCRIPTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/python CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/python/*.py)
 list(REMOVE_ITEM GAFRO_PYTHON_EXAMPLE_SCRIPTS example_support.py inverse_kinematics_example.py)
