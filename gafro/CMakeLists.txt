@@ -45,10 +45,14 @@ else()
   set(GAFRO_HAS_URDF OFF)
 endif()
 if(GAFRO_HAS_YAML)
-  add_library(gafro_io STATIC src/io/YamlReader.cpp src/io/YamlWriter.cpp $<$<BOOL:${GAFRO_HAS_URDF}>:src/io/UrdfReader.cpp>)
+  # The robot files' readers and writer, and the double-precision robot classes compiled once (src/robot/), which
+  # the units of its users then do not instantiate again (GAFRO_COMPILED_ROBOTS: see robot/CompiledRobots.hpp).
+  add_library(gafro_io STATIC src/io/YamlReader.cpp src/io/YamlWriter.cpp $<$<BOOL:${GAFRO_HAS_URDF}>:src/io/UrdfReader.cpp>
+    src/robot/System.cpp src/robot/Manipulator6.cpp src/robot/Manipulator7.cpp src/robot/ManipulatorDynamic.cpp)
   add_library(gafro::io ALIAS gafro_io)
   set_target_properties(gafro_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(gafro_io PUBLIC gafro PRIVATE yaml-cpp)
+  target_compile_definitions(gafro_io INTERFACE GAFRO_COMPILED_ROBOTS)
   # The library's own build is optimised when no build type is chosen (a plain `cmake -S gafro -B build`); no flag
   # of this reaches users.
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -102,6 +106,8 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gafroConfig.cmake ${CMAKE_CURRENT_BINA
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/gafro)
 if(GAFRO_HAS_YAML)
   set(GAFRO_PC_LIBS "-L\${libdir} -lgafro_io")
+  # The robot classes gafro_io holds compiled (robot/CompiledRobots.hpp).
+  set(GAFRO_PC_CFLAGS " -DGAFRO_COMPILED_ROBOTS")
   set(GAFRO_PC_REQUIRES "yaml-cpp")
   if(GAFRO_HAS_URDF)
     set(GAFRO_PC_REQUIRES "yaml-cpp tinyxml2")

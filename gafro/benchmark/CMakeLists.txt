@@ -26,6 +26,11 @@ function(gafro_add_benchmark name)
     target_compile_options(${target} PRIVATE ${flags})
     list(JOIN flags " " flag_text)
     target_compile_definitions(${target} PRIVATE GAFRO_BENCHMARK_FLAGS="${flag_text}")
+    if(variant STREQUAL "native")
+      # The robot classes instantiated in the program, at its -march=native (the default row calls gafro::io's, compiled
+      # with the workspace's flags, as a user's program does).
+      target_compile_definitions(${target} PRIVATE GAFRO_NO_COMPILED_ROBOTS)
+    endif()
   endforeach()
 endfunction()
 

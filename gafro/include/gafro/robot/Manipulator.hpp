@@ -144,4 +144,13 @@ namespace gafro
         Vector lower_, upper_;
     };
 
+#if GAFRO_EXTERN_ROBOTS
+    // Compiled in gafro::io (src/robot/Manipulator*.cpp); see CompiledRobots.hpp.
+    extern template System<double> holdingJointsOffChain(const System<double> &, const std::string &,
+                                                         std::vector<std::pair<std::string, double>> *);
+    extern template class Manipulator<double, 6>;
+    extern template class Manipulator<double, 7>;
+    extern template class Manipulator<double, Eigen::Dynamic>;
+#endif
+
 }  // namespace gafro

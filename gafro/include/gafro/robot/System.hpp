@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <gafro/physics/Inertia.hpp>
+#include <gafro/robot/CompiledRobots.hpp>
 #include <gafro/physics/Twist.hpp>
 #include <gafro/robot/Joint.hpp>
 #include <gafro/robot/KinematicChain.hpp>
@@ -290,5 +291,12 @@ namespace gafro
         std::vector<int> link_body_;
         std::vector<Motor<T>> link_offset_;
     };
+
+#if GAFRO_EXTERN_ROBOTS
+    // Compiled in gafro::io (src/robot/System.cpp); see CompiledRobots.hpp.
+    extern template class Joint<double>;
+    extern template class Link<double>;
+    extern template class System<double>;
+#endif
 
 }  // namespace gafro

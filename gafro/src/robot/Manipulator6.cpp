@@ -1,0 +1,7 @@
+// The double-precision manipulator of 6 joints, compiled once for the users of gafro::io (CompiledRobots.hpp).
+#include <gafro/robot/Manipulator.hxx>
+
+namespace gafro
+{
+    template class Manipulator<double, 6>;
+}  // namespace gafro

@@ -1,0 +1,9 @@
+// The double-precision joints, links and systems, compiled once for the users of gafro::io (CompiledRobots.hpp).
+#include <gafro/robot/System.hxx>
+
+namespace gafro
+{
+    template class Joint<double>;
+    template class Link<double>;
+    template class System<double>;
+}  // namespace gafro
