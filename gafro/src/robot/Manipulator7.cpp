@@ -1,5 +1,5 @@
 // The double-precision manipulator of 7 joints, compiled once for the users of gafro::io (CompiledRobots.hpp).
-#include <gafro/robot/Manipulator.hxx>
+#include <gafro/robot.hpp>
 
 namespace gafro
 {

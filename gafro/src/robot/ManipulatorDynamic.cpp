@@ -1,6 +1,6 @@
 // The double-precision manipulator with a run-time number of joints (a robot_description's chain), and the fixing of
 // the joints off a chain, compiled once for the users of gafro::io (CompiledRobots.hpp).
-#include <gafro/robot/Manipulator.hxx>
+#include <gafro/robot.hpp>
 
 namespace gafro
 {

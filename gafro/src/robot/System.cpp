@@ -1,5 +1,5 @@
 // The double-precision joints, links and systems, compiled once for the users of gafro::io (CompiledRobots.hpp).
-#include <gafro/robot/System.hxx>
+#include <gafro/robot.hpp>
 
 namespace gafro
 {
