@@ -6,78 +6,14 @@
 #include <gafro_ros/conversions.hpp>
 #include <gafro_ros/inverse_kinematics_node.hpp>
 #include <gafro_ros/joint_state.hpp>
-#include <gafro_ros/robot_description.hpp>
+#include <gafro_ros/node_parameters.hpp>
+#include <gafro_ros/reach_request.hpp>
 #include <gafro_ros/tf2.hpp>
-#include <tf2/exceptions.h>
 
 namespace gafro_ros
 {
     namespace
     {
-        template <class T>
-        T parameter(const ros::NodeHandle &node, const std::string &name, T fallback, bool (*valid)(T), const char *expected)
-        {
-            T value = fallback;
-            if (node.hasParam(name) && !node.getParam(name, value))
-            {
-                throw std::invalid_argument("parameter " + node.resolveName(name) + ": expected " + expected);
-            }
-            if (!valid(value))
-            {
-                throw std::invalid_argument("parameter " + node.resolveName(name) + ": expected " + expected + ", got " + std::to_string(value));
-            }
-            return value;
-        }
-
-        /// The one typed primitive of a request field: exactly one entry, not a multivector.
-        Primitive onlyPrimitive(const gafro_msgs::Primitives &p)
-        {
-            const std::size_t count = entryCount(p);
-            if (count != 1)
-            {
-                throw std::invalid_argument("expected exactly one primitive, got " + std::to_string(count));
-            }
-            if (!p.multivectors.empty())
-            {
-                throw std::invalid_argument("expected a typed primitive (point, point pair, line, circle, plane or sphere), got a multivector");
-            }
-            std::vector<Primitive> one;
-            fromMsg(p, one);
-            return one.front();
-        }
-
-        /// Runs `convert`, prefixing the message of an invalid_argument with the request field it is about.
-        template <class Convert>
-        auto field(const char *name, Convert convert)
-        {
-            try
-            {
-                return convert();
-            }
-            catch (const std::invalid_argument &e)
-            {
-                throw std::invalid_argument(std::string(name) + ": " + e.what());
-            }
-        }
-
-        /// A tool is a point, a line or a plane.
-        Primitive toolFromMsg(const gafro_msgs::Primitives &p)
-        {
-            Primitive tool = onlyPrimitive(p);
-            if (!std::holds_alternative<gafro::Point<double>>(tool) && !std::holds_alternative<gafro::Line<double>>(tool) &&
-                !std::holds_alternative<gafro::Plane<double>>(tool))
-            {
-                throw std::invalid_argument("expected a point, a line or a plane");
-            }
-            return tool;
-        }
-
-        /// A Primitives message holding one primitive.
-        gafro_msgs::Primitives primitivesMsg(const Primitive &primitive)
-        {
-            return toMsg(std::vector<Primitive>{ primitive });
-        }
-
         /// The motor as a multivector (toMsg of a Motor is a Pose), in a Primitives message.
         gafro_msgs::Primitives motorPrimitivesMsg(const gafro::Motor<double> &motor)
         {
@@ -112,26 +48,10 @@ namespace gafro_ros
         template <class Response, class Solve>
         void guarded(Response &response, Solve solve)
         {
-            try
+            const std::string refused = refusalOf(solve);
+            if (!refused.empty())
             {
-                solve();
-            }
-            catch (const tf2::TransformException &e)
-            {
-                fail(response, std::string("transform_error: ") + e.what());
-            }
-            catch (const std::invalid_argument &e)
-            {
-                fail(response, std::string("invalid_input: ") + e.what());
-            }
-            catch (const std::domain_error &e)
-            {
-                // What the algebra refuses of a request (an imaginary round, a degenerate primitive) is the request's fault.
-                fail(response, std::string("invalid_input: ") + e.what());
-            }
-            catch (const std::exception &e)
-            {
-                fail(response, std::string("error: ") + e.what());
+                fail(response, refused);
             }
             if (!response.success)
             {
@@ -167,74 +87,25 @@ namespace gafro_ros
 
     void InverseKinematicsNode::loadRobot(bool soft_limits)
     {
-        std::vector<std::string> unresolved;
-        const std::string description = private_node_.param<std::string>("robot_description_parameter", "robot_description");
         // Kinematics only: no inertia, however invalid, keeps the node from serving (each one is warned about once).
         gafro::RobotFileOptions load_options;
         load_options.inertia = gafro::InertiaPolicy::ignore;
         load_options.soft_limits = soft_limits;
-        gafro::System<double> system = loadSystemFromParameter(node_, description, &unresolved, load_options);
-        // The semantic description (MoveIt's SRDF, beside robot_description when a launch loads one): its group states
-        // are the robot's named configurations (~initial_configuration picks the start).
-        const std::string semantic = private_node_.param<std::string>("robot_description_semantic_parameter", description + "_semantic");
-        if (std::string srdf; node_.getParam(semantic, srdf) && !srdf.empty())
-        {
-            gafro::addNamedConfigurationsFromSrdfString(system, srdf, node_.resolveName(semantic));
-        }
-        for (const std::string &warning : system.getWarnings())
-        {
-            ROS_WARN("inverse kinematics: %s", warning.c_str());
-        }
-        if (!unresolved.empty())
-        {
-            ROS_WARN("inverse kinematics: %zu mesh URIs name packages that are not installed (the first: '%s'); only visuals use them",
-                     unresolved.size(), unresolved.front().c_str());
-        }
-        robot_ = std::make_unique<gafro::System<double>>(system);
+        robot_ = std::make_unique<gafro::System<double>>(loadRobotFromParameters(node_, private_node_, load_options, "inverse kinematics"));
     }
 
     std::string InverseKinematicsNode::makeSolver()
     {
-        const gafro::System<double> &system = *robot_;
-        // The chain may start inside the tree (a humanoid's torso, a mobile base's arm mount).
-        // An empty string (a launch file's default) means the parameter is not given.
-        std::string base_link = private_node_.param<std::string>("base_link", "");
-        if (base_link.empty())
-        {
-            base_link = system.getRootLink();
-        }
-        if (!system.hasLink(base_link))
-        {
-            throw std::invalid_argument("~base_link: " + gafro::unknownNameMessage("link", "links", base_link, gafro::detail::namesOf(system.getLinks())));
-        }
-        const gafro::System<double> below = base_link == system.getRootLink() ? system : system.subtree(base_link);
-        std::string end_effector;
-        if (!private_node_.getParam("end_effector_joint", end_effector) || end_effector.empty())
-        {
-            end_effector = ManipulatorSolver::onlyLeafJoint(below);
-        }
-        if (!below.hasJoint(end_effector) && system.hasJoint(end_effector))
-        {
-            throw std::invalid_argument("~end_effector_joint: joint '" + end_effector + "' is not below ~base_link '" + base_link + "'");
-        }
-        solver_ = std::make_unique<ManipulatorSolver>(below, end_effector);
-        return end_effector;
+        const ChainChoice chain = chainFromParameters(*robot_, private_node_);
+        solver_ = std::make_unique<ManipulatorSolver>(chain.below, chain.end_effector_joint);
+        return chain.end_effector_joint;
     }
 
     void InverseKinematicsNode::initialiseRobotState()
     {
-        const gafro::System<double> &system = *robot_;
         // The whole robot's joints: those of the chain come from solutions, the others from joint_states.
-        robot_state_ = Eigen::VectorXd::Zero(system.getDoF());
-        for (int i = 0; i < system.getDoF(); ++i)
-        {
-            const std::string &name = system.getJointNames()[static_cast<std::size_t>(i)];
-            const auto &chain = solver_->getJointNames();
-            const auto at = std::find(chain.begin(), chain.end(), name);
-            chain_index_.push_back(at == chain.end() ? -1 : static_cast<int>(at - chain.begin()));
-            const gafro::JointLimits<double> &l = system.getJoint(name).getLimits();
-            robot_state_(i) = std::isfinite(l.lower) && std::isfinite(l.upper) ? 0.5 * (l.lower + l.upper) : std::clamp(0.0, l.lower, l.upper);
-        }
+        chain_index_ = chainIndex(*robot_, solver_->getJointNames());
+        robot_state_ = middleOfLimits(*robot_);
     }
 
     void InverseKinematicsNode::readSolverOptions()
@@ -257,26 +128,12 @@ namespace gafro_ros
 
     void InverseKinematicsNode::applyInitialConfiguration()
     {
-        // ~initial_configuration: a named configuration of the semantic description; "ready" when there is one.
-        const gafro::System<double> &system = *robot_;
-        std::string name;
-        const bool given = private_node_.getParam("initial_configuration", name) && !name.empty();
-        if (!given)
+        const std::optional<Eigen::VectorXd> named = initialConfigurationFromParameters(*robot_, private_node_);
+        if (!named)
         {
-            name = "ready";
-        }
-        if (!system.hasNamedConfiguration(name))
-        {
-            if (given)
-            {
-                throw std::invalid_argument(
-                  "parameter " + private_node_.resolveName("initial_configuration") + ": " +
-                  gafro::unknownNameMessage("named configuration", "named configurations", name, system.getNamedConfigurationNames()) +
-                  " (the group states of the robot_description_semantic)");
-            }
             return;
         }
-        robot_state_ = system.getNamedConfiguration(name);
+        robot_state_ = *named;
         for (std::size_t index = 0; index < chain_index_.size(); ++index)
         {
             if (chain_index_[index] >= 0)
@@ -374,20 +231,7 @@ namespace gafro_ros
 
     gafro::Motor<double> InverseKinematicsNode::rootFromFrame(const std::string &frame_id, const ros::Time &stamp) const
     {
-        const std::string frame = !frame_id.empty() && frame_id[0] == '/' ? frame_id.substr(1) : frame_id;
-        if (frame.empty() || frame == solver_->getRootLink())
-        {
-            return gafro::Motor<double>();
-        }
-        // An unknown frame fails at once; waiting (up to ~transform_timeout) is for frames tf knows.
-        if (!buffer_._frameExists(frame))
-        {
-            throw tf2::LookupException("unknown frame '" + frame + "': tf has no such frame (the request's header.frame_id)");
-        }
-        const geometry_msgs::TransformStamped transform = buffer_.lookupTransform(solver_->getRootLink(), frame, stamp, transform_timeout_);
-        gafro::Motor<double> motor;
-        fromMsg(transform.transform, motor);
-        return motor;
+        return lookupRootFromFrame(buffer_, solver_->getRootLink(), frame_id, stamp, transform_timeout_);
     }
 
     sensor_msgs::JointState InverseKinematicsNode::jointStateMsg(const Eigen::VectorXd &q) const
@@ -404,16 +248,7 @@ namespace gafro_ros
             const std::lock_guard<std::mutex> lock(state_mutex_);
             independent = robot_state_;
         }
-        for (std::size_t i = 0; i < chain_index_.size(); ++i)
-        {
-            if (chain_index_[i] >= 0)
-            {
-                independent(static_cast<Eigen::Index>(i)) = q(chain_index_[i]);
-            }
-        }
-        sensor_msgs::JointState message = toJointState(robot_->getMovingJointNames(), robot_->getMovingJointPositions(independent));
-        message.header.stamp = ros::Time::now();
-        return message;
+        return wholeRobotState(*robot_, chain_index_, independent, q);
     }
 
     void InverseKinematicsNode::publish(const Eigen::VectorXd &q, const gafro_msgs::Primitives &target, const gafro_msgs::Primitives &tool)
@@ -448,9 +283,9 @@ namespace gafro_ros
     {
         guarded(response, [&] {
             gafro::Motor<double> target;
-            field("target.pose", [&] { fromMsg(request.target.pose, target); });
+            requestField("target.pose", [&] { fromMsg(request.target.pose, target); });
             target = gafro::Motor<double>(rootFromFrame(request.target.header.frame_id, request.target.header.stamp) * target);
-            const InverseKinematicsSolution solution = solver_->solve(target, field("seed", [&] { return seed(request.seed); }), options_);
+            const InverseKinematicsSolution solution = solver_->solve(target, requestField("seed", [&] { return seed(request.seed); }), options_);
             fillSolved(response, solution, jointStateMsg(solution.q));
             if (solution.success())
             {
@@ -464,10 +299,11 @@ namespace gafro_ros
     {
         guarded(response, [&] {
             const gafro::Motor<double> root_from_frame = rootFromFrame(request.target.header.frame_id, request.target.header.stamp);
-            const Primitive target = transformed(field("target.primitives", [&] { return onlyPrimitive(request.target.primitives); }),
+            const Primitive target = transformed(requestField("target.primitives", [&] { return onlyPrimitive(request.target.primitives); }),
                                                  root_from_frame);
-            const Primitive tool = field("tool", [&] { return toolFromMsg(request.tool); });
-            const InverseKinematicsSolution solution = solver_->solve(tool, target, field("seed", [&] { return seed(request.seed); }), options_);
+            const Primitive tool = requestField("tool", [&] { return toolFromMsg(request.tool); });
+            const InverseKinematicsSolution solution = solver_->solve(tool, target, requestField("seed", [&] { return seed(request.seed); }),
+                                                                      options_);
             fillSolved(response, solution, jointStateMsg(solution.q));
             response.tool_at_solution.header.stamp = response.solution.header.stamp;
             response.tool_at_solution.header.frame_id = solver_->getRootLink();

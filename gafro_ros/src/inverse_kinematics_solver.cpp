@@ -1,12 +1,13 @@
 #include <algorithm>
 #include <cmath>
+#include <gafro/algebra/cga/Motor.hxx>
 #include <gafro/optimization.hpp>
-#include <optional>
 #include <gafro/robot/KinematicChain.hpp>
 #include <gafro/robot/Manipulator.hxx>
 #include <gafro/robot/System.hxx>
-#include <gafro/algebra/cga/Motor.hxx>
 #include <gafro_ros/inverse_kinematics_solver.hpp>
+#include <gafro_ros/reach_request.hpp>
+#include <optional>
 #include <set>
 
 namespace gafro_ros
@@ -156,33 +157,7 @@ namespace gafro_ros
     InverseKinematicsSolution ManipulatorSolver::solve(const Primitive &tool, const Primitive &target, const Eigen::VectorXd &seed,
                                                        const gafro::InverseKinematicsOptions<double> &options) const
     {
-        const bool supported = std::visit(
-          [](const auto &t, const auto &x) {
-              return gafro::detail::TargetResidual<double, std::decay_t<decltype(t)>, std::decay_t<decltype(x)>>::size() > 0;
-          },
-          tool, target);
-        if (!supported)
-        {
-            throw std::invalid_argument(std::string("a ") + kindName(tool) + " tool onto a " + kindName(target) +
-                                        " target is not supported (supported: a point onto a point, line, point pair, circle, plane or "
-                                        "sphere; a line onto a point, line or plane; a plane onto a plane)");
-        }
-        // An imaginary round (negative squared radius: a negative radius in the messages) has no real point to reach.
-        std::visit(
-          [&target](const auto &x) {
-              using X = std::decay_t<decltype(x)>;
-              if constexpr (std::is_same_v<X, gafro::Sphere<double>> || std::is_same_v<X, gafro::Circle<double>> ||
-                            std::is_same_v<X, gafro::PointPair<double>>)
-              {
-                  const double squared = x.getSquaredRadius();
-                  if (!(squared >= 0))
-                  {
-                      throw std::invalid_argument(std::string("target: an imaginary ") + kindName(target) + " (squared radius " +
-                                                  std::to_string(squared) + ") has no point to reach; expected a radius >= 0");
-                  }
-              }
-          },
-          target);
+        checkReachable(tool, target);
         const Eigen::VectorXd q0 = clampToLimits(seed);
         return std::visit(
           [&](const auto &t, const auto &x) {

@@ -6,6 +6,7 @@
 #include <gafro_msgs/SolveInverseKinematics.h>
 #include <gafro_ros/inverse_kinematics_solver.hpp>
 #include <gafro_ros/primitives.hpp>
+#include <gafro_ros/reach_request.hpp>
 #include <geometry_msgs/PoseStamped.h>
 #include <interactive_markers/interactive_marker_server.h>
 #include <interactive_markers/menu_handler.h>
@@ -54,7 +55,7 @@ namespace gafro_ros
         const ManipulatorSolver &solver() const;
 
         /// The largest number of joints a JointState may name, and of entries a Primitives may hold.
-        static constexpr std::size_t max_message_entries = 1024;
+        static constexpr std::size_t max_message_entries = max_request_entries;
 
       private:
         /// The constructor's steps, in its order. robot_ from the robot_description (its warnings logged).
