@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(gafro_msgs)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs sensor_msgs trajectory_msgs)
 
 add_message_files(FILES
   Point.msg PointStamped.msg
@@ -12,8 +12,9 @@ add_message_files(FILES
   Sphere.msg SphereStamped.msg
   Multivector.msg MultivectorStamped.msg
   Primitives.msg PrimitivesStamped.msg)
-add_service_files(FILES SolveInverseKinematics.srv ReachPrimitive.srv)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
+# PlanReachingMotion answers a trajectory_msgs/JointTrajectory.
+add_service_files(FILES SolveInverseKinematics.srv ReachPrimitive.srv PlanReachingMotion.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs trajectory_msgs)
 
 # Every package that finds gafro_msgs gets the extras: ROS message headers usable from C++20.
-catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs CFG_EXTRAS gafro_msgs-extras.cmake)
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs trajectory_msgs CFG_EXTRAS gafro_msgs-extras.cmake)

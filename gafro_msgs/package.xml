@@ -2,7 +2,7 @@
 <package format="3">
   <name>gafro_msgs</name>
   <version>0.1.0</version>
-  <description>Messages and services for gafro's geometric primitives: points, point pairs, lines, circles, planes, spheres, any multivector, scenes of them, and inverse kinematics requests.</description>
+  <description>Messages and services for gafro's geometric primitives: points, point pairs, lines, circles, planes, spheres, any multivector, scenes of them, inverse kinematics requests and optimal-control plans of reaching motions.</description>
   <maintainer email="maintainers@gafro.invalid">gafro maintainers</maintainer>
   <license>MPL-2.0</license>
 
@@ -11,6 +11,7 @@
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>trajectory_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
 
   <export>

@@ -8,9 +8,11 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev
   libgtest-dev libbenchmark-dev
   liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libtinyxml2-dev libmujoco-dev
-  # gafro_msgs, gafro_ros and the commands the README gives (rosrun, roslaunch, robot_state_publisher, rviz, tf_echo)
-  libtf2-ros-dev libtf2-eigen-dev libsensor-msgs-dev libgeometry-msgs-dev rosbash ros-robot-state-publisher rviz tf-tools libinteractive-markers-dev
-  python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-visualization-msgs
+  # gafro_msgs, gafro_ros and the commands the README gives (rosrun, roslaunch, robot_state_publisher, rviz, tf_echo; the
+  # rostests' tf static_transform_publisher); trajectory_msgs (the plans'
+  # trajectories): its definitions ros-trajectory-msgs, C++ headers libtrajectory-msgs-dev, Python python3-trajectory-msgs
+  ros-trajectory-msgs libtf2-ros-dev libtf2-eigen-dev libsensor-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev rosbash ros-robot-state-publisher rviz tf-tools libinteractive-markers-dev
+  python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-visualization-msgs python3-trajectory-msgs
   # gafro_rviz_plugins and the ROS example; headless rviz (tests, screenshots): Xvfb, Mesa's software GL, ImageMagick
   librviz-dev libvisualization-msgs-dev python3-rospy python3-numpy xvfb libgl1-mesa-dri imagemagick
   # the Python module gafro and its tests
