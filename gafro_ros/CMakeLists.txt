@@ -31,13 +31,15 @@ target_include_directories(gafro_ros_conversions PUBLIC include ${catkin_INCLUDE
 target_link_libraries(gafro_ros_conversions PUBLIC gafro::urdf ${roscpp_LIBRARIES} ${roslib_LIBRARIES} ${tf2_LIBRARIES})
 add_dependencies(gafro_ros_conversions ${catkin_EXPORTED_TARGETS})
 
-# reach_request.cpp and node_parameters.cpp: what the nodes over a robot_description share (the optimal-control node too).
+# reach_request.cpp, node_parameters.cpp and marker_controls.cpp: what the nodes over a robot_description share (the
+# optimal-control node too).
 add_library(gafro_ros_inverse_kinematics
   src/inverse_kinematics_solver.cpp
   src/inverse_kinematics_node.cpp
   src/interactive_target.cpp
   src/reach_request.cpp
-  src/node_parameters.cpp)
+  src/node_parameters.cpp
+  src/marker_controls.cpp)
 target_link_libraries(gafro_ros_inverse_kinematics PUBLIC gafro_ros_conversions ${tf2_ros_LIBRARIES} ${interactive_markers_LIBRARIES})
 add_dependencies(gafro_ros_inverse_kinematics ${catkin_EXPORTED_TARGETS})
 

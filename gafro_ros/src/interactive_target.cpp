@@ -4,6 +4,7 @@
 #include <gafro/gafro.hpp>
 #include <gafro_ros/conversions.hpp>
 #include <gafro_ros/inverse_kinematics_node.hpp>
+#include <gafro_ros/marker_controls.hpp>
 #include <gafro_ros/primitives.hpp>
 #include <iomanip>
 #include <sstream>
@@ -19,31 +20,10 @@ namespace gafro_ros
     {
         const char *const marker_name = "target";
 
-        std_msgs::ColorRGBA colour(double r, double g, double b, double a)
-        {
-            std_msgs::ColorRGBA c;
-            c.r = static_cast<float>(r);
-            c.g = static_cast<float>(g);
-            c.b = static_cast<float>(b);
-            c.a = static_cast<float>(a);
-            return c;
-        }
-
         /// Reached: the controls' usual look with a blue box; not reached: an orange box.
         std_msgs::ColorRGBA boxColour(bool reached)
         {
             return reached ? colour(0.2, 0.5, 1.0, 0.8) : colour(1.0, 0.45, 0.0, 0.9);
-        }
-
-        visualization_msgs::InteractiveMarkerControl axisControl(const char *name, double x, double y, double z, std::uint8_t mode)
-        {
-            visualization_msgs::InteractiveMarkerControl control;
-            control.name = name;
-            // The control's axis is the x axis of its orientation: the rotation taking x onto (x, y, z).
-            const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), Eigen::Vector3d(x, y, z));
-            control.orientation = tf2::toMsg(q);
-            control.interaction_mode = mode;
-            return control;
         }
 
         std::string modeName(InverseKinematicsNode::TargetMode mode)
