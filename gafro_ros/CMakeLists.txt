@@ -12,12 +12,13 @@ if(NOT TARGET gafro::urdf)
   message(FATAL_ERROR "gafro_ros: gafro was built without its URDF loader (install libtinyxml2-dev)")
 endif()
 
-# gafro_ros is three libraries, each over the conversions: gafro_ros_conversions (messages, tf2, joint states, robots
-# from robot_description; all that the rviz plugins link), gafro_ros_inverse_kinematics (the solver and the node's
-# class), gafro_ros_primitive_publisher. ${catkin_LIBRARIES} of a package that finds gafro_ros names all three.
+# gafro_ros is four libraries over the conversions: gafro_ros_conversions (messages, tf2, joint states, robots from
+# robot_description; all that the rviz plugins link), gafro_ros_inverse_kinematics (the solver and the node's class),
+# gafro_ros_optimal_control over it (box-FDDP and model predictive control of a chain),
+# gafro_ros_primitive_publisher. ${catkin_LIBRARIES} of a package that finds gafro_ros names all four.
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_primitive_publisher
+  LIBRARIES gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_optimal_control gafro_ros_primitive_publisher
   CATKIN_DEPENDS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs visualization_msgs tf2 tf2_ros tf2_eigen interactive_markers)
 
 add_library(gafro_ros_conversions
@@ -43,6 +44,13 @@ add_library(gafro_ros_inverse_kinematics
 target_link_libraries(gafro_ros_inverse_kinematics PUBLIC gafro_ros_conversions ${tf2_ros_LIBRARIES} ${interactive_markers_LIBRARIES})
 add_dependencies(gafro_ros_inverse_kinematics ${catkin_EXPORTED_TARGETS})
 
+# The solvers' templates (the task of every tool/target pair, the shooting problem, box-FDDP and model predictive control
+# on Manipulator<double, N>) are all in optimal_control.cpp, compiled once.
+add_library(gafro_ros_optimal_control
+  src/optimal_control.cpp)
+target_link_libraries(gafro_ros_optimal_control PUBLIC gafro_ros_inverse_kinematics)
+add_dependencies(gafro_ros_optimal_control ${catkin_EXPORTED_TARGETS})
+
 # The primitive publisher reads its list as YAML text.
 find_package(yaml-cpp REQUIRED)
 add_library(gafro_ros_primitive_publisher src/primitive_publisher.cpp)
@@ -57,7 +65,8 @@ target_link_libraries(primitive_publisher gafro_ros_primitive_publisher)
 add_executable(urdf_to_yaml src/tools/urdf_to_yaml.cpp)
 target_link_libraries(urdf_to_yaml gafro::urdf)
 
-install(TARGETS gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_primitive_publisher LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_optimal_control gafro_ros_primitive_publisher
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(TARGETS inverse_kinematics_node primitive_publisher urdf_to_yaml RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/gafro_ros/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
