@@ -6,20 +6,21 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
 # gafro_msgs brings the extras that make Debian's ROS message headers compile as C++20.
-find_package(catkin REQUIRED COMPONENTS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs visualization_msgs tf2 tf2_ros
-  tf2_eigen interactive_markers)
+find_package(catkin REQUIRED COMPONENTS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs trajectory_msgs visualization_msgs
+  tf2 tf2_ros tf2_eigen interactive_markers)
 if(NOT TARGET gafro::urdf)
   message(FATAL_ERROR "gafro_ros: gafro was built without its URDF loader (install libtinyxml2-dev)")
 endif()
 
 # gafro_ros is four libraries over the conversions: gafro_ros_conversions (messages, tf2, joint states, robots from
 # robot_description; all that the rviz plugins link), gafro_ros_inverse_kinematics (the solver and the node's class),
-# gafro_ros_optimal_control over it (box-FDDP and model predictive control of a chain),
+# gafro_ros_optimal_control over it (box-FDDP and model predictive control, and the node's class),
 # gafro_ros_primitive_publisher. ${catkin_LIBRARIES} of a package that finds gafro_ros names all four.
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_optimal_control gafro_ros_primitive_publisher
-  CATKIN_DEPENDS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs visualization_msgs tf2 tf2_ros tf2_eigen interactive_markers)
+  CATKIN_DEPENDS gafro gafro_msgs roscpp roslib geometry_msgs sensor_msgs std_msgs trajectory_msgs visualization_msgs tf2 tf2_ros tf2_eigen
+  interactive_markers)
 
 add_library(gafro_ros_conversions
   src/conversions.cpp
@@ -45,9 +46,11 @@ target_link_libraries(gafro_ros_inverse_kinematics PUBLIC gafro_ros_conversions 
 add_dependencies(gafro_ros_inverse_kinematics ${catkin_EXPORTED_TARGETS})
 
 # The solvers' templates (the task of every tool/target pair, the shooting problem, box-FDDP and model predictive control
-# on Manipulator<double, N>) are all in optimal_control.cpp, compiled once.
+# on Manipulator<double, N>) are all in optimal_control.cpp, compiled once; the node's sources include none of them.
 add_library(gafro_ros_optimal_control
-  src/optimal_control.cpp)
+  src/optimal_control.cpp
+  src/optimal_control_node.cpp
+  src/optimal_control_tracking.cpp)
 target_link_libraries(gafro_ros_optimal_control PUBLIC gafro_ros_inverse_kinematics)
 add_dependencies(gafro_ros_optimal_control ${catkin_EXPORTED_TARGETS})
 
@@ -60,6 +63,8 @@ add_dependencies(gafro_ros_primitive_publisher ${catkin_EXPORTED_TARGETS})
 # The nodes: mains over their library (src/nodes/node_main.hpp).
 add_executable(inverse_kinematics_node src/nodes/inverse_kinematics_node.cpp)
 target_link_libraries(inverse_kinematics_node gafro_ros_inverse_kinematics)
+add_executable(optimal_control_node src/nodes/optimal_control_node.cpp)
+target_link_libraries(optimal_control_node gafro_ros_optimal_control)
 add_executable(primitive_publisher src/nodes/primitive_publisher.cpp)
 target_link_libraries(primitive_publisher gafro_ros_primitive_publisher)
 add_executable(urdf_to_yaml src/tools/urdf_to_yaml.cpp)
@@ -67,7 +72,7 @@ target_link_libraries(urdf_to_yaml gafro::urdf)
 
 install(TARGETS gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_optimal_control gafro_ros_primitive_publisher
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS inverse_kinematics_node primitive_publisher urdf_to_yaml RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS inverse_kinematics_node optimal_control_node primitive_publisher urdf_to_yaml RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/gafro_ros/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 

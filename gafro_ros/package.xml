@@ -2,7 +2,7 @@
 <package format="3">
   <name>gafro_ros</name>
   <version>0.1.0</version>
-  <description>gafro in ROS: conversions between gafro's primitives, motors, twists and wrenches and ROS messages, tf2 for the Stamped primitives, robots from URDF and robot_description, the urdf_to_yaml converter, an inverse-kinematics node and a primitive publisher.</description>
+  <description>gafro in ROS: conversions between gafro's primitives, motors, twists and wrenches and ROS messages, tf2 for the Stamped primitives, robots from URDF and robot_description, the urdf_to_yaml converter, an inverse-kinematics node, an optimal-control node (reaching motions planned by box-FDDP, a simulated robot under model predictive control) and a primitive publisher.</description>
   <maintainer email="maintainers@gafro.invalid">gafro maintainers</maintainer>
   <license>MPL-2.0</license>
 
@@ -14,6 +14,7 @@
   <depend>geometry_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
+  <depend>trajectory_msgs</depend>
   <depend>visualization_msgs</depend>
   <depend>interactive_markers</depend>
   <depend>tf2</depend>
