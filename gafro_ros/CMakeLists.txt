@@ -78,12 +78,14 @@ install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   add_subdirectory(test)
-  # The launch files parse and name packages and nodes that exist. inverse_kinematics.launch needs its
-  # robot_description_file: it is checked as franka_inverse_kinematics.launch includes it, and alone without it.
+  # The launch files parse and name packages and nodes that exist. inverse_kinematics.launch and optimal_control.launch
+  # need their robot_description_file: each is checked as its franka_ launch includes it, and alone without it.
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch/franka_inverse_kinematics.launch)
+  roslaunch_add_file_check(launch/franka_optimal_control.launch)
   roslaunch_add_file_check(launch/primitive_publisher.launch)
   roslaunch_add_file_check(launch/inverse_kinematics.launch IGNORE_UNSET_ARGS)
+  roslaunch_add_file_check(launch/optimal_control.launch IGNORE_UNSET_ARGS)
 endif()
 
 option(GAFRO_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
