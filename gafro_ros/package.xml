@@ -28,6 +28,8 @@
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
   <test_depend>kdl_parser</test_depend>
+  <!-- the optimal-control rostest's static transform (Debian has tf's static_transform_publisher, not tf2_ros') -->
+  <test_depend>tf</test_depend>
 
   <export>
     <build_type>catkin</build_type>

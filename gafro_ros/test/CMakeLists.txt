@@ -1,4 +1,4 @@
-# gafro_ros tests: two gtest programs that need no ROS master, and rostests of the node.
+# gafro_ros tests: two gtest programs that need no ROS master, and rostests of the nodes.
 find_package(rostest REQUIRED)
 find_package(kdl_parser REQUIRED)
 find_package(orocos_kdl REQUIRED)
@@ -28,6 +28,13 @@ add_rostest_gtest(gafro_ros_test_node_on_real_robots node_on_real_robots.test te
 target_link_libraries(gafro_ros_test_node_on_real_robots gafro::urdf ${catkin_LIBRARIES} ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES})
 target_include_directories(gafro_ros_test_node_on_real_robots PRIVATE ${catkin_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
 add_dependencies(gafro_ros_test_node_on_real_robots ${catkin_EXPORTED_TARGETS} inverse_kinematics_node)
+
+# The optimal-control node on the Panda: plans checked by KDL and urdfdom, targets in another tf frame, refusals, and the
+# simulated robot under model predictive control.
+add_rostest_gtest(gafro_ros_test_optimal_control_node optimal_control_node.test test_optimal_control_node.cpp)
+target_link_libraries(gafro_ros_test_optimal_control_node ${catkin_LIBRARIES} ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES})
+target_include_directories(gafro_ros_test_optimal_control_node PRIVATE ${catkin_INCLUDE_DIRS} ${kdl_parser_INCLUDE_DIRS} ${orocos_kdl_INCLUDE_DIRS})
+add_dependencies(gafro_ros_test_optimal_control_node ${catkin_EXPORTED_TARGETS} optimal_control_node)
 
 # The README's gafro_ros block compiles as written (the core's blocks are compiled by gafro's tests).
 set(GAFRO_ROS_README ${CMAKE_CURRENT_SOURCE_DIR}/../../README.md)
