@@ -26,7 +26,7 @@ LONG_RUNNING = (
     re.compile(r"^roslaunch\b"),
     re.compile(r"^rosrun rviz rviz\b"),
     re.compile(r"^rosrun tf tf_echo\b"),
-    re.compile(r"^rosrun gafro_ros (inverse_kinematics_node|primitive_publisher)\b"),
+    re.compile(r"^rosrun gafro_ros (inverse_kinematics_node|optimal_control_node|primitive_publisher)\b"),
     re.compile(r"^rosrun robot_state_publisher\b"),
 )
 
