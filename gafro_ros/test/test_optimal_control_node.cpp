@@ -39,7 +39,7 @@ namespace
             EXPECT_TRUE(kdl_parser::treeFromFile(urdf, tree));
             EXPECT_TRUE(tree.getChain("panda_link0", "panda_hand_tcp", chain_));
             const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf);
-            EXPECT_TRUE(model);
+            EXPECT_TRUE(model != nullptr);
             for (const std::string &name : joints)
             {
                 const urdf::JointConstSharedPtr joint = model ? model->getJoint(name) : nullptr;
