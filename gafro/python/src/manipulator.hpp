@@ -81,6 +81,15 @@ namespace gafro_python
                                    const gafro::Wrench<double> *end_effector_wrench, double *out) const = 0;
         /// N x N.
         virtual void massMatrix(const double *q, double *out) const = 0;
+        /// The torques (N) and their derivatives d tau / dq and d tau / d(dq) (N x N each).
+        virtual void torquesDerivatives(const double *q, const double *dq, const double *ddq, const Eigen::Vector3d &gravity,
+                                        const gafro::Wrench<double> *end_effector_wrench, double *tau, double *dtau_dq, double *dtau_dv) const = 0;
+        /// The accelerations (N) and their derivatives d ddq / dq, d ddq / d(dq) and d ddq / d tau (N x N each).
+        virtual void accelerationsDerivatives(const double *q, const double *dq, const double *tau, const Eigen::Vector3d &gravity,
+                                              const gafro::Wrench<double> *end_effector_wrench, double *ddq, double *dddq_dq, double *dddq_dv,
+                                              double *dddq_dtau) const = 0;
+        /// M(q)^-1, N x N.
+        virtual void massMatrixInverse(const double *q, double *out) const = 0;
         virtual void randomConfiguration(std::uint64_t seed, double *out) const = 0;
         /// n configurations from one generator seeded with `seed`.
         virtual void randomConfigurations(std::uint64_t seed, Eigen::Index n, double *out) const = 0;
@@ -137,6 +146,12 @@ namespace gafro_python
         void accelerations(const double *q, const double *dq, const double *tau, const Eigen::Vector3d &gravity,
                            const gafro::Wrench<double> *end_effector_wrench, double *out) const override;
         void massMatrix(const double *q, double *out) const override;
+        void torquesDerivatives(const double *q, const double *dq, const double *ddq, const Eigen::Vector3d &gravity,
+                                const gafro::Wrench<double> *end_effector_wrench, double *tau, double *dtau_dq, double *dtau_dv) const override;
+        void accelerationsDerivatives(const double *q, const double *dq, const double *tau, const Eigen::Vector3d &gravity,
+                                      const gafro::Wrench<double> *end_effector_wrench, double *ddq, double *dddq_dq, double *dddq_dv,
+                                      double *dddq_dtau) const override;
+        void massMatrixInverse(const double *q, double *out) const override;
         void randomConfiguration(std::uint64_t seed, double *out) const override;
         void randomConfigurations(std::uint64_t seed, Eigen::Index n, double *out) const override;
 

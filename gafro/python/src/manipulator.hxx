@@ -153,6 +153,55 @@ namespace gafro_python
     }
 
     template <int N>
+    void ManipulatorImpl<N>::torquesDerivatives(const double *q, const double *dq, const double *ddq, const Eigen::Vector3d &gravity,
+                                                const gafro::Wrench<double> *end_effector_wrench, double *tau, double *dtau_dq,
+                                                double *dtau_dv) const
+    {
+        const Vector a = detail::joints<N>(q, dof()), b = detail::joints<N>(dq, dof()), c = detail::joints<N>(ddq, dof());
+        gafro::JointTorquesDerivatives<double, N> d;
+        if constexpr (N == Eigen::Dynamic)
+        {
+            d = manipulator_.computeJointTorquesDerivatives(a, b, c, gravity,
+                                                            detail::endEffectorWrenches(manipulator_, manipulator_.getEEJoint(), end_effector_wrench));
+        }
+        else
+        {
+            d = manipulator_.computeJointTorquesDerivatives(a, b, c, gravity, end_effector_wrench);
+        }
+        detail::writeVector<N>(d.tau, tau);
+        detail::writeMatrix(d.dq, dtau_dq);
+        detail::writeMatrix(d.dv, dtau_dv);
+    }
+
+    template <int N>
+    void ManipulatorImpl<N>::accelerationsDerivatives(const double *q, const double *dq, const double *tau, const Eigen::Vector3d &gravity,
+                                                      const gafro::Wrench<double> *end_effector_wrench, double *ddq, double *dddq_dq,
+                                                      double *dddq_dv, double *dddq_dtau) const
+    {
+        const Vector a = detail::joints<N>(q, dof()), b = detail::joints<N>(dq, dof()), c = detail::joints<N>(tau, dof());
+        gafro::JointAccelerationsDerivatives<double, N> d;
+        if constexpr (N == Eigen::Dynamic)
+        {
+            d = manipulator_.computeJointAccelerationsDerivatives(
+              a, b, c, gravity, detail::endEffectorWrenches(manipulator_, manipulator_.getEEJoint(), end_effector_wrench));
+        }
+        else
+        {
+            d = manipulator_.computeJointAccelerationsDerivatives(a, b, c, gravity, end_effector_wrench);
+        }
+        detail::writeVector<N>(d.ddq, ddq);
+        detail::writeMatrix(d.dq, dddq_dq);
+        detail::writeMatrix(d.dv, dddq_dv);
+        detail::writeMatrix(d.dtau, dddq_dtau);
+    }
+
+    template <int N>
+    void ManipulatorImpl<N>::massMatrixInverse(const double *q, double *out) const
+    {
+        detail::writeMatrix(manipulator_.computeMinverse(detail::joints<N>(q, dof())), out);
+    }
+
+    template <int N>
     void ManipulatorImpl<N>::randomConfiguration(std::uint64_t seed, double *out) const
     {
         detail::writeVector<N>(manipulator_.getRandomConfiguration(seed), out);

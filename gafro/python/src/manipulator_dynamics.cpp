@@ -1,5 +1,6 @@
 // The dynamics of a Manipulator: inverse dynamics (RNEA), forward dynamics (ABA) and the mass matrix (CRBA), one state
-// or a batch of states (one per row, computed in C++ without the GIL).
+// or a batch of states (one per row, computed in C++ without the GIL); the partial derivatives of both dynamics and the
+// inverse of the mass matrix at one state.
 #include "bindings.hpp"
 #include "system_interface.hpp"
 
@@ -91,6 +92,62 @@ namespace gafro_python
             return out;
         }
 
+        /// computeJointTorquesDerivatives: the manipulator's own recursion (fixed-size for the shipped robots), or the System's
+        /// when wrenches act on named links. (tau, dtau_dq, dtau_dv).
+        py::tuple jointTorquesDerivatives(const Self &s, py::object q, py::object dq, py::object ddq, py::object gravity,
+                                          py::object end_effector_wrench, py::object wrenches)
+        {
+            const AnyManipulator &m = *s.impl;
+            if (!wrenches.is_none())
+            {
+                if (!end_effector_wrench.is_none())
+                {
+                    throw py::value_error("computeJointTorquesDerivatives: give end_effector_wrench or wrenches, not both");
+                }
+                const auto n = m.dof();
+                const auto d = m.system().computeJointTorquesDerivatives(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(ddq, n, "ddq"),
+                                                                         toGravity(gravity), toWrenches(wrenches));
+                return py::make_tuple(numpyOrder(d.tau), numpyOrder(d.dq), numpyOrder(d.dv));
+            }
+            const auto a = jointArgument(m, q, "q"), b = jointArgument(m, dq, "dq"), c = jointArgument(m, ddq, "ddq");
+            gafro::Wrench<double> storage;
+            const auto *w = toWrench(end_effector_wrench, storage);
+            const auto n = static_cast<py::ssize_t>(m.dof());
+            py::array_t<double> tau(n);
+            auto dtau_dq = matrixResult(n, n), dtau_dv = matrixResult(n, n);
+            m.torquesDerivatives(a.data(), b.data(), c.data(), toGravity(gravity), w, tau.mutable_data(), dtau_dq.mutable_data(),
+                                 dtau_dv.mutable_data());
+            return py::make_tuple(tau, dtau_dq, dtau_dv);
+        }
+
+        /// computeJointAccelerationsDerivatives: the manipulator's own, or the System's when wrenches act on named links.
+        /// (ddq, dddq_dq, dddq_dv, dddq_dtau).
+        py::tuple jointAccelerationsDerivatives(const Self &s, py::object q, py::object dq, py::object tau, py::object gravity,
+                                                py::object end_effector_wrench, py::object wrenches)
+        {
+            const AnyManipulator &m = *s.impl;
+            if (!wrenches.is_none())
+            {
+                if (!end_effector_wrench.is_none())
+                {
+                    throw py::value_error("computeJointAccelerationsDerivatives: give end_effector_wrench or wrenches, not both");
+                }
+                const auto n = m.dof();
+                const auto d = m.system().computeJointAccelerationsDerivatives(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"),
+                                                                               toVectorX(tau, n, "tau"), toGravity(gravity), toWrenches(wrenches));
+                return py::make_tuple(numpyOrder(d.ddq), numpyOrder(d.dq), numpyOrder(d.dv), numpyOrder(d.dtau));
+            }
+            const auto a = jointArgument(m, q, "q"), b = jointArgument(m, dq, "dq"), c = jointArgument(m, tau, "tau");
+            gafro::Wrench<double> storage;
+            const auto *w = toWrench(end_effector_wrench, storage);
+            const auto n = static_cast<py::ssize_t>(m.dof());
+            py::array_t<double> ddq(n);
+            auto dddq_dq = matrixResult(n, n), dddq_dv = matrixResult(n, n), dddq_dtau = matrixResult(n, n);
+            m.accelerationsDerivatives(a.data(), b.data(), c.data(), toGravity(gravity), w, ddq.mutable_data(), dddq_dq.mutable_data(),
+                                       dddq_dv.mutable_data(), dddq_dtau.mutable_data());
+            return py::make_tuple(ddq, dddq_dq, dddq_dv, dddq_dtau);
+        }
+
         /// One state: computeJointTorques, computeJointAccelerations, getMassMatrix.
         void defineDynamics(py::class_<Self> &cls)
         {
@@ -113,6 +170,32 @@ namespace gafro_python
                   return out;
               },
               py::arg("q"), "The joint-space inertia matrix (CRBA), shape (dof, dof). q: joint positions, shape (dof,).");
+        }
+
+        /// The derivatives of one state: computeJointTorquesDerivatives, computeJointAccelerationsDerivatives, computeMinverse.
+        void defineDynamicsDerivatives(py::class_<Self> &cls)
+        {
+            cls.def("computeJointTorquesDerivatives", &jointTorquesDerivatives, py::arg("q"), py::arg("dq"), py::arg("ddq"),
+                    py::arg("gravity") = py::none(), py::arg("end_effector_wrench") = py::none(), py::arg("wrenches") = py::none(),
+                    "(tau, dtau_dq, dtau_dv): the torques of computeJointTorques, shape (dof,), and their analytic partial derivatives "
+                    "d tau / dq and d tau / d(dq), shape (dof, dof) each (row k, column j: d tau_k / d q_j); d tau / d ddq is "
+                    "getMassMatrix(q). Arguments as for computeJointTorques; a wrench stays fixed in its link frame as q changes.");
+            cls.def("computeJointAccelerationsDerivatives", &jointAccelerationsDerivatives, py::arg("q"), py::arg("dq"), py::arg("tau"),
+                    py::arg("gravity") = py::none(), py::arg("end_effector_wrench") = py::none(), py::arg("wrenches") = py::none(),
+                    "(ddq, dddq_dq, dddq_dv, dddq_dtau): the accelerations of computeJointAccelerations, shape (dof,), and their partial "
+                    "derivatives d ddq / dq, d ddq / d(dq) and d ddq / d tau (which is computeMinverse(q)), shape (dof, dof) each. "
+                    "Arguments as for computeJointAccelerations; SingularMassMatrixError as it raises.");
+            cls.def(
+              "computeMinverse",
+              [](const Self &s, py::object q) {
+                  const auto a = jointArgument(*s.impl, q, "q");
+                  auto out = matrixResult(s.impl->dof(), s.impl->dof());
+                  s.impl->massMatrixInverse(a.data(), out.mutable_data());
+                  return out;
+              },
+              py::arg("q"),
+              "The inverse of the mass matrix, M(q)^-1, shape (dof, dof), by the articulated-body recursion (M is not formed). q: "
+              "joint positions, shape (dof,). SingularMassMatrixError as computeJointAccelerations raises.");
         }
 
         /// Batches: one row of Q (DQ, DDQ, TAU) per sample.
@@ -156,6 +239,7 @@ namespace gafro_python
     void bindManipulatorDynamics(py::class_<PyManipulator> &manipulator)
     {
         defineDynamics(manipulator);
+        defineDynamicsDerivatives(manipulator);
         defineDynamicsBatches(manipulator);
     }
 

@@ -1,5 +1,6 @@
 // The dynamics of a System of any number of joints (dynamic-size vectors): inverse and forward dynamics and the mass
-// matrix, one state or a batch of states (one per row, computed without the GIL).
+// matrix, one state or a batch of states (one per row, computed without the GIL); the partial derivatives of both
+// dynamics and the inverse of the mass matrix at one state.
 #include "bindings.hpp"
 #include "system_interface.hpp"
 
@@ -61,6 +62,42 @@ namespace gafro_python
               "The joint-space inertia matrix (CRBA), shape (dof, dof). q: joint positions, shape (dof,).");
         }
 
+        /// The derivatives of one state: computeJointTorquesDerivatives, computeJointAccelerationsDerivatives, computeMinverse.
+        void defineDynamicsDerivatives(py::class_<System> &system)
+        {
+            system.def(
+              "computeJointTorquesDerivatives",
+              [](const System &s, py::object q, py::object dq, py::object ddq, py::object gravity, py::object wrenches) {
+                  const auto n = s.getDoF();
+                  const auto d = s.computeJointTorquesDerivatives(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(ddq, n, "ddq"),
+                                                                  toGravity(gravity), toWrenches(wrenches));
+                  return py::make_tuple(numpyOrder(d.tau), numpyOrder(d.dq), numpyOrder(d.dv));
+              },
+              py::arg("q"), py::arg("dq"), py::arg("ddq"), py::arg("gravity") = py::none(), py::arg("wrenches") = py::none(),
+              "(tau, dtau_dq, dtau_dv): the torques of computeJointTorques, shape (dof,), and their analytic partial derivatives d tau / "
+              "dq and d tau / d(dq), shape (dof, dof) each (row k, column j: d tau_k / d q_j); d tau / d ddq is getMassMatrix(q). "
+              "Arguments as for computeJointTorques; each wrench stays fixed in its link frame as q changes. With followers, the "
+              "derivatives are in the independent coordinates.");
+            system.def(
+              "computeJointAccelerationsDerivatives",
+              [](const System &s, py::object q, py::object dq, py::object tau, py::object gravity, py::object wrenches) {
+                  const auto n = s.getDoF();
+                  const auto d = s.computeJointAccelerationsDerivatives(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(tau, n, "tau"),
+                                                                        toGravity(gravity), toWrenches(wrenches));
+                  return py::make_tuple(numpyOrder(d.ddq), numpyOrder(d.dq), numpyOrder(d.dv), numpyOrder(d.dtau));
+              },
+              py::arg("q"), py::arg("dq"), py::arg("tau"), py::arg("gravity") = py::none(), py::arg("wrenches") = py::none(),
+              "(ddq, dddq_dq, dddq_dv, dddq_dtau): the accelerations of computeJointAccelerations, shape (dof,), and their partial "
+              "derivatives d ddq / dq, d ddq / d(dq) and d ddq / d tau (which is computeMinverse(q)), shape (dof, dof) each. Arguments "
+              "as for computeJointAccelerations; SingularMassMatrixError as it raises.");
+            system.def(
+              "computeMinverse", [](const System &s, py::object q) { return numpyOrder(s.computeMinverse(toVectorX(q, s.getDoF(), "q"))); },
+              py::arg("q"),
+              "The inverse of the mass matrix, M(q)^-1, shape (dof, dof), by the articulated-body recursion (with followers, of the "
+              "independent coordinates' G^T M G). q: joint positions, shape (dof,). SingularMassMatrixError as computeJointAccelerations "
+              "raises.");
+        }
+
         /// Batches of states, one per row of (n, dof) arrays.
         void defineDynamicsBatches(py::class_<System> &system)
         {
@@ -107,6 +144,7 @@ namespace gafro_python
     void bindSystemDynamics(py::class_<gafro::System<double>> &system)
     {
         defineDynamics(system);
+        defineDynamicsDerivatives(system);
         defineDynamicsBatches(system);
     }
 
