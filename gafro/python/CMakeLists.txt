@@ -2,15 +2,17 @@
 # Under catkin it is built into the devel space's Python directory (on PYTHONPATH after `source devel/setup.bash`);
 # standalone into <build>/python (PYTHONPATH=<build>/python). Both install to the Python directory of the prefix.
 #
-# The bindings are split into translation units that build in parallel. The manipulators (1 to 7 joints) and their
-# inverse kinematics are plain C++: an object library that includes no pybind11 (whose inline core costs every unit
-# that includes it several seconds), a few sizes per unit (most of a unit's time goes to the algebra they share).
+# The bindings are split into translation units that build in parallel. The manipulators (1 to 7 joints), their
+# inverse kinematics and the Panda's optimal control are plain C++: an object library that includes no pybind11 (whose
+# inline core costs every unit that includes it several seconds), a few sizes per unit (most of a unit's time goes to
+# the algebra they share); the optimal control, box-FDDP of every tool/target pair, is a unit of its own.
 
 set(GAFRO_PYTHON_MODEL_SOURCES
   src/manipulator_run_time_size.cpp
   src/manipulator_ur5_panda.cpp
   src/inverse_kinematics_run_time_size.cpp
-  src/inverse_kinematics_ur5_panda.cpp)
+  src/inverse_kinematics_ur5_panda.cpp
+  src/optimal_control_panda.cpp)
 # The binding units, one area each (bindings.hpp lists them in the order module.cpp binds them).
 set(GAFRO_PYTHON_BINDING_SOURCES
   src/module.cpp
@@ -28,7 +30,8 @@ set(GAFRO_PYTHON_BINDING_SOURCES
   src/manipulator_class.cpp
   src/manipulator_kinematics.cpp
   src/manipulator_dynamics.cpp
-  src/optimization.cpp)
+  src/optimization.cpp
+  src/optimal_control.cpp)
 
 add_library(_gafro_models OBJECT ${GAFRO_PYTHON_MODEL_SOURCES})
 target_link_libraries(_gafro_models PRIVATE gafro::io)
@@ -48,7 +51,7 @@ set_target_properties(_gafro_bindings PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE
 set_source_files_properties(src/module.cpp src/conversions.cpp src/errors.cpp src/algebra.cpp src/multivector_interface.cpp
   src/primitives.cpp src/versors.cpp src/screws.cpp src/incidence.cpp PROPERTIES UNITY_GROUP algebra)
 set_source_files_properties(src/system_structure.cpp src/system_dynamics.cpp src/robot_files.cpp src/manipulator_class.cpp
-  src/manipulator_kinematics.cpp src/manipulator_dynamics.cpp src/optimization.cpp PROPERTIES UNITY_GROUP robots)
+  src/manipulator_kinematics.cpp src/manipulator_dynamics.cpp src/optimization.cpp src/optimal_control.cpp PROPERTIES UNITY_GROUP robots)
 # The headers of pybind11 and gafro are parsed once for all binding units.
 target_precompile_headers(_gafro_bindings PRIVATE <pybind11/eigen.h> <pybind11/numpy.h> <pybind11/pybind11.h> <pybind11/stl.h> <gafro/optimization.hpp>)
 

@@ -41,5 +41,7 @@ namespace gafro_python
 
     /// optimization.cpp: inverse kinematics (options, results, primitive targets, the solvers).
     void bindOptimization(py::module_ &m);
+    /// optimal_control.cpp: the Panda's optimal control (cost weights, results, the box-FDDP solve, model predictive control).
+    void bindOptimalControl(py::module_ &m);
 
 }  // namespace gafro_python

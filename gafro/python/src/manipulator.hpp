@@ -57,6 +57,9 @@ namespace gafro_python
 
     /// The residual size of a tool/target pair, 0 when SingleManipulatorTarget has no residual for it.
     int targetResidualSize(const ToolPrimitive &tool, const TargetPrimitive &target);
+    /// The primitives' class names, for messages: "Point", "Line", "Plane"; "Point" to "Sphere".
+    const char *toolName(const ToolPrimitive &tool);
+    const char *targetName(const TargetPrimitive &target);
 
     class AnyManipulator
     {
@@ -174,6 +177,12 @@ namespace gafro_python
         [[nodiscard]] InverseKinematicsBatch solvePoseBatch(const std::vector<gafro::Motor<double>> &targets, const double *q0, bool shared_start,
                                                             const InverseKinematicsOptions &options) const override;
 
+        /// The C++ manipulator, for the computations compiled apart from this interface (the optimal control).
+        [[nodiscard]] const gafro::Manipulator<double, N> &model() const
+        {
+            return manipulator_;
+        }
+
       private:
         gafro::Manipulator<double, N> manipulator_;
     };
@@ -191,6 +200,15 @@ namespace gafro_python
     struct PyManipulator
     {
         std::shared_ptr<const AnyManipulator> impl;
+    };
+
+    /// The object of the Python class SingleManipulatorTarget: the manipulator it was made for, a tool primitive and a
+    /// target primitive (a pair with a residual). Inverse kinematics and optimal control take it as their task.
+    struct PyTarget
+    {
+        std::shared_ptr<const AnyManipulator> manipulator;
+        ToolPrimitive tool;
+        TargetPrimitive target;
     };
 
     /// The shipped robots, as their C++ classes build them.

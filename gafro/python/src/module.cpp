@@ -25,4 +25,5 @@ PYBIND11_MODULE(_gafro, m)
     gafro_python::bindShippedRobots(m);
 
     gafro_python::bindOptimization(m);
+    gafro_python::bindOptimalControl(m);
 }

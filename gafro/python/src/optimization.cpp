@@ -14,30 +14,22 @@ namespace gafro_python
           tool, target);
     }
 
+    const char *toolName(const ToolPrimitive &tool)
+    {
+        static constexpr const char *names[] = { "Point", "Line", "Plane" };
+        return names[tool.index()];
+    }
+
+    const char *targetName(const TargetPrimitive &target)
+    {
+        static constexpr const char *names[] = { "Point", "Line", "PointPair", "Circle", "Plane", "Sphere" };
+        return names[target.index()];
+    }
+
     namespace
     {
         using Options = InverseKinematicsOptions;
         using Status = gafro::InverseKinematicsStatus;
-
-        /// SingleManipulatorTarget of Python: the manipulator it was made for, a tool primitive and a target primitive.
-        struct PyTarget
-        {
-            std::shared_ptr<const AnyManipulator> manipulator;
-            ToolPrimitive tool;
-            TargetPrimitive target;
-        };
-
-        const char *toolName(const ToolPrimitive &tool)
-        {
-            static constexpr const char *names[] = { "Point", "Line", "Plane" };
-            return names[tool.index()];
-        }
-
-        const char *targetName(const TargetPrimitive &target)
-        {
-            static constexpr const char *names[] = { "Point", "Line", "PointPair", "Circle", "Plane", "Sphere" };
-            return names[target.index()];
-        }
 
         std::string supportedPairs()
         {
