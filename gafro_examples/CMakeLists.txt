@@ -47,8 +47,9 @@ set(GAFRO_EXAMPLES
 # tutorial would. The demo is always built alone: scripts/run_demo.sh builds only what it runs.
 option(GAFRO_EXAMPLES_UNITY "Compile the tutorial programs in two shared translation units" ON)
 set(GAFRO_TUTORIALS ${GAFRO_EXAMPLES})
-# The optimal-control tutorial has no Python counterpart (the Python module does not bind the solver): it is built
-# alone, as the demo, and its script is not required.
+# The optimal-control tutorial is built alone, as the demo (it was kept out of the shared units while it had no
+# Python counterpart, and its build stays as it was); its Python script is a tutorial with a test all the same
+# (GAFRO_PYTHON_EXAMPLES below).
 list(REMOVE_ITEM GAFRO_TUTORIALS demo optimal_control_reaching)
 if(GAFRO_EXAMPLES_UNITY)
   set(GAFRO_TUTORIAL_GROUP_0)
@@ -169,7 +170,7 @@ endif()
 # example_support.py and inverse_kinematics_example.py are the modules they share. Every other script must be
 # one of GAFRO_PYTHON_EXAMPLES, each of which has a test: a script without a test, or a tutorial without a
 # script, fails the configuration.
-set(GAFRO_PYTHON_EXAMPLES ${GAFRO_TUTORIALS})
+set(GAFRO_PYTHON_EXAMPLES ${GAFRO_TUTORIALS} optimal_control_reaching)
 file(GLOB GAFRO_PYTHON_EXAMPLE_SCRIPTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/python CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/python/*.py)
 list(REMOVE_ITEM GAFRO_PYTHON_EXAMPLE_SCRIPTS example_support.py inverse_kinematics_example.py)
