@@ -161,8 +161,8 @@ namespace gafro_python
         gafro::JointTorquesDerivatives<double, N> d;
         if constexpr (N == Eigen::Dynamic)
         {
-            d = manipulator_.computeJointTorquesDerivatives(a, b, c, gravity,
-                                                            detail::endEffectorWrenches(manipulator_, manipulator_.getEEJoint(), end_effector_wrench));
+            d = manipulator_.computeJointTorquesDerivatives(
+              a, b, c, gravity, detail::endEffectorWrenches(manipulator_, manipulator_.getEEJoint(), end_effector_wrench));
         }
         else
         {

@@ -103,7 +103,8 @@ namespace gafro_python
             const Eigen::VectorXd ready = m.system().getNamedConfiguration("ready");
             if (ready.size() != n)
             {
-                throw py::value_error("x0: the named configuration 'ready' has " + std::to_string(ready.size()) + " entries, not " + std::to_string(n));
+                throw py::value_error("x0: the named configuration 'ready' has " + std::to_string(ready.size()) + " entries, not " +
+                                      std::to_string(n));
             }
             Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
             x.head(n) = ready;
@@ -204,7 +205,8 @@ namespace gafro_python
               "timings", [](const R &r) { return timingsOf(r.timings); },
               "The wall-clock seconds of each phase, summed over the iterations: {'calc', 'calc_diff', 'backward_pass', 'forward_pass'}.");
             result.def("converged", &R::converged, "Whether status is 'converged'.");
-            result.def("__repr__", &controlResultText, "OptimalControlResult(status ..., iterations ..., cost ..., gap ..., residual ..., nodes ...).");
+            result.def("__repr__", &controlResultText,
+                       "OptimalControlResult(status ..., iterations ..., cost ..., gap ..., residual ..., nodes ...).");
         }
 
         void bindControlSolver(py::module_ &m)
@@ -242,8 +244,8 @@ namespace gafro_python
             options.first_tick_iterations = first_tick_iterations;
             PyModelPredictiveControl c;
             c.manipulator = manipulator.impl;
-            c.control =
-              makeModelPredictiveControl(manipulator.impl, task.tool, task.target, initialState(m, x0), controlOptions(nodes, dt, weights, gravity), options);
+            c.control = makeModelPredictiveControl(manipulator.impl, task.tool, task.target, initialState(m, x0),
+                                                   controlOptions(nodes, dt, weights, gravity), options);
             c.tool_index = task.tool.index();
             c.target_index = task.target.index();
             c.pair = std::string(toolName(task.tool)) + " onto " + targetName(task.target);

@@ -144,7 +144,8 @@ namespace gafro_python
         return s;
     }
 
-    std::unique_ptr<AnyModelPredictiveControl> makeModelPredictiveControl(std::shared_ptr<const AnyManipulator> manipulator, const ToolPrimitive &tool,
+    std::unique_ptr<AnyModelPredictiveControl> makeModelPredictiveControl(std::shared_ptr<const AnyManipulator> manipulator,
+                                                                          const ToolPrimitive &tool,
                                                                           const TargetPrimitive &target, const Eigen::VectorXd &x0,
                                                                           const ShootingProblemOptions &problem_options,
                                                                           const ModelPredictiveControlOptions &options)
