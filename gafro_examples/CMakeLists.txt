@@ -166,8 +166,6 @@ endif()
 # one of GAFRO_PYTHON_EXAMPLES, each of which has a test: a script without a test, or a tutorial without a
 # script, fails the configuration.
 set(GAFRO_PYTHON_EXAMPLES ${GAFRO_TUTORIALS})
-# The optimal-control tutorial has no Python counterpart yet (the module does not bind the solver).
-list(REMOVE_ITEM GAFRO_PYTHON_EXAMPLES optimal_control_reaching)
 file(GLOB GAFRO_PYTHON_EXAMPLE_SCRIPTS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/python CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/python/*.py)
 list(REMOVE_ITEM GAFRO_PYTHON_EXAMPLE_SCRIPTS example_support.py inverse_kinematics_example.py)

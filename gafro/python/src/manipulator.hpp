@@ -57,6 +57,9 @@ namespace gafro_python
 
     /// The residual size of a tool/target pair, 0 when SingleManipulatorTarget has no residual for it.
     int targetResidualSize(const ToolPrimitive &tool, const TargetPrimitive &target);
+    /// The primitives' class names, for messages: "Point", "Line", "Plane"; "Point" to "Sphere".
+    const char *toolName(const ToolPrimitive &tool);
+    const char *targetName(const TargetPrimitive &target);
 
     class AnyManipulator
     {
@@ -81,6 +84,15 @@ namespace gafro_python
                                    const gafro::Wrench<double> *end_effector_wrench, double *out) const = 0;
         /// N x N.
         virtual void massMatrix(const double *q, double *out) const = 0;
+        /// The torques (N) and their derivatives d tau / dq and d tau / d(dq) (N x N each).
+        virtual void torquesDerivatives(const double *q, const double *dq, const double *ddq, const Eigen::Vector3d &gravity,
+                                        const gafro::Wrench<double> *end_effector_wrench, double *tau, double *dtau_dq, double *dtau_dv) const = 0;
+        /// The accelerations (N) and their derivatives d ddq / dq, d ddq / d(dq) and d ddq / d tau (N x N each).
+        virtual void accelerationsDerivatives(const double *q, const double *dq, const double *tau, const Eigen::Vector3d &gravity,
+                                              const gafro::Wrench<double> *end_effector_wrench, double *ddq, double *dddq_dq, double *dddq_dv,
+                                              double *dddq_dtau) const = 0;
+        /// M(q)^-1, N x N.
+        virtual void massMatrixInverse(const double *q, double *out) const = 0;
         virtual void randomConfiguration(std::uint64_t seed, double *out) const = 0;
         /// n configurations from one generator seeded with `seed`.
         virtual void randomConfigurations(std::uint64_t seed, Eigen::Index n, double *out) const = 0;
@@ -137,6 +149,12 @@ namespace gafro_python
         void accelerations(const double *q, const double *dq, const double *tau, const Eigen::Vector3d &gravity,
                            const gafro::Wrench<double> *end_effector_wrench, double *out) const override;
         void massMatrix(const double *q, double *out) const override;
+        void torquesDerivatives(const double *q, const double *dq, const double *ddq, const Eigen::Vector3d &gravity,
+                                const gafro::Wrench<double> *end_effector_wrench, double *tau, double *dtau_dq, double *dtau_dv) const override;
+        void accelerationsDerivatives(const double *q, const double *dq, const double *tau, const Eigen::Vector3d &gravity,
+                                      const gafro::Wrench<double> *end_effector_wrench, double *ddq, double *dddq_dq, double *dddq_dv,
+                                      double *dddq_dtau) const override;
+        void massMatrixInverse(const double *q, double *out) const override;
         void randomConfiguration(std::uint64_t seed, double *out) const override;
         void randomConfigurations(std::uint64_t seed, Eigen::Index n, double *out) const override;
 
@@ -159,6 +177,12 @@ namespace gafro_python
         [[nodiscard]] InverseKinematicsBatch solvePoseBatch(const std::vector<gafro::Motor<double>> &targets, const double *q0, bool shared_start,
                                                             const InverseKinematicsOptions &options) const override;
 
+        /// The C++ manipulator, for the computations compiled apart from this interface (the optimal control).
+        [[nodiscard]] const gafro::Manipulator<double, N> &model() const
+        {
+            return manipulator_;
+        }
+
       private:
         gafro::Manipulator<double, N> manipulator_;
     };
@@ -176,6 +200,15 @@ namespace gafro_python
     struct PyManipulator
     {
         std::shared_ptr<const AnyManipulator> impl;
+    };
+
+    /// The object of the Python class SingleManipulatorTarget: the manipulator it was made for, a tool primitive and a
+    /// target primitive (a pair with a residual). Inverse kinematics and optimal control take it as their task.
+    struct PyTarget
+    {
+        std::shared_ptr<const AnyManipulator> manipulator;
+        ToolPrimitive tool;
+        TargetPrimitive target;
     };
 
     /// The shipped robots, as their C++ classes build them.
