@@ -11,6 +11,7 @@
 #include <gafro_ros/robot_description.hpp>
 #include <ros/console.h>
 #include <tf2/exceptions.h>
+#include <utility>
 
 namespace gafro_ros
 {
@@ -129,8 +130,7 @@ namespace gafro_ros
         return q;
     }
 
-    sensor_msgs::JointState wholeRobotState(const gafro::System<double> &robot, const std::vector<int> &chain_index, Eigen::VectorXd independent,
-                                            const Eigen::VectorXd &q)
+    Eigen::VectorXd wholeRobotConfiguration(const std::vector<int> &chain_index, Eigen::VectorXd independent, const Eigen::VectorXd &q)
     {
         for (std::size_t i = 0; i < chain_index.size(); ++i)
         {
@@ -139,7 +139,14 @@ namespace gafro_ros
                 independent(static_cast<Eigen::Index>(i)) = q(chain_index[i]);
             }
         }
-        sensor_msgs::JointState message = toJointState(robot.getMovingJointNames(), robot.getMovingJointPositions(independent));
+        return independent;
+    }
+
+    sensor_msgs::JointState wholeRobotState(const gafro::System<double> &robot, const std::vector<int> &chain_index, Eigen::VectorXd independent,
+                                            const Eigen::VectorXd &q)
+    {
+        const Eigen::VectorXd whole = wholeRobotConfiguration(chain_index, std::move(independent), q);
+        sensor_msgs::JointState message = toJointState(robot.getMovingJointNames(), robot.getMovingJointPositions(whole));
         message.header.stamp = ros::Time::now();
         return message;
     }

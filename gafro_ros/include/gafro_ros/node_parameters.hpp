@@ -56,6 +56,10 @@ namespace gafro_ros
     /// The robot's independent joints at the middle of their limits (0 clamped into a range that is not finite).
     Eigen::VectorXd middleOfLimits(const gafro::System<double> &robot);
 
+    /// The robot's joint vector (its independent joints, getJointNames()) at `independent`, those of a chain
+    /// (chainIndex) at the chain's configuration q: what computeLinkMotors of the whole robot takes.
+    Eigen::VectorXd wholeRobotConfiguration(const std::vector<int> &chain_index, Eigen::VectorXd independent, const Eigen::VectorXd &q);
+
     /// Every moving joint of `robot`, for a robot_state_publisher: its independent joints at `independent`, those of a
     /// chain (chainIndex) at the chain's configuration q, followers at their coupled value; stamped now.
     sensor_msgs::JointState wholeRobotState(const gafro::System<double> &robot, const std::vector<int> &chain_index, Eigen::VectorXd independent,
