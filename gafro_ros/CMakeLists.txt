@@ -13,9 +13,9 @@ if(NOT TARGET gafro::urdf)
 endif()
 
 # gafro_ros is four libraries over the conversions: gafro_ros_conversions (messages, tf2, joint states, robots from
-# robot_description; all that the rviz plugins link), gafro_ros_inverse_kinematics (the solver and the node's class),
-# gafro_ros_optimal_control over it (box-FDDP and model predictive control, and the node's class),
-# gafro_ros_primitive_publisher. ${catkin_LIBRARIES} of a package that finds gafro_ros names all four.
+# robot_description, robots as rviz markers; all that the rviz plugins link), gafro_ros_inverse_kinematics (the solver
+# and the node's class), gafro_ros_optimal_control over it (box-FDDP and model predictive control, and the node's
+# class), gafro_ros_primitive_publisher. ${catkin_LIBRARIES} of a package that finds gafro_ros names all four.
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_optimal_control gafro_ros_primitive_publisher
@@ -27,7 +27,8 @@ add_library(gafro_ros_conversions
   src/primitives.cpp
   src/tf2.cpp
   src/joint_state.cpp
-  src/robot_description.cpp)
+  src/robot_description.cpp
+  src/robot_markers.cpp)
 target_include_directories(gafro_ros_conversions PUBLIC include ${catkin_INCLUDE_DIRS})
 # robot_description.cpp reads URDF (gafro::urdf) and resolves package:// URIs (roslib).
 target_link_libraries(gafro_ros_conversions PUBLIC gafro::urdf ${roscpp_LIBRARIES} ${roslib_LIBRARIES} ${tf2_LIBRARIES})
