@@ -8,12 +8,14 @@
 #include <gafro_ros/node_parameters.hpp>
 #include <gafro_ros/optimal_control_node.hpp>
 #include <gafro_ros/reach_request.hpp>
+#include <gafro_ros/robot_markers.hpp>
 #include <gafro_ros/tf2.hpp>
 #include <limits>
 #include <sstream>
 #include <std_msgs/String.h>
 #include <trajectory_msgs/JointTrajectory.h>
 #include <visualization_msgs/Marker.h>
+#include <visualization_msgs/MarkerArray.h>
 
 namespace gafro_ros
 {
@@ -145,6 +147,8 @@ namespace gafro_ros
         const auto rate = [](double v) { return std::isfinite(v) && v > 0 && v <= 1000; };
         control_period_ = 1.0 / parameter<double>(private_node_, "control_rate", 100.0, rate, "Hz in (0, 1000]");
         path_period_ = 1.0 / parameter<double>(private_node_, "path_rate", 10.0, rate, "Hz in (0, 1000]");
+        plan_pose_count_ = parameter<int>(
+          private_node_, "plan_pose_count", 5, [](int v) { return v >= 0 && v <= 100; }, "an integer in [0, 100]");
         tracking_options_.dt = control_period_;
         tracking_options_.nodes = parameter<int>(
           private_node_, "mpc_nodes", tracking_options_.nodes, [](int v) { return v >= 1 && v <= max_request_nodes; }, "an integer in [1, 1000]");
@@ -166,6 +170,7 @@ namespace gafro_ros
         joint_states_publisher_ = node_.advertise<sensor_msgs::JointState>("joint_states", 10);
         target_publisher_ = private_node_.advertise<gafro_msgs::PrimitivesStamped>("target_primitive", 1, true);
         path_publisher_ = private_node_.advertise<visualization_msgs::Marker>("tool_path", 10, true);
+        poses_publisher_ = private_node_.advertise<visualization_msgs::MarkerArray>("plan_poses", 1, true);
         status_publisher_ = private_node_.advertise<std_msgs::String>("status", 1, true);
         ros::AdvertiseServiceOptions plan_options = ros::AdvertiseServiceOptions::create<gafro_msgs::PlanReachingMotion>(
           "plan_reaching_motion",
@@ -222,7 +227,21 @@ namespace gafro_ros
         if (motion.positions.cols() > 0)
         {
             publishToolPath(motion.positions, tool, true);
+            publishPlanPoses(motion.positions);
         }
+    }
+
+    void OptimalControlNode::publishPlanPoses(const Eigen::MatrixXd &positions)
+    {
+        const std::vector<Eigen::Index> columns = evenlySpacedColumns(positions.cols(), plan_pose_count_);
+        Eigen::MatrixXd configurations(robot_->getDoF(), static_cast<Eigen::Index>(columns.size()));
+        for (std::size_t k = 0; k < columns.size(); ++k)
+        {
+            // The chain at the plan's point, the joints off the chain (the fingers) where joint_states holds them.
+            const Eigen::VectorXd q = positions.col(columns[k]);
+            configurations.col(static_cast<Eigen::Index>(k)) = wholeRobotConfiguration(chain_index_, robot_state_, q);
+        }
+        poses_publisher_.publish(ghostMarkers(*robot_, configurations));
     }
 
     ReachingMotionOptions OptimalControlNode::requestOptions(const gafro_msgs::PlanReachingMotion::Request &request) const

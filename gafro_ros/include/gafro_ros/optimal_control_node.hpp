@@ -29,7 +29,9 @@ namespace gafro_ros
     /// published on `~target` or dragged in the interactive marker `~target_marker` (a sphere of ~target_radius about
     /// it), bringing the end-effector frame's origin onto it; `~target_primitive` and `~tool_path` show the target and
     /// the controller's predicted tool path. Plans are solved on a thread of their own, never on the one of the other
-    /// callbacks; a request that cannot be planned gets a response whose status says why, and no callback throws.
+    /// callbacks; a request that cannot be planned gets a response whose status says why, and no callback throws. Each
+    /// plan's tool path is drawn on `~tool_path` (namespace "plan") and ~plan_pose_count of its robot poses on
+    /// `~plan_poses`.
     class OptimalControlNode
     {
       public:
@@ -90,6 +92,9 @@ namespace gafro_ros
         /// The path of the tool's point over positions (dof x points) as a LINE_STRIP marker on ~tool_path, of namespace
         /// "plan" (a planned motion) or "controller" (the controller's horizon).
         void publishToolPath(const Eigen::MatrixXd &positions, const Primitive &tool, bool planned);
+        /// ~plan_pose_count configurations evenly spaced along a plan's positions (dof x points), the whole robot's
+        /// visual shapes at each, as ghosts on ~plan_poses (ghostMarkers: the earlier plan's removed first).
+        void publishPlanPoses(const Eigen::MatrixXd &positions);
         /// Where the end-effector frame's origin is at the chain's configuration q, in the root frame.
         Eigen::Vector3d endEffectorOrigin(const Eigen::VectorXd &q) const;
 
@@ -107,6 +112,8 @@ namespace gafro_ros
         double control_period_ = 0.01;
         TrackingOptions tracking_options_;
         double path_period_ = 0.1;
+        /// The robot poses drawn of each plan on ~plan_poses.
+        int plan_pose_count_ = 5;
         ros::Duration transform_timeout_;
         tf2_ros::Buffer buffer_;
         tf2_ros::TransformListener listener_;
@@ -135,7 +142,7 @@ namespace gafro_ros
         ros::ServiceServer plan_service_;
         ros::Timer plant_timer_;
         ros::Subscriber target_subscriber_;
-        ros::Publisher joint_states_publisher_, target_publisher_, path_publisher_, status_publisher_;
+        ros::Publisher joint_states_publisher_, target_publisher_, path_publisher_, status_publisher_, poses_publisher_;
         std::unique_ptr<interactive_markers::InteractiveMarkerServer> marker_server_;
         double target_radius_ = 0.05;
     };
