@@ -1,5 +1,5 @@
-// Robots from URDF text and robot_description, the solver behind the inverse-kinematics node, the
-// primitive list of the primitive publisher, and the urdf_to_yaml converter (run as a program).
+// Robots from URDF text and robot_description, the solver behind the inverse-kinematics node, robots as rviz markers,
+// the primitive list of the primitive publisher, and the urdf_to_yaml converter (run as a program).
 #include "kdl_frame.hpp"
 
 #include <cstdlib>
@@ -9,9 +9,12 @@
 #include <gafro_ros/inverse_kinematics_solver.hpp>
 #include <gafro_ros/primitive_publisher.hpp>
 #include <gafro_ros/robot_description.hpp>
+#include <gafro_ros/robot_markers.hpp>
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl_parser/kdl_parser.hpp>
+#include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -258,6 +261,234 @@ TEST(ManipulatorSolver, SolvesThePandaFromItsUrdfCheckedByKdl)
     EXPECT_THROW((void)gafro_ros::ManipulatorSolver(panda, "no_such_joint"), std::invalid_argument);
     EXPECT_THROW((void)gafro_ros::ManipulatorSolver::onlyLeafJoint(panda), std::invalid_argument);  // hand_tcp and two fingers
     EXPECT_EQ(gafro_ros::ManipulatorSolver::onlyLeafJoint(gafro::loadSystemFromUrdf<double>(robots + "/ur5.urdf")), "wrist_3_joint");
+}
+
+namespace
+{
+    /// A configuration of the shipped Panda away from zero in every joint, by name; KDL knows no mimic joints, so the
+    /// second finger, which mimics the first, is given its position too.
+    const std::map<std::string, double> panda_positions = {
+        { "panda_joint1", 0.4 }, { "panda_joint2", -0.6 }, { "panda_joint3", 0.5 }, { "panda_joint4", -2.0 },
+        { "panda_joint5", 0.7 }, { "panda_joint6", 1.9 }, { "panda_joint7", -0.8 }, { "panda_finger_joint1", 0.03 },
+        { "panda_finger_joint2", 0.03 } };
+
+    /// The joint vector of `robot` (getJointNames() order) at `positions`.
+    Eigen::VectorXd configurationOf(const gafro::System<double> &robot, const std::map<std::string, double> &positions)
+    {
+        Eigen::VectorXd q(robot.getDoF());
+        for (int i = 0; i < robot.getDoF(); ++i)
+        {
+            q(i) = positions.at(robot.getJointNames()[static_cast<std::size_t>(i)]);
+        }
+        return q;
+    }
+
+    /// The frame of `link` in the root link's frame by Orocos KDL, the joints at `positions` by name.
+    KDL::Frame kdlLinkFrame(const KDL::Tree &tree, const std::string &link, const std::map<std::string, double> &positions)
+    {
+        const std::string root = tree.getRootSegment()->first;
+        if (link == root)
+        {
+            return KDL::Frame::Identity();
+        }
+        KDL::Chain chain;
+        EXPECT_TRUE(tree.getChain(root, link, chain)) << link;
+        KDL::JntArray q(chain.getNrOfJoints());
+        unsigned j = 0;
+        for (unsigned s = 0; s < chain.getNrOfSegments(); ++s)
+        {
+            const KDL::Joint &joint = chain.getSegment(s).getJoint();
+            if (joint.getType() != KDL::Joint::Fixed)
+            {
+                q(j++) = positions.at(joint.getName());
+            }
+        }
+        KDL::ChainFkSolverPos_recursive fk(chain);
+        KDL::Frame f;
+        EXPECT_GE(fk.JntToCart(q, f), 0) << link;
+        return f;
+    }
+
+    /// A marker's pose as an isometry, written out with Eigen (no gafro_ros conversion).
+    Eigen::Isometry3d isometryOf(const visualization_msgs::Marker &marker)
+    {
+        const geometry_msgs::Pose &p = marker.pose;
+        Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+        x.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z).normalized().toRotationMatrix();
+        x.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+        return x;
+    }
+
+    /// The index in robotPoseMarkers' array of visual k of `link`: the visuals of the links before it come first.
+    std::size_t markerIndex(const gafro::System<double> &robot, const std::string &link, std::size_t k)
+    {
+        std::size_t index = 0;
+        for (const gafro::Link<double> &l : robot.getLinks())
+        {
+            if (l.getName() == link)
+            {
+                return index + k;
+            }
+            index += l.getVisuals().size();
+        }
+        ADD_FAILURE() << "no link " << link;
+        return index;
+    }
+
+    std_msgs::ColorRGBA testColour()
+    {
+        std_msgs::ColorRGBA c;
+        c.r = 0.25f;
+        c.g = 0.5f;
+        c.b = 0.75f;
+        c.a = 0.5f;
+        return c;
+    }
+
+    /// The marker of visual k of `link` is a `type` of `scale` at the link's frame by KDL composed with `origin`, the
+    /// visual's origin as the URDF file writes it.
+    void expectVisualAt(const visualization_msgs::MarkerArray &markers, const gafro::System<double> &robot, const KDL::Tree &tree,
+                        const std::string &link, std::size_t k, const KDL::Frame &origin, int type, const Eigen::Vector3d &scale)
+    {
+        const std::size_t index = markerIndex(robot, link, k);
+        ASSERT_LT(index, markers.markers.size()) << link;
+        const visualization_msgs::Marker &marker = markers.markers[index];
+        EXPECT_EQ(marker.type, type) << link << " visual " << k;
+        EXPECT_LT((Eigen::Vector3d(marker.scale.x, marker.scale.y, marker.scale.z) - scale).cwiseAbs().maxCoeff(), 1e-12) << link;
+        const Eigen::Isometry3d expected = gafro_ros_test::toIsometry(kdlLinkFrame(tree, link, panda_positions) * origin);
+        EXPECT_LT((isometryOf(marker).matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-9) << link << " visual " << k;
+    }
+}  // namespace
+
+// The Panda's visual shapes at a configuration away from zero: one marker per <visual> of the file, each at its link's
+// frame by KDL composed with its origin; three of them (a cylinder turned about x, a box, a finger's tilted box on the
+// prismatic joint off the arm's chain) with the origin, type and size written out from the URDF file.
+TEST(RobotMarkers, ThePandaAtAConfigurationCheckedByKdl)
+{
+    const std::string urdf = robots + "/panda.urdf";
+    const gafro::System<double> panda = gafro::loadSystemFromUrdf<double>(urdf);
+    KDL::Tree tree;
+    ASSERT_TRUE(kdl_parser::treeFromFile(urdf, tree));
+    const Eigen::VectorXd q = configurationOf(panda, panda_positions);
+    const visualization_msgs::MarkerArray markers = gafro_ros::robotPoseMarkers(panda, q, "test", testColour());
+
+    const std::string text = read(urdf);
+    std::size_t visuals = 0;
+    for (std::size_t at = text.find("<visual>"); at != std::string::npos; at = text.find("<visual>", at + 1))
+    {
+        ++visuals;
+    }
+    EXPECT_EQ(visuals, 33u);
+    ASSERT_EQ(markers.markers.size(), visuals);
+
+    std::size_t index = 0;
+    for (const gafro::Link<double> &link : panda.getLinks())
+    {
+        const Eigen::Isometry3d frame = gafro_ros_test::toIsometry(kdlLinkFrame(tree, link.getName(), panda_positions));
+        for (const gafro::LinkVisual<double> &visual : link.getVisuals())
+        {
+            const visualization_msgs::Marker &marker = markers.markers[index];
+            EXPECT_EQ(marker.header.frame_id, "panda_link0");
+            EXPECT_EQ(marker.ns, "test");
+            EXPECT_EQ(marker.id, static_cast<int>(index));
+            EXPECT_EQ(marker.action, visualization_msgs::Marker::ADD);
+            EXPECT_FLOAT_EQ(marker.color.b, 0.75f);
+            EXPECT_FLOAT_EQ(marker.color.a, 0.5f);
+            const Eigen::Isometry3d expected = frame * visual.origin.toIsometry();
+            EXPECT_LT((isometryOf(marker).matrix() - expected.matrix()).cwiseAbs().maxCoeff(), 1e-9) << link.getName();
+            ++index;
+        }
+    }
+
+    using visualization_msgs::Marker;
+    expectVisualAt(markers, panda, tree, "panda_link4", 3, KDL::Frame(KDL::Rotation::RPY(1.5707963267948966, 0, 0), KDL::Vector(-0.0825, 0.05, 0)),
+                   Marker::CYLINDER, Eigen::Vector3d(0.12, 0.12, 0.1));
+    expectVisualAt(markers, panda, tree, "panda_link6", 1, KDL::Frame(KDL::Vector(0.044, 0, 0)), Marker::CUBE, Eigen::Vector3d(0.088, 0.1, 0.1));
+    expectVisualAt(markers, panda, tree, "panda_leftfinger", 2,
+                   KDL::Frame(KDL::Rotation::RPY(0.5235987755982988, 0, 0), KDL::Vector(0, 15.9e-3, 28.35e-3)), Marker::CUBE,
+                   Eigen::Vector3d(17.5e-3, 7e-3, 23.5e-3));
+}
+
+// Spheres and meshes (the shipped robots have none): their sizes, the mesh's file as a URI rviz loads, and shapes that
+// cannot be drawn left out.
+TEST(RobotMarkers, SpheresMeshesAndShapesLeftOut)
+{
+    using visualization_msgs::Marker;
+    gafro::LinkVisual<double> sphere;
+    sphere.type = "sphere";
+    sphere.parameters["radius"] = { 0.1 };
+    const std::optional<Marker> ball = gafro_ros::visualMarker(sphere, gafro::Motor<double>(), testColour());
+    ASSERT_TRUE(ball.has_value());
+    EXPECT_EQ(ball->type, Marker::SPHERE);
+    EXPECT_DOUBLE_EQ(ball->scale.z, 0.2);
+
+    gafro::LinkVisual<double> mesh;
+    mesh.type = "mesh";
+    mesh.filename = "/opt/robot/meshes/link1.dae";
+    mesh.parameters["scale"] = { 0.001, 0.002, 0.003 };
+    const std::optional<Marker> shape = gafro_ros::visualMarker(mesh, gafro::Motor<double>(), testColour());
+    ASSERT_TRUE(shape.has_value());
+    EXPECT_EQ(shape->type, Marker::MESH_RESOURCE);
+    EXPECT_EQ(shape->mesh_resource, "file:///opt/robot/meshes/link1.dae");
+    EXPECT_FALSE(shape->mesh_use_embedded_materials);
+    EXPECT_DOUBLE_EQ(shape->scale.y, 0.002);
+    mesh.filename = "package://robot_description/meshes/link1.dae";
+    mesh.parameters.clear();
+    const std::optional<Marker> unscaled = gafro_ros::visualMarker(mesh, gafro::Motor<double>(), testColour());
+    ASSERT_TRUE(unscaled.has_value());
+    EXPECT_EQ(unscaled->mesh_resource, mesh.filename);
+    EXPECT_DOUBLE_EQ(unscaled->scale.x, 1.0);
+
+    gafro::LinkVisual<double> capsule;
+    capsule.type = "capsule";
+    capsule.parameters["radius"] = { 0.1 };
+    EXPECT_FALSE(gafro_ros::visualMarker(capsule, gafro::Motor<double>(), testColour()).has_value());
+    gafro::LinkVisual<double> box;
+    box.type = "box";
+    box.parameters["size"] = { 0.1, 0.2 };
+    EXPECT_FALSE(gafro_ros::visualMarker(box, gafro::Motor<double>(), testColour()).has_value());
+}
+
+// A motion as ghosts: the columns evenly spaced along it, a DELETEALL first, each pose in its namespace, the colour
+// from grey-blue at the start to orange at the end.
+TEST(RobotMarkers, AMotionIsDrawnAsFadingPosesAfterADeleteAll)
+{
+    using Columns = std::vector<Eigen::Index>;
+    EXPECT_EQ(gafro_ros::evenlySpacedColumns(101, 5), (Columns{ 0, 25, 50, 75, 100 }));
+    EXPECT_EQ(gafro_ros::evenlySpacedColumns(11, 4), (Columns{ 0, 3, 7, 10 }));
+    EXPECT_EQ(gafro_ros::evenlySpacedColumns(3, 5), (Columns{ 0, 1, 2 }));
+    EXPECT_EQ(gafro_ros::evenlySpacedColumns(10, 1), (Columns{ 9 }));
+    EXPECT_TRUE(gafro_ros::evenlySpacedColumns(10, 0).empty());
+    EXPECT_TRUE(gafro_ros::evenlySpacedColumns(0, 5).empty());
+
+    const gafro::System<double> panda = gafro::loadSystemFromUrdf<double>(robots + "/panda.urdf");
+    const Eigen::VectorXd end = configurationOf(panda, panda_positions);
+    Eigen::MatrixXd configurations(panda.getDoF(), 3);
+    configurations << Eigen::VectorXd::Zero(panda.getDoF()), 0.5 * end, end;
+    const visualization_msgs::MarkerArray ghosts = gafro_ros::ghostMarkers(panda, configurations);
+    const std::size_t per_pose = gafro_ros::robotPoseMarkers(panda, end, "", testColour()).markers.size();
+    ASSERT_EQ(ghosts.markers.size(), 1 + 3 * per_pose);
+    EXPECT_EQ(ghosts.markers.front().action, visualization_msgs::Marker::DELETEALL);
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+        const visualization_msgs::Marker &first = ghosts.markers[1 + k * per_pose];
+        EXPECT_EQ(first.ns, "pose_" + std::to_string(k));
+        EXPECT_EQ(first.id, 0);
+        EXPECT_EQ(ghosts.markers[k * per_pose + per_pose].ns, "pose_" + std::to_string(k));
+    }
+    // The last pose is the motion's end.
+    const visualization_msgs::MarkerArray at_end = gafro_ros::robotPoseMarkers(panda, end, "pose_2", gafro_ros::ghostColour(1.0));
+    EXPECT_LT((isometryOf(ghosts.markers.back()).matrix() - isometryOf(at_end.markers.back()).matrix()).cwiseAbs().maxCoeff(), 1e-12);
+
+    const std_msgs::ColorRGBA start = ghosts.markers[1].color, last = ghosts.markers.back().color;
+    EXPECT_GT(start.b, start.g);
+    EXPECT_GT(start.g, start.r);
+    EXPECT_GT(last.r, last.g);
+    EXPECT_GT(last.g, last.b);
+    EXPECT_GE(start.a, 0.35f);
+    EXPECT_LE(last.a, 0.6f);
+    EXPECT_GT(last.a, start.a);
+    EXPECT_FLOAT_EQ(ghosts.markers[1 + per_pose].color.r, gafro_ros::ghostColour(0.5).r);
 }
 
 namespace
