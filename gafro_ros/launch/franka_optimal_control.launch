@@ -3,7 +3,7 @@
        roslaunch gafro_ros franka_optimal_control.launch [rviz:=true]
        The simulated robot starts at rest in its ready pose; drag the marker in rviz and model predictive control brings
        the tool centre point onto the sphere about it. Service: optimal_control_node/plan_reaching_motion. -->
-  <arg name="rviz" default="false" doc="start rviz with the robot, the interactive target, the target primitive and the tool paths"/>
+  <arg name="rviz" default="false" doc="start rviz with the robot, the interactive target, the target primitive, the tool paths and the last plan's poses"/>
   <arg name="use_soft_limits" default="true" doc="the safety_controller soft limits (where a real Franka's reflex stops it)"/>
   <arg name="mpc" default="true" doc="model predictive control of the simulated robot towards the target; false: it holds still"/>
   <include file="$(find gafro_ros)/launch/optimal_control.launch">

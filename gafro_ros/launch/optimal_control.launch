@@ -11,7 +11,7 @@
   <arg name="initial_configuration" default="" doc="the named configuration the robot starts in; empty: 'ready' where the SRDF has it"/>
   <arg name="end_effector_joint" default="" doc="the joint whose child frame is the end effector; empty: the robot's only leaf joint"/>
   <arg name="base_link" default="" doc="the link the chain starts from; empty: the robot's root link"/>
-  <arg name="rviz" default="false" doc="start rviz with the robot, the interactive target, the target primitive and the tool paths"/>
+  <arg name="rviz" default="false" doc="start rviz with the robot, the interactive target, the target primitive, the tool paths and the last plan's poses"/>
   <arg name="rviz_config" default="$(find gafro_ros)/config/optimal_control.rviz" doc="rviz's configuration"/>
   <arg name="fixed_frame" default="$(arg base_link)" doc="rviz's fixed frame (default the base_link argument); empty: the configuration's, base_link"/>
   <arg name="use_soft_limits" default="true" doc="the safety_controller soft limits of the URDF as the joint limits"/>
