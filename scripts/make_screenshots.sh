@@ -3,8 +3,9 @@
 #   display_<kind>.png   each gafro rviz display on an example scene (gafro_rviz_plugins/scripts/showcase.py)
 #   franka_<target>.png  the Panda at each solution of the ROS example visualizing_geometric_primitives
 #   interactive_target.png  franka_inverse_kinematics.launch: the Panda following its marker onto a sphere target
+#   optimal_control_plan.png  franka_optimal_control.launch: a planned reaching motion as robot poses (checked after)
 # Builds the workspace first if needed; starts its own ROS master on a private port.
-# Usage: make_screenshots.sh [displays|franka|interactive]   (default: all)
+# Usage: make_screenshots.sh [displays|franka|interactive|optimal_control]   (default: all)
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 
 "$REPO/scripts/build.sh" >/dev/null
@@ -35,8 +36,8 @@ shoot() {  # config output
 }
 
 what="${1:-all}"
-[ "$what" = all ] || [ "$what" = displays ] || [ "$what" = franka ] || [ "$what" = interactive ] ||
-  { echo "usage: $0 [displays|franka|interactive]" >&2; exit 2; }
+[ "$what" = all ] || [ "$what" = displays ] || [ "$what" = franka ] || [ "$what" = interactive ] || [ "$what" = optimal_control ] ||
+  { echo "usage: $0 [displays|franka|interactive|optimal_control]" >&2; exit 2; }
 
 [ "$what" = all ] || [ "$what" = displays ] && for kind in $(python3 "$TOOLS/showcase.py" kinds); do
   python3 "$TOOLS/showcase.py" config "$kind" "$TMP/$kind.rviz"
@@ -70,5 +71,64 @@ if [ "$what" = all ] || [ "$what" = interactive ]; then
   sed 's/Fixed Frame: base_link/Fixed Frame: panda_link0/' "$(rospack find gafro_ros)/config/inverse_kinematics.rviz" >"$TMP/interactive.rviz"
   shoot "$TMP/interactive.rviz" "$OUT/interactive_target.png"
   rostopic echo -n1 /inverse_kinematics_node/status
+  kill -INT "$launch"; wait "$launch" 2>/dev/null || true
+fi
+
+# The plan's picture shows its robot poses: the start's grey-blue and the end's orange (gafro_ros::ghostColour), each
+# lit and blended with the background, in enough pixels and apart. Fails otherwise.
+check_plan_picture() {  # picture
+  python3 - "$TOOLS" "$1" <<'EOF'
+import subprocess
+import sys
+
+import numpy
+
+tools, picture = sys.argv[1], sys.argv[2]
+sys.path.insert(0, tools)
+from headless_rviz import read_ppm
+
+width, height, data = read_ppm(subprocess.run(["convert", picture, "ppm:-"], check=True, stdout=subprocess.PIPE).stdout)
+rgb = numpy.frombuffer(data, dtype=numpy.uint8).reshape(height, width, 3).astype(int)
+r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+# Orange (1, 0.5, 0.05) at alpha 0.6; grey-blue (0.55, 0.68, 0.92) at alpha 0.4, not the saturated blue of the tool path.
+masks = {
+    "the end pose's orange": (r >= 90) & (r - g >= 25) & (g - b >= 15),
+    "the start pose's grey-blue": (b >= 60) & (b - r >= 8) & (b - r <= 70) & (b >= g) & (g >= r),
+}
+centres = []
+for name, mask in masks.items():
+    count = int(mask.sum())
+    print("%s: %d pixels" % (name, count))
+    if count < 300:
+        sys.exit("%s: %s in %d pixels, expected at least 300: the plan's poses are not drawn" % (picture, name, count))
+    rows, columns = numpy.nonzero(mask)
+    centres.append(numpy.array([columns.mean(), rows.mean()]))
+distance = float(numpy.linalg.norm(centres[0] - centres[1]))
+print("their centres %.0f pixels apart" % distance)
+if distance < 0.03 * width:
+    sys.exit("%s: the start and end poses are drawn in one place (%.0f pixels apart): the plan does not move" % (picture, distance))
+EOF
+}
+
+# The optimal-control launch with the robot at rest in ready (mpc:=false): a plan to a point beside and below the hand,
+# the tool the TCP's origin, drawn as robot poses on ~plan_poses with its tool path. The robot model is hidden: it
+# stands where the first pose is.
+if [ "$what" = all ] || [ "$what" = optimal_control ]; then
+  roslaunch gafro_ros franka_optimal_control.launch rviz:=false mpc:=false >"$TMP/launch_optimal_control.log" 2>&1 &
+  launch=$!
+  pids+=("$launch")
+  service=/optimal_control_node/plan_reaching_motion
+  # grep without -q reads the whole list: rosservice does not stop on a closed pipe (pipefail).
+  for _ in $(seq 150); do rosservice list 2>/dev/null | grep -x "$service" >/dev/null && break; sleep 0.2; done
+  rosservice list 2>/dev/null | grep -x "$service" >/dev/null ||
+    { cat "$TMP/launch_optimal_control.log" >&2; echo "no $service" >&2; exit 1; }
+  rosservice call "$service" "{target: {header: {frame_id: panda_link0}, primitives: {points: [{position: {x: 0.45, y: 0.25, z: 0.3}}]}},
+    tool: {points: [{position: {x: 0, y: 0, z: 0}}]}}" >"$TMP/plan.yaml"
+  grep -E '^(success|status|residual):' "$TMP/plan.yaml" || true
+  sed -e 's/Fixed Frame: base_link/Fixed Frame: panda_link0/' \
+      -e '/Class: rviz\/RobotModel/,/^      Value:/{s/Enabled: true/Enabled: false/;s/Value: true/Value: false/}' \
+      "$(rospack find gafro_ros)/config/optimal_control.rviz" >"$TMP/optimal_control.rviz"
+  shoot "$TMP/optimal_control.rviz" "$OUT/optimal_control_plan.png"
+  check_plan_picture "$OUT/optimal_control_plan.png"
   kill -INT "$launch"; wait "$launch" 2>/dev/null || true
 fi
