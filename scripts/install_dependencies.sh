@@ -15,8 +15,8 @@ PACKAGES=(
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-visualization-msgs python3-trajectory-msgs
   # gafro_rviz_plugins and the ROS example; headless rviz (tests, screenshots): Xvfb, Mesa's software GL, ImageMagick
   librviz-dev libvisualization-msgs-dev python3-rospy python3-numpy xvfb libgl1-mesa-dri imagemagick
-  # the Python module gafro and its tests
-  pybind11-dev python3-dev python3-pytest
+  # the Python module gafro and its tests; the optimal-control plot (scripts/plot_optimal_control.py)
+  pybind11-dev python3-dev python3-pytest python3-matplotlib
   # the house rules: the format check of the lines a change touches (git clang-format), the API reference
   clang-format doxygen
 )

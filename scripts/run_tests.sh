@@ -25,6 +25,10 @@ trap 'kill "$readme_pid" 2>/dev/null || true' EXIT
 
 run_ctest
 
+log "the optimal-control plot: the tutorial's problem solved from Python, plotted, and its panels checked"
+(set +u; source "$WORKSPACE/devel/setup.bash"; set -u
+  python3 "$REPO/scripts/plot_optimal_control.py" "$WORKSPACE/optimal_control_plot.png" --check)
+
 log "standalone CMake package: install with --prefix, move the installation, find it with find_package and pkg-config"
 rm -rf "$WORKSPACE/standalone"
 mkdir -p "$WORKSPACE/standalone"
