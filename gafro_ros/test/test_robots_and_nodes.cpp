@@ -268,9 +268,9 @@ namespace
     /// A configuration of the shipped Panda away from zero in every joint, by name; KDL knows no mimic joints, so the
     /// second finger, which mimics the first, is given its position too.
     const std::map<std::string, double> panda_positions = {
-        { "panda_joint1", 0.4 }, { "panda_joint2", -0.6 }, { "panda_joint3", 0.5 }, { "panda_joint4", -2.0 },
-        { "panda_joint5", 0.7 }, { "panda_joint6", 1.9 }, { "panda_joint7", -0.8 }, { "panda_finger_joint1", 0.03 },
-        { "panda_finger_joint2", 0.03 } };
+        { "panda_joint1", 0.4 }, { "panda_joint2", -0.6 }, { "panda_joint3", 0.5 },         { "panda_joint4", -2.0 },       { "panda_joint5", 0.7 },
+        { "panda_joint6", 1.9 }, { "panda_joint7", -0.8 }, { "panda_finger_joint1", 0.03 }, { "panda_finger_joint2", 0.03 }
+    };
 
     /// The joint vector of `robot` (getJointNames() order) at `positions`.
     Eigen::VectorXd configurationOf(const gafro::System<double> &robot, const std::map<std::string, double> &positions)

@@ -154,8 +154,7 @@ namespace gafro_python
 
     template <int N>
     void ManipulatorImpl<N>::torquesDerivatives(const double *q, const double *dq, const double *ddq, const Eigen::Vector3d &gravity,
-                                                const gafro::Wrench<double> *end_effector_wrench, double *tau, double *dtau_dq,
-                                                double *dtau_dv) const
+                                                const gafro::Wrench<double> *end_effector_wrench, double *tau, double *dtau_dq, double *dtau_dv) const
     {
         const Vector a = detail::joints<N>(q, dof()), b = detail::joints<N>(dq, dof()), c = detail::joints<N>(ddq, dof());
         gafro::JointTorquesDerivatives<double, N> d;
@@ -175,8 +174,8 @@ namespace gafro_python
 
     template <int N>
     void ManipulatorImpl<N>::accelerationsDerivatives(const double *q, const double *dq, const double *tau, const Eigen::Vector3d &gravity,
-                                                      const gafro::Wrench<double> *end_effector_wrench, double *ddq, double *dddq_dq,
-                                                      double *dddq_dv, double *dddq_dtau) const
+                                                      const gafro::Wrench<double> *end_effector_wrench, double *ddq, double *dddq_dq, double *dddq_dv,
+                                                      double *dddq_dtau) const
     {
         const Vector a = detail::joints<N>(q, dof()), b = detail::joints<N>(dq, dof()), c = detail::joints<N>(tau, dof());
         gafro::JointAccelerationsDerivatives<double, N> d;

@@ -133,8 +133,8 @@ namespace gafro_python
                     throw py::value_error("computeJointAccelerationsDerivatives: give end_effector_wrench or wrenches, not both");
                 }
                 const auto n = m.dof();
-                const auto d = m.system().computeJointAccelerationsDerivatives(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"),
-                                                                               toVectorX(tau, n, "tau"), toGravity(gravity), toWrenches(wrenches));
+                const auto d = m.system().computeJointAccelerationsDerivatives(toVectorX(q, n, "q"), toVectorX(dq, n, "dq"), toVectorX(tau, n, "tau"),
+                                                                               toGravity(gravity), toWrenches(wrenches));
                 return py::make_tuple(numpyOrder(d.ddq), numpyOrder(d.dq), numpyOrder(d.dv), numpyOrder(d.dtau));
             }
             const auto a = jointArgument(m, q, "q"), b = jointArgument(m, dq, "dq"), c = jointArgument(m, tau, "tau");

@@ -1,8 +1,8 @@
 // Optimal control: the weights of the shooting problem's cost, the result of box-FDDP, solveOptimalControl towards a
 // SingleManipulatorTarget and ModelPredictiveControl, for the fixed-size Franka Emika Panda (FrankaEmikaRobot). The
 // solver runs in optimal_control_panda.cpp (optimal_control.hpp).
-#include "bindings.hpp"
 #include "optimal_control.hpp"
+#include "bindings.hpp"
 #include "system_interface.hpp"
 
 #include <algorithm>
@@ -14,8 +14,9 @@ namespace gafro_python
         /// The fields of ShootingCostWeights, settable by keyword.
         const std::vector<std::string> &weightNames()
         {
-            static const std::vector<std::string> names = { "control",      "state_position", "state_velocity", "joint_limits",
-                                                            "joint_limit_margin", "running_task", "terminal_task", "terminal_velocity" };
+            static const std::vector<std::string> names = { "control",       "state_position",     "state_velocity",
+                                                            "joint_limits",  "joint_limit_margin", "running_task",
+                                                            "terminal_task", "terminal_velocity" };
             return names;
         }
 
@@ -71,8 +72,9 @@ namespace gafro_python
         {
             if (!hasOptimalControl(m))
             {
-                throw py::value_error(std::string(function) + ": optimal control is compiled for the FrankaEmikaRobot (the fixed-size Panda, "
-                                                              "7 joints); got a manipulator of " +
+                throw py::value_error(std::string(function) +
+                                      ": optimal control is compiled for the FrankaEmikaRobot (the fixed-size Panda, "
+                                      "7 joints); got a manipulator of " +
                                       std::to_string(m.dof()) + " joints");
             }
         }

@@ -67,9 +67,8 @@ namespace gafro_python
     /// The controller of the tool/target pair from x0, which keeps the manipulator alive; std::invalid_argument as
     /// solveOptimalControl.
     std::unique_ptr<AnyModelPredictiveControl> makeModelPredictiveControl(std::shared_ptr<const AnyManipulator> manipulator,
-                                                                          const ToolPrimitive &tool,
-                                                                          const TargetPrimitive &target, const Eigen::VectorXd &x0,
-                                                                          const ShootingProblemOptions &problem_options,
+                                                                          const ToolPrimitive &tool, const TargetPrimitive &target,
+                                                                          const Eigen::VectorXd &x0, const ShootingProblemOptions &problem_options,
                                                                           const ModelPredictiveControlOptions &options);
 
 }  // namespace gafro_python

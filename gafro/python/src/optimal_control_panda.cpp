@@ -145,9 +145,8 @@ namespace gafro_python
     }
 
     std::unique_ptr<AnyModelPredictiveControl> makeModelPredictiveControl(std::shared_ptr<const AnyManipulator> manipulator,
-                                                                          const ToolPrimitive &tool,
-                                                                          const TargetPrimitive &target, const Eigen::VectorXd &x0,
-                                                                          const ShootingProblemOptions &problem_options,
+                                                                          const ToolPrimitive &tool, const TargetPrimitive &target,
+                                                                          const Eigen::VectorXd &x0, const ShootingProblemOptions &problem_options,
                                                                           const ModelPredictiveControlOptions &options)
     {
         const Panda &panda = requirePanda(*manipulator);

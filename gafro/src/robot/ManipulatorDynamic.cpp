@@ -4,7 +4,6 @@
 
 namespace gafro
 {
-    template System<double> holdingJointsOffChain(const System<double> &, const std::string &,
-                                                  std::vector<std::pair<std::string, double>> *);
+    template System<double> holdingJointsOffChain(const System<double> &, const std::string &, std::vector<std::pair<std::string, double>> *);
     template class Manipulator<double, Eigen::Dynamic>;
 }  // namespace gafro

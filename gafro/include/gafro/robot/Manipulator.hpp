@@ -146,8 +146,7 @@ namespace gafro
 
 #if GAFRO_EXTERN_ROBOTS
     // Compiled in gafro::io (src/robot/Manipulator*.cpp); see CompiledRobots.hpp.
-    extern template System<double> holdingJointsOffChain(const System<double> &, const std::string &,
-                                                         std::vector<std::pair<std::string, double>> *);
+    extern template System<double> holdingJointsOffChain(const System<double> &, const std::string &, std::vector<std::pair<std::string, double>> *);
     extern template class Manipulator<double, 6>;
     extern template class Manipulator<double, 7>;
     extern template class Manipulator<double, Eigen::Dynamic>;

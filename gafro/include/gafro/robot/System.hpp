@@ -3,8 +3,8 @@
 
 #include <Eigen/Core>
 #include <gafro/physics/Inertia.hpp>
-#include <gafro/robot/CompiledRobots.hpp>
 #include <gafro/physics/Twist.hpp>
+#include <gafro/robot/CompiledRobots.hpp>
 #include <gafro/robot/Joint.hpp>
 #include <gafro/robot/KinematicChain.hpp>
 #include <gafro/robot/Link.hpp>
