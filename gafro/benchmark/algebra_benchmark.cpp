@@ -1,5 +1,7 @@
 // gafro's algebra beside the Eigen equivalent of each operation, measured in the same process.
 // Prints Google Benchmark's table, then one row per operation with the ratio gafro / Eigen.
+#include "median_collector.hpp"
+
 #include <Eigen/Dense>
 #include <benchmark/benchmark.h>
 #include <gafro/gafro.hpp>
@@ -201,24 +203,7 @@ namespace
         { "motor from axis, angle, t", "gafro/motor_from_axis_angle_translation", "eigen/isometry_from_angle_axis", "" },
     };
 
-    class Collector : public benchmark::ConsoleReporter
-    {
-      public:
-        std::map<std::string, double> nanoseconds;
-
-        void ReportRuns(const std::vector<Run> &runs) override
-        {
-            for (const Run &run : runs)
-            {
-                if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median")
-                {
-                    continue;
-                }
-                nanoseconds[run.run_name.function_name] = run.GetAdjustedCPUTime();
-            }
-            ConsoleReporter::ReportRuns(runs);
-        }
-    };
+    using Collector = gafro_benchmark::MedianCollector;
 }  // namespace
 
 BENCHMARK(gafroMotorProduct)->Name("gafro/motor_product");

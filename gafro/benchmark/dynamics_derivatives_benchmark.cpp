@@ -4,6 +4,8 @@
 // automatic differentiation (Eigen::AutoDiffScalar with 7 derivatives: one RNEA pass seeded on q and one on dq; three
 // ABA passes, on q, dq and tau) and central finite differences (2 n passes per matrix), and M^-1 by CRBA and Eigen's
 // Cholesky factorisation. Prints Google Benchmark's table, then each algorithm's cost in units of RNEA or of ABA.
+#include "median_collector.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
@@ -320,25 +322,7 @@ namespace
                   << (Eigen::MatrixXd(accelerations.dtau) - by_automatic[2]).cwiseAbs().maxCoeff() << "\n";
     }
 
-    class Collector : public benchmark::ConsoleReporter
-    {
-      public:
-        std::map<std::string, double> nanoseconds;
-
-        void ReportRuns(const std::vector<Run> &runs) override
-        {
-            for (const Run &run : runs)
-            {
-                // With --benchmark_repetitions the median of the repetitions, not the mean or the deviation.
-                if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median")
-                {
-                    continue;
-                }
-                nanoseconds[run.run_name.function_name] = run.GetAdjustedCPUTime();
-            }
-            ConsoleReporter::ReportRuns(runs);
-        }
-    };
+    using Collector = gafro_benchmark::MedianCollector;
 
     struct Row
     {

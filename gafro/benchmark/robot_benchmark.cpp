@@ -1,6 +1,8 @@
 // Kinematics and dynamics of the Franka Emika Panda: gafro beside Orocos KDL and MuJoCo, in one process,
 // on the same URDF. Prints Google Benchmark's table, the agreement of the three models, and one row per
 // algorithm with the ratios gafro / KDL and gafro / MuJoCo.
+#include "median_collector.hpp"
+
 #include "robot_benchmark_peers.hpp"
 
 #include <benchmark/benchmark.h>
@@ -204,25 +206,7 @@ namespace
                   << "\n";
     }
 
-    class Collector : public benchmark::ConsoleReporter
-    {
-      public:
-        std::map<std::string, double> nanoseconds;
-
-        void ReportRuns(const std::vector<Run> &runs) override
-        {
-            for (const Run &run : runs)
-            {
-                // With --benchmark_repetitions the median of the repetitions, not the mean or the deviation.
-                if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median")
-                {
-                    continue;
-                }
-                nanoseconds[run.run_name.function_name] = run.GetAdjustedCPUTime();
-            }
-            ConsoleReporter::ReportRuns(runs);
-        }
-    };
+    using Collector = gafro_benchmark::MedianCollector;
 }  // namespace
 
 BENCHMARK(gafroForwardKinematics)->Name("gafro/forward_kinematics");

@@ -5,6 +5,7 @@
 // random states of the shipped Panda and UR5 (fixed-size manipulators and their systems), every real robot of
 // robots/real (trees: Solo-12, NAO; followers: the Panda's second finger, NAO's hands; prismatic fingers) and a
 // hand-made tree, and at the states that are special: q = 0, joints at pi, at rest, without gravity; in float too.
+#include "random_configuration.hpp"
 #include "test_support.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -204,20 +205,7 @@ namespace
         checkAccelerations(system, automatic, s);
     }
 
-    /// Uniform within the limits of each independent joint; [-pi, pi] (or [-1, 1] m) where a limit is infinite.
-    Eigen::VectorXd randomConfiguration(const System<double> &system, std::mt19937 &rng)
-    {
-        Eigen::VectorXd q(system.getDoF());
-        for (int i = 0; i < system.getDoF(); ++i)
-        {
-            const Joint<double> &j = system.getJoint(system.getJointNames()[static_cast<std::size_t>(i)]);
-            const double span = j.getType() == JointType::prismatic ? 1.0 : std::numbers::pi;
-            const double lower = std::isfinite(j.getLimits().lower) ? j.getLimits().lower : -span;
-            const double upper = std::isfinite(j.getLimits().upper) ? j.getLimits().upper : span;
-            q(i) = std::uniform_real_distribution<double>(lower, upper)(rng);
-        }
-        return q;
-    }
+    using gafro::test::randomConfiguration;
 
     Eigen::VectorXd randomVector(Eigen::Index n, std::mt19937 &rng, double range = 2.0)
     {

@@ -4,6 +4,8 @@
 // dynamics. kdl_parser treats mimic joints as independent joints: KDL's values are compared in the
 // independent coordinates through the coupling G (dq_all = G dq, tau = G^T tau_all). The same through the
 // robot-file writer and the YAML loader.
+#include "random_configuration.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <gafro/robot.hpp>
@@ -39,20 +41,7 @@ namespace
         return m;
     }
 
-    /// Uniform within the limits; [-pi, pi] (or [-1, 1] m) where a limit is infinite.
-    Eigen::VectorXd randomConfiguration(const System<double> &system, std::mt19937 &rng)
-    {
-        Eigen::VectorXd q(system.getDoF());
-        for (int i = 0; i < system.getDoF(); ++i)
-        {
-            const Joint<double> &j = system.getJoint(system.getJointNames()[static_cast<std::size_t>(i)]);
-            const double span = j.getType() == JointType::prismatic ? 1.0 : std::numbers::pi;
-            const double lower = std::isfinite(j.getLimits().lower) ? j.getLimits().lower : -span;
-            const double upper = std::isfinite(j.getLimits().upper) ? j.getLimits().upper : span;
-            q(i) = std::uniform_real_distribution<double>(lower, upper)(rng);
-        }
-        return q;
-    }
+    using gafro::test::randomConfiguration;
 
     /// KDL's joint arrays indexed by gafro's moving joints.
     struct KdlTree

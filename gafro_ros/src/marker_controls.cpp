@@ -4,16 +4,6 @@
 
 namespace gafro_ros
 {
-    std_msgs::ColorRGBA colour(double r, double g, double b, double a)
-    {
-        std_msgs::ColorRGBA c;
-        c.r = static_cast<float>(r);
-        c.g = static_cast<float>(g);
-        c.b = static_cast<float>(b);
-        c.a = static_cast<float>(a);
-        return c;
-    }
-
     visualization_msgs::InteractiveMarkerControl axisControl(const char *name, double x, double y, double z, std::uint8_t mode)
     {
         visualization_msgs::InteractiveMarkerControl control;

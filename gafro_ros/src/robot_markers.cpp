@@ -9,6 +9,16 @@
 
 namespace gafro_ros
 {
+    std_msgs::ColorRGBA colour(double r, double g, double b, double a)
+    {
+        std_msgs::ColorRGBA c;
+        c.r = static_cast<float>(r);
+        c.g = static_cast<float>(g);
+        c.b = static_cast<float>(b);
+        c.a = static_cast<float>(a);
+        return c;
+    }
+
     namespace
     {
         /// The values of a visual's parameter `key` when it has `count` of them, else nullptr.
@@ -34,15 +44,6 @@ namespace gafro_ros
             return !filename.empty() && filename.front() == '/' ? "file://" + filename : filename;
         }
 
-        std_msgs::ColorRGBA rgba(double r, double g, double b, double a)
-        {
-            std_msgs::ColorRGBA c;
-            c.r = static_cast<float>(r);
-            c.g = static_cast<float>(g);
-            c.b = static_cast<float>(b);
-            c.a = static_cast<float>(a);
-            return c;
-        }
     }  // namespace
 
     std::optional<visualization_msgs::Marker> visualMarker(const gafro::LinkVisual<double> &visual, const gafro::Motor<double> &pose,
@@ -142,7 +143,7 @@ namespace gafro_ros
     {
         t = t >= 0 ? std::min(t, 1.0) : 0.0;
         const auto mix = [t](double start, double end) { return start + t * (end - start); };
-        return rgba(mix(0.55, 1.0), mix(0.68, 0.5), mix(0.92, 0.05), mix(0.4, 0.6));
+        return colour(mix(0.55, 1.0), mix(0.68, 0.5), mix(0.92, 0.05), mix(0.4, 0.6));
     }
 
     visualization_msgs::MarkerArray ghostMarkers(const gafro::System<double> &robot, const Eigen::MatrixXd &configurations)

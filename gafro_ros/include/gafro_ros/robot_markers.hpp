@@ -13,6 +13,9 @@
 
 namespace gafro_ros
 {
+    /// A marker's colour, each component in [0, 1].
+    std_msgs::ColorRGBA colour(double r, double g, double b, double a);
+
     /// The marker of a link's visual shape whose frame is at `pose` in the marker's frame: a box as a CUBE (scale: its
     /// size), a cylinder as a CYLINDER (2 r, 2 r, its length: both along their z), a sphere as a SPHERE (2 r), a mesh as
     /// a MESH_RESOURCE (its filename, an absolute path as a file:// URI; its scale, default 1; its own materials not
