@@ -47,7 +47,7 @@ def solve():
 
 
 def plot(result, effort, distance, output):
-    figure, axes = plt.subplots(1, 3, figsize=(13.5, 3.8), dpi=100)
+    figure, axes = plt.subplots(1, 3, figsize=(14.5, 3.8), dpi=100)
     costs = np.asarray(result.costs)
     axes[0].semilogy(np.arange(len(costs)), costs, "o-", color="tab:blue")
     axes[0].set_xlabel("iteration")
@@ -62,8 +62,9 @@ def plot(result, effort, distance, output):
     axes[1].set_xlabel("time (s)")
     axes[1].set_ylabel("torque / effort limit")
     axes[1].set_title("joint torques (dashed: the limits)")
-    axes[1].legend(fontsize=7, ncol=2, loc="lower left")
-    axes[2].semilogy(DT * np.arange(len(distance)), np.maximum(distance, 1e-9), color="tab:red")
+    # Beside the panel, not on it: the check counts the curves' pixels inside the panel.
+    axes[1].legend(fontsize=7, ncol=1, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    axes[2].semilogy(DT * np.arange(len(distance)), np.maximum(distance, 1e-9), color="#17becf")
     axes[2].set_xlabel("time (s)")
     axes[2].set_ylabel("distance to the sphere (m)")
     axes[2].set_title(f"tool point: {distance[-1]:.1e} m at the end")
@@ -75,24 +76,32 @@ def plot(result, effort, distance, output):
     plt.close(figure)
 
 
+# The curves' colours per panel (matplotlib's tab10): the cost in blue, the seven torques in the first seven colours,
+# the distance in cyan (a colour of no torque, whose legend stands beside it). The grid and the limits' lines are grey and black: a panel without its curves fails the check.
+TAB10 = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2")
+CURVE_COLOURS = (TAB10[:1], TAB10, ("#17becf",))
+
+
+def rgb(colour):
+    return np.array([int(colour[i:i + 2], 16) / 255.0 for i in (1, 3, 5)])
+
+
 def check(output):
-    """Each panel's background is present and covered by curves in part: some of its pixels are neither the
-    background nor the figure's white."""
+    """Each panel is in the picture (its background) and holds its curves: pixels of each curve colour inside it."""
     image = matplotlib.image.imread(output)[:, :, :3]
     problems = []
-    for colour in PANEL_COLOURS:
-        rgb = np.array([int(colour[i:i + 2], 16) / 255.0 for i in (1, 3, 5)])
-        panel = np.all(np.abs(image - rgb) < 2.0 / 255.0, axis=2)
-        columns = np.where(panel.any(axis=0))[0]
-        rows = np.where(panel.any(axis=1))[0]
+    for background_colour, curves in zip(PANEL_COLOURS, CURVE_COLOURS):
+        panel = np.all(np.abs(image - rgb(background_colour)) < 2.0 / 255.0, axis=2)
         if panel.sum() < 5000:
-            problems.append(f"panel {colour}: missing ({panel.sum()} pixels of its background)")
+            problems.append(f"panel {background_colour}: missing ({panel.sum()} pixels of its background)")
             continue
+        rows, columns = np.where(panel.any(axis=1))[0], np.where(panel.any(axis=0))[0]
         box = image[rows[0]:rows[-1] + 1, columns[0]:columns[-1] + 1]
-        background = np.all(np.abs(box - rgb) < 2.0 / 255.0, axis=2)
-        drawn = (~background).sum() / background.size
-        if drawn < 0.01:
-            problems.append(f"panel {colour}: nothing drawn ({100 * drawn:.2f} % of its pixels)")
+        # Curves may cover each other (torques near zero): most of a panel's colours must show, not all.
+        drawn = [int(np.all(np.abs(box - rgb(curve)) < 0.08, axis=2).sum()) for curve in curves]
+        shown = sum(count >= 30 for count in drawn)
+        if shown < min(len(curves), 4):
+            problems.append(f"panel {background_colour}: {shown} of its {len(curves)} curves drawn (pixels per colour: {drawn})")
     return problems
 
 
