@@ -74,14 +74,24 @@ namespace gafro_ros
     OptimalControlNode::OptimalControlNode(ros::NodeHandle node, ros::NodeHandle private_node)
       : node_(node), private_node_(private_node), listener_(buffer_), tool_(gafro::Point<double>(0.0, 0.0, 0.0))
     {
-        loadModel();
-        readParameters();
-        advertiseInterfaces();
-        startPlant();
-        const bool mpc = private_node_.param<bool>("mpc", true);
-        if (mpc)
+        bool mpc = true;
+        try
         {
-            startTracking();
+            loadModel();
+            readParameters();
+            advertiseInterfaces();
+            startPlant();
+            mpc = private_node_.param<bool>("mpc", true);
+            if (mpc)
+            {
+                startTracking();
+            }
+        }
+        catch (...)
+        {
+            // The plant's and the plans' threads may run already: stopped before the members they use are destroyed.
+            shutdown();
+            throw;
         }
         ROS_INFO("optimal control: %d joints from '%s' to '%s' (joint '%s'), %zu joints off the chain held; the robot simulated at %.1f Hz, %s",
                  model_->getDoF(), model_->chain().getRootLink().c_str(), model_->chain().getEELink().c_str(), model_->chain().getEEJoint().c_str(),
@@ -91,6 +101,13 @@ namespace gafro_ros
 
     OptimalControlNode::~OptimalControlNode()
     {
+        shutdown();
+    }
+
+    void OptimalControlNode::shutdown()
+    {
+        // The target's callbacks first (they use the marker server), then the threads.
+        target_subscriber_.shutdown();
         if (plan_spinner_)
         {
             plan_spinner_->stop();
@@ -145,7 +162,9 @@ namespace gafro_ros
         reach_tolerance_ = parameter<double>(
           private_node_, "reach_tolerance", 1e-4, [](double v) { return std::isfinite(v) && v > 0; }, "a positive number");
         const auto rate = [](double v) { return std::isfinite(v) && v > 0 && v <= 1000; };
-        control_period_ = 1.0 / parameter<double>(private_node_, "control_rate", 100.0, rate, "Hz in (0, 1000]");
+        // The control period is the controller's and the plant's time step: at most 0.1 s, as a plan's.
+        const auto control_rate = [](double v) { return std::isfinite(v) && v >= 10 && v <= 1000; };
+        control_period_ = 1.0 / parameter<double>(private_node_, "control_rate", 100.0, control_rate, "Hz in [10, 1000]");
         path_period_ = 1.0 / parameter<double>(private_node_, "path_rate", 10.0, rate, "Hz in (0, 1000]");
         plan_pose_count_ = parameter<int>(
           private_node_, "plan_pose_count", 5, [](int v) { return v >= 0 && v <= 100; }, "an integer in [0, 100]");
@@ -226,8 +245,16 @@ namespace gafro_ros
         fillResponse(motion, tool, options.dt, response);
         if (motion.positions.cols() > 0)
         {
-            publishToolPath(motion.positions, tool, true);
-            publishPlanPoses(motion.positions);
+            // What rviz draws of the plan: a failure there is logged and leaves the answer as it is.
+            try
+            {
+                publishToolPath(motion.positions, tool, true);
+                publishPlanPoses(motion.positions);
+            }
+            catch (const std::exception &e)
+            {
+                ROS_ERROR("optimal control: the plan's tool path or poses not published: %s", e.what());
+            }
         }
     }
 
@@ -259,9 +286,10 @@ namespace gafro_ros
         }
         if (request.dt != 0)
         {
-            if (!(request.dt > 0 && request.dt <= max_request_dt))
+            if (!(request.dt >= min_request_dt && request.dt <= max_request_dt))
             {
-                throw std::invalid_argument("dt: " + number(request.dt) + " s, expected a time step in (0, " + number(max_request_dt) +
+                throw std::invalid_argument("dt: " + number(request.dt) + " s, expected a time step in [" + number(min_request_dt) + ", " +
+                                            number(max_request_dt) +
                                             "] (0: the default, " + number(options.dt) + ")");
             }
             options.dt = request.dt;
@@ -354,10 +382,36 @@ namespace gafro_ros
             response.status += ": the tool ends " + number(motion.residual) + " from the target, more than ~reach_tolerance " +
                                number(reach_tolerance_) + " (out of reach within the horizon, or held by the joint or effort limits)";
         }
+        // The position limits are a cost (a wall of weight 1e6 in a band inside them), not a constraint: a motion that
+        // crosses one anyway is no success.
+        const std::string outside = positionOutsideLimits(motion.positions);
+        if (!outside.empty())
+        {
+            response.success = false;
+            response.status += ": " + outside;
+        }
         const Eigen::VectorXd end = motion.positions.col(motion.positions.cols() - 1);
         response.tool_at_end.header.stamp = response.trajectory.header.stamp;
         response.tool_at_end.header.frame_id = model_->chain().getRootLink();
         response.tool_at_end.primitives = primitivesMsg(transformed(tool, model_->chain().getEEMotor(end)));
+    }
+
+    std::string OptimalControlNode::positionOutsideLimits(const Eigen::MatrixXd &positions) const
+    {
+        const Eigen::VectorXd &lower = model_->chain().getJointLimitsMin(), &upper = model_->chain().getJointLimitsMax();
+        for (Eigen::Index k = 0; k < positions.cols(); ++k)
+        {
+            for (Eigen::Index j = 0; j < positions.rows(); ++j)
+            {
+                const double q = positions(j, k);
+                if (!(q >= lower(j) - position_limit_slack && q <= upper(j) + position_limit_slack))
+                {
+                    return "point " + std::to_string(k) + " puts joint '" + model_->getJointNames()[static_cast<std::size_t>(j)] + "' at " +
+                           number(q) + ", outside its limits [" + number(lower(j)) + ", " + number(upper(j)) + "]";
+                }
+            }
+        }
+        return {};
     }
 
 }  // namespace gafro_ros

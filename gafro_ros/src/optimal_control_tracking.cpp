@@ -49,9 +49,9 @@ namespace gafro_ros
             showMarker(endEffectorOrigin(start_));
         }
         publishStatus("ready: publish a target on ~target, or drag the marker; the end-effector frame's origin reaches for it");
+        target_subscriber_ = private_node_.subscribe("target", 10, &OptimalControlNode::targetCallback, this);
         // The thread last: nothing that may throw follows it in the constructor.
         control_thread_ = std::thread([this] { controlWorker(); });
-        target_subscriber_ = private_node_.subscribe("target", 10, &OptimalControlNode::targetCallback, this);
     }
 
     void OptimalControlNode::stopTracking()
@@ -75,49 +75,72 @@ namespace gafro_ros
 
     void OptimalControlNode::plantStep()
     {
+        Eigen::VectorXd q, v, u;
+        bool driven = false, stale = false;
+        {
+            const std::lock_guard<std::mutex> lock(control_mutex_);
+            q = q_;
+            v = v_;
+            const std::uint64_t k = step_ - solution_step_;
+            if (solution_.cols() > 0 && k < static_cast<std::uint64_t>(solution_.cols()))
+            {
+                // The torques of the controller's latest solution for this step.
+                u = solution_.col(static_cast<Eigen::Index>(k));
+                driven = true;
+            }
+            else if (solution_.cols() > 0)
+            {
+                // The controller has not answered within its whole horizon: no torques are planned for this step, and
+                // the robot stops rather than keep the last ones without feedback.
+                solution_.resize(0, 0);
+                stale = true;
+            }
+        }
+        if (stale)
+        {
+            ROS_WARN("optimal control: the controller fell behind its whole horizon; the robot holds still until its next tick");
+            v.setZero();
+        }
+        if (driven)
+        {
+            stepPlant(q, v, u);
+        }
+        {
+            const std::lock_guard<std::mutex> lock(control_mutex_);
+            q_ = q;
+            v_ = v;
+            ++step_;
+        }
+        control_wakeup_.notify_one();
         try
         {
-            Eigen::VectorXd q, v, u;
-            bool driven = false;
-            {
-                const std::lock_guard<std::mutex> lock(control_mutex_);
-                q = q_;
-                v = v_;
-                if (solution_.cols() > 0)
-                {
-                    // The torques of the controller's latest solution for this step (its last beyond its horizon).
-                    const std::uint64_t k = std::min<std::uint64_t>(step_ - solution_step_, static_cast<std::uint64_t>(solution_.cols() - 1));
-                    u = solution_.col(static_cast<Eigen::Index>(k));
-                    driven = true;
-                }
-            }
-            if (driven)
-            {
-                Eigen::VectorXd q_next = q, v_next = v;
-                model_->simulate(q_next, v_next, u, control_period_);
-                if (q_next.allFinite() && v_next.allFinite())
-                {
-                    q = q_next;
-                    v = v_next;
-                }
-                else
-                {
-                    ROS_ERROR_THROTTLE(5.0, "optimal control: the plant's step is not finite; the robot holds still");
-                }
-            }
-            {
-                const std::lock_guard<std::mutex> lock(control_mutex_);
-                q_ = q;
-                v_ = v;
-                ++step_;
-            }
-            control_wakeup_.notify_one();
             joint_states_publisher_.publish(wholeRobotState(*robot_, chain_index_, robot_state_, q));
         }
         catch (const std::exception &e)
         {
-            ROS_ERROR_THROTTLE(5.0, "optimal control: the plant's step failed: %s", e.what());
+            ROS_ERROR_THROTTLE(5.0, "optimal control: joint_states not published: %s", e.what());
         }
+    }
+
+    void OptimalControlNode::stepPlant(Eigen::VectorXd &q, Eigen::VectorXd &v, const Eigen::VectorXd &u) const
+    {
+        try
+        {
+            Eigen::VectorXd q_next = q, v_next = v;
+            model_->simulate(q_next, v_next, u, control_period_);
+            if (q_next.allFinite() && v_next.allFinite())
+            {
+                q = q_next;
+                v = v_next;
+                return;
+            }
+            ROS_ERROR_THROTTLE(5.0, "optimal control: the plant's step is not finite; the robot holds still");
+        }
+        catch (const std::exception &e)
+        {
+            ROS_ERROR_THROTTLE(5.0, "optimal control: the plant's step failed (%s); the robot holds still", e.what());
+        }
+        v.setZero();
     }
 
     void OptimalControlNode::controlWorker()
@@ -144,6 +167,13 @@ namespace gafro_ros
             }
             solved = step;
             const std::string refused = refusalOf([&] { controlTick(*target, q, v, step); });
+            if (!refused.empty())
+            {
+                // No torques for the steps ahead: the robot stops (it is not driven by an earlier solution without feedback).
+                const std::lock_guard<std::mutex> lock(control_mutex_);
+                solution_.resize(0, 0);
+                v_.setZero();
+            }
             if (!refused.empty() && refused != last_error)
             {
                 ROS_WARN("optimal control: the controller's tick failed: %s", refused.c_str());

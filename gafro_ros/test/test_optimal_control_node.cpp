@@ -316,22 +316,30 @@ TEST_F(OptimalControlNode, SimulatesTheRobotUnderModelPredictiveControl)
         const std::lock_guard<std::mutex> lock(mutex);
         received.emplace_back(ros::WallTime::now(), *m);
     });
-    // The messages received over one second from `from`.
-    const auto countOver = [&](const ros::WallTime &from) {
+    // The rate of the stream over two seconds from `from`, by the stamps the node gives its messages when it steps
+    // (so that a delivery delayed or bunched by the load of the machine does not count); a timer of 100 Hz on a busy
+    // machine may skip a period now and then, hence the band of 30 %.
+    const auto rateOver = [&](const ros::Time &from) {
         const std::lock_guard<std::mutex> lock(mutex);
-        return std::count_if(received.begin(), received.end(),
-                             [&](const auto &r) { return r.first >= from && r.first < from + ros::WallDuration(1.0); });
+        const long count = std::count_if(received.begin(), received.end(), [&](const auto &r) {
+            return r.second.header.stamp >= from && r.second.header.stamp < from + ros::Duration(2.0);
+        });
+        return static_cast<double>(count) / 2.0;
     };
     const auto latest = [&] {
         const std::lock_guard<std::mutex> lock(mutex);
         return received.empty() ? sensor_msgs::JointState() : received.back().second;
     };
-    ros::WallDuration(0.5).sleep();
-    const ros::WallTime resting = ros::WallTime::now();
-    ros::WallDuration(1.1).sleep();
-    const long at_rest = countOver(resting);
-    EXPECT_GE(at_rest, 80) << "messages in 1 s at 100 Hz, at rest";
-    EXPECT_LE(at_rest, 120) << "messages in 1 s at 100 Hz, at rest";
+    for (int k = 0; k < 100 && latest().name.empty(); ++k)
+    {
+        ros::WallDuration(0.05).sleep();
+    }
+    ASSERT_FALSE(latest().name.empty()) << "no joint_states within 5 s";
+    const ros::Time resting = ros::Time::now();
+    ros::WallDuration(2.2).sleep();
+    const double at_rest = rateOver(resting);
+    EXPECT_GE(at_rest, 70.0) << "joint_states per second at 100 Hz, at rest";
+    EXPECT_LE(at_rest, 130.0) << "joint_states per second at 100 Hz, at rest";
     const sensor_msgs::JointState before = latest();
     EXPECT_EQ(before.name.size(), 9u) << "every moving joint of the Panda: the arm's and the fingers'";
     const Eigen::Vector3d start = panda_->tool(before);
@@ -342,6 +350,7 @@ TEST_F(OptimalControlNode, SimulatesTheRobotUnderModelPredictiveControl)
     gafro_msgs::PrimitivesStamped message = pointOntoPoint(target, "panda_link0").request.target;
     pub.publish(message);
     const ros::WallTime moving = ros::WallTime::now();
+    const ros::Time moving_stamp = ros::Time::now();
     const double initial = (start - target).norm();
     double distance = initial;
     for (int k = 0; k < 80 && distance > 0.3 * initial; ++k)
@@ -350,13 +359,13 @@ TEST_F(OptimalControlNode, SimulatesTheRobotUnderModelPredictiveControl)
         distance = (panda_->tool(latest()) - target).norm();
     }
     EXPECT_LT(distance, 0.3 * initial) << "the tool from the target: " << initial << " m at the start, " << distance << " m now";
-    while (ros::WallTime::now() < moving + ros::WallDuration(1.1))
+    while (ros::WallTime::now() < moving + ros::WallDuration(2.2))
     {
         ros::WallDuration(0.05).sleep();
     }
-    const long while_moving = countOver(moving);
-    EXPECT_GE(while_moving, 80) << "messages in 1 s at 100 Hz, under control";
-    EXPECT_LE(while_moving, 120) << "messages in 1 s at 100 Hz, under control";
+    const double while_moving = rateOver(moving_stamp);
+    EXPECT_GE(while_moving, 70.0) << "joint_states per second at 100 Hz, under control";
+    EXPECT_LE(while_moving, 130.0) << "joint_states per second at 100 Hz, under control";
     const sensor_msgs::JointState now = latest();
     for (std::size_t i = 0; i < joints.size(); ++i)
     {

@@ -75,7 +75,8 @@ namespace gafro_python
                 throw py::value_error(std::string(function) +
                                       ": optimal control is compiled for the FrankaEmikaRobot (the fixed-size Panda, "
                                       "7 joints); got a manipulator of " +
-                                      std::to_string(m.dof()) + " joints");
+                                      std::to_string(m.dof()) + " joints" +
+                                      (m.dof() == 7 ? " of run-time size (gafro.Manipulator): use gafro.FrankaEmikaRobot()" : ""));
             }
         }
 

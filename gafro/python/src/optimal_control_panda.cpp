@@ -32,7 +32,8 @@ namespace gafro_python
             {
                 throw std::invalid_argument("optimal control is compiled for the FrankaEmikaRobot (the fixed-size Panda, 7 joints); got a "
                                             "manipulator of " +
-                                            std::to_string(manipulator.dof()) + " joints");
+                                            std::to_string(manipulator.dof()) + " joints" +
+                                            (manipulator.dof() == 7 ? " of run-time size (gafro.Manipulator)" : ""));
             }
             return *panda;
         }

@@ -51,6 +51,10 @@ namespace gafro_ros
         static constexpr int max_request_iterations = 1000;
         /// The longest time step a request may ask for (s).
         static constexpr double max_request_dt = 0.1;
+        /// The smallest time step a request may ask for (a smaller one makes the accelerations dv / dt overflow).
+        static constexpr double min_request_dt = 1e-4;
+        /// How far beyond a position limit (rad, m) a point of a successful plan may be: the rounding of the integrator.
+        static constexpr double position_limit_slack = 1e-9;
 
       private:
         /// The constructor's steps, in its order. robot_, model_, the whole robot's state and the start (q_, v_).
@@ -74,12 +78,19 @@ namespace gafro_ros
         void requestStart(const sensor_msgs::JointState &start, Eigen::VectorXd &q, Eigen::VectorXd &v) const;
         /// The response of a plan: success, status, trajectory and the tool at the end.
         void fillResponse(const ReachingMotion &motion, const Primitive &tool, double dt, gafro_msgs::PlanReachingMotion::Response &response) const;
+        /// Stops the target's callbacks, the plans' and the plant's threads and the controller: the destructor's work,
+        /// also done when the constructor throws after a thread has started. Safe on a node built in part.
+        void shutdown();
+        /// The first point and joint of a plan's positions outside the chain's position limits, said; empty when none is.
+        std::string positionOutsideLimits(const Eigen::MatrixXd &positions) const;
         /// The motor taking the frame `frame` to the root link (identity for "" and the root itself).
         gafro::Motor<double> rootFromFrame(const std::string &frame, const ros::Time &stamp) const;
 
-        /// One step of the plant: the torques of the controller's latest solution for this step (none: the robot holds
-        /// still), the state one step further, joint_states.
+        /// One step of the plant: the torques of the controller's latest solution for this step (none, or none left in
+        /// its horizon, or a failed tick: the robot holds still, at rest), the state one step further, joint_states.
         void plantStep();
+        /// q and v one period further under the torques u; a step that fails or is not finite leaves q and stops the robot.
+        void stepPlant(Eigen::VectorXd &q, Eigen::VectorXd &v, const Eigen::VectorXd &u) const;
         /// The controller thread: a tick from each new state, while there is a target.
         void controlWorker();
         void controlTick(const Primitive &target, const Eigen::VectorXd &q, const Eigen::VectorXd &v, std::uint64_t step);
