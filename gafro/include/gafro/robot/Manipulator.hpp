@@ -122,6 +122,21 @@ namespace gafro
           requires(N != Eigen::Dynamic);
         using System<T>::computeJointAccelerationsDerivatives;
 
+        /// computeJointAccelerations(q, dq, tau, gravity), and into gravity_torques the gravity torques g(q) =
+        /// computeJointTorques(q, 0, 0, gravity) (equal up to rounding) from the same articulated-body pass: the
+        /// subtrees' masses and first moments, a few products per joint instead of a second recursion and its own
+        /// trigonometry. For a caller that needs both at one state (the control cost of an optimal-control rollout).
+        [[nodiscard]] Vector computeJointAccelerationsAndGravity(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity,
+                                                                 Vector &gravity_torques) const
+            requires(N != Eigen::Dynamic);
+
+        /// computeJointAccelerationsDerivatives(q, dq, tau, gravity), and into gravity_torques g(q) with d g / dq
+        /// (computeJointTorquesDerivatives(q, 0, 0, gravity) equal up to rounding; .dv is zero) from the composite
+        /// inertias of the same recursion, instead of a second one.
+        [[nodiscard]] JointAccelerationsDerivatives<T, N> computeJointAccelerationsDerivativesAndGravity(
+          const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity, JointTorquesDerivatives<T, N> &gravity_torques) const
+          requires(N != Eigen::Dynamic);
+
         /// CRBA; the matrix of System::getMassMatrix.
         [[nodiscard]] Matrix getMassMatrix(const Vector &q) const
             requires(N != Eigen::Dynamic);

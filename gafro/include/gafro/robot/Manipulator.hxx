@@ -394,6 +394,30 @@ namespace gafro
     }
 
     template <class T, int N>
+    auto Manipulator<T, N>::computeJointAccelerationsAndGravity(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity,
+                                                                Vector &gravity_torques) const -> Vector
+        requires(N != Eigen::Dynamic)
+    {
+        return detail::forwardDynamicsAndGravity(chain_, q, dq, tau, gravity, nullptr, gravity_torques);
+    }
+
+    template <class T, int N>
+    auto Manipulator<T, N>::computeJointAccelerationsDerivativesAndGravity(const Vector &q, const Vector &dq, const Vector &tau,
+                                                                           const Vector3 &gravity,
+                                                                           JointTorquesDerivatives<T, N> &gravity_torques) const
+      -> JointAccelerationsDerivatives<T, N>
+        requires(N != Eigen::Dynamic)
+    {
+        JointAccelerationsDerivatives<T, N> out;
+        detail::GravityTorquesDerivatives<T, N> resting;
+        detail::forwardDynamicsDerivatives(chain_, q, dq, tau, gravity, nullptr, out.ddq, out.dq, out.dv, out.dtau, &resting);
+        gravity_torques.tau = resting.tau;
+        gravity_torques.dq = resting.dq;
+        gravity_torques.dv.setZero();  // C(q, dq) dq is quadratic in dq: no first-order change at rest
+        return out;
+    }
+
+    template <class T, int N>
     auto Manipulator<T, N>::computeMinverse(const Vector &q) const -> Matrix requires(N != Eigen::Dynamic)
     {
         return detail::inverseMassMatrix(chain_, q);

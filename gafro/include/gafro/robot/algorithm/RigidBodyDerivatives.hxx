@@ -29,6 +29,11 @@
 // velocity (w, u) and its momentum (n, k) = I v, C is [P 0; -2 [k] 0] with
 //     P = Y + Y^T + 2 (u . h) 1 - [n],   Y = [w] A - h u^T,
 // so that the composite BC needs only the sums of Y, of u . h and of the momenta.
+//
+// The gravity torques g(q) = RNEA(q, 0, 0) are the case dq = ddq = 0 without external wrenches: every body then
+// accelerates by the base's b = (0, -gravity), v = dS = 0 and C = 0, so that F_j = IC_j b, alpha_j = b x S_j and
+//     d g_k / d q_j = <S_k, S_j x* F_j + IC_j alpha_j> (k an ancestor of j, or j),   d g_k / d q_j = <IC_k S_k, alpha_j>
+// (k a descendant of j): the composite inertias IC_j of any (q, dq, ddq) give them beside the full derivatives.
 
 namespace gafro::detail
 {
@@ -102,11 +107,29 @@ namespace gafro::detail
         BodyArray<T, N> uh;                      // u . h (then its sum)
     };
 
-    /// Root to leaves: each body's pose, S, dS, v, a, alpha, inertia, momentum, force and the terms of C.
+    /// Every array of `size` bodies (the run-time size's per-thread workspace).
     template <class T, int N>
-    GAFRO_ALWAYS_INLINE void derivativeForwardPass(const RigidBodyModel<T, N> &model, const Eigen::Matrix<T, N, 1> &dq,
-                                                   const Eigen::Matrix<T, N, 1> &ddq, const Eigen::Matrix<T, 3, 1> &gravity,
-                                                   const BodyArray<Vector6<T>, N> *external, DerivativeWorkspace<T, N> &w)
+    void growDerivativeWorkspace(DerivativeWorkspace<T, N> &shared, int size)
+    {
+        shared.x.resize(size);
+        shared.rotation.resize(size);
+        shared.position.resize(size);
+        for (auto *p : { &shared.s, &shared.ds, &shared.alpha, &shared.v, &shared.a, &shared.force, &shared.momentum })
+        {
+            p->resize(size);
+        }
+        shared.inertia.resize(size);
+        shared.y.resize(size);
+        shared.uh.resize(size);
+    }
+
+    /// Root to leaves, from the joint transforms x of q: each body's pose, S, dS, v, a, alpha, inertia, momentum, force
+    /// and the terms of C.
+    template <class T, int N>
+    GAFRO_ALWAYS_INLINE void derivativeForwardPass(const RigidBodyModel<T, N> &model, const BodyArray<SpatialTransform<T>, N> &x,
+                                                   const Eigen::Matrix<T, N, 1> &dq, const Eigen::Matrix<T, N, 1> &ddq,
+                                                   const Eigen::Matrix<T, 3, 1> &gravity, const BodyArray<Vector6<T>, N> *external,
+                                                   DerivativeWorkspace<T, N> &w)
     {
         using Vector3 = Eigen::Matrix<T, 3, 1>;
         const int n = model.size();
@@ -115,7 +138,7 @@ namespace gafro::detail
         for (int i = 0; i < n; ++i)
         {
             const Body<T> &b = model.bodies[i];
-            worldPlacement<T, N>(model, i, w.x[i], w.rotation, w.position);
+            worldPlacement<T, N>(model, i, x[i], w.rotation, w.position);
             const Eigen::Matrix<T, 3, 3> &r = w.rotation[i];
             const Vector3 &p = w.position[i];
             const Pair3<T> s = worldAxis(b, r, p);
@@ -192,17 +215,46 @@ namespace gafro::detail
         return t;
     }
 
+    /// Body j's entries of g and d g / dq (see the derivation above) from its subtree's composite inertia (w.inertia[j]
+    /// once its children were added), IC_j S_j (`is`) and the base acceleration's linear part base = -gravity.
+    template <class T, int N>
+    GAFRO_ALWAYS_INLINE void gravityDerivativeTerms(const RigidBodyModel<T, N> &model, const DerivativeWorkspace<T, N> &w, const Pair3<T> &is,
+                                                    const Eigen::Matrix<T, 3, 1> &base, int j, GravityTorquesDerivatives<T, N> &g)
+    {
+        const Pair3<T> &s = w.s[j];
+        const RigidInertia<T> &ic = w.inertia[j];
+        const Pair3<T> force = { ic.h.cross(base), ic.mass * base };  // F_j = IC_j (0, b)
+        const Eigen::Matrix<T, 3, 1> alpha = base.cross(s.top);       // alpha_j = (0, b) x S_j = (0, b x w_j)
+        const Pair3<T> sf = crossForce(s, force);
+        // S_j x* F_j + IC_j alpha_j, with IC (0, a) = (h x a, m a).
+        const Pair3<T> column = { sf.top + ic.h.cross(alpha), sf.bottom + ic.mass * alpha };
+        g.tau(j) = dot(s, force);
+        g.dq(j, j) = dot(s, column);
+        for (int k = model.bodies[j].parent; k >= 0; k = model.bodies[k].parent)
+        {
+            g.dq(k, j) = dot(w.s[k], column);
+            g.dq(j, k) = is.bottom.dot(base.cross(w.s[k].top));  // <IC_j S_j, alpha_k>
+        }
+    }
+
     /// Leaves to root: each subtree's sums, tau, and the entries of body j's column (its ancestors' rows) and row
-    /// (its ancestors' columns).
+    /// (its ancestors' columns); with `gravity_torques` also those of g and d g / dq.
     template <class T, int N>
     GAFRO_ALWAYS_INLINE Eigen::Matrix<T, N, 1> derivativeBackwardPass(const RigidBodyModel<T, N> &model, DerivativeWorkspace<T, N> &w,
+                                                                      const Eigen::Matrix<T, 3, 1> &gravity,
+                                                                      GravityTorquesDerivatives<T, N> *gravity_torques,
                                                                       Eigen::Matrix<T, N, N> &dtau_dq, Eigen::Matrix<T, N, N> &dtau_dv)
     {
         const int n = model.size();
+        const Eigen::Matrix<T, 3, 1> base = -gravity;  // at rest every body accelerates by (0, -gravity)
         Eigen::Matrix<T, N, 1> tau(n);
         for (int j = n - 1; j >= 0; --j)
         {
             const DerivativeTerms<T> t = derivativeTerms<T, N>(w, j);
+            if (gravity_torques != nullptr)
+            {
+                gravityDerivativeTerms<T, N>(model, w, t.is, base, j, *gravity_torques);
+            }
             const Pair3<T> &s = w.s[j];
             tau(j) = dot(s, w.force[j]);
             dtau_dq(j, j) = dot(s, t.g);
@@ -229,6 +281,30 @@ namespace gafro::detail
         return tau;
     }
 
+    /// inverseDynamicsDerivatives from the joint transforms x of q (model.jointTransform of each coordinate, which a
+    /// caller that ran ABA at the same q already has), in the workspace w; with `gravity_torques` also g and d g / dq.
+    template <class T, int N>
+    Eigen::Matrix<T, N, 1> transformedDynamicsDerivatives(const RigidBodyModel<T, N> &model, const BodyArray<SpatialTransform<T>, N> &x,
+                                                          const Eigen::Matrix<T, N, 1> &dq, const Eigen::Matrix<T, N, 1> &ddq,
+                                                          const Eigen::Matrix<T, 3, 1> &gravity, const BodyArray<Vector6<T>, N> *external,
+                                                          DerivativeWorkspace<T, N> &w, Eigen::Matrix<T, N, N> &dtau_dq,
+                                                          Eigen::Matrix<T, N, N> &dtau_dv, GravityTorquesDerivatives<T, N> *gravity_torques)
+    {
+        const int n = model.size();
+        derivativeForwardPass<T, N>(model, x, dq, ddq, gravity, external, w);
+        dtau_dq.resize(n, n);
+        dtau_dv.resize(n, n);
+        dtau_dq.setZero();
+        dtau_dv.setZero();
+        if (gravity_torques != nullptr)
+        {
+            gravity_torques->tau.resize(n);
+            gravity_torques->dq.resize(n, n);
+            gravity_torques->dq.setZero();  // the entries of joints on different branches
+        }
+        return derivativeBackwardPass<T, N>(model, w, gravity, gravity_torques, dtau_dq, dtau_dv);
+    }
+
     template <class T, int N>
     typename RigidBodyModel<T, N>::Vector inverseDynamicsDerivatives(
       const RigidBodyModel<T, N> &model, const typename RigidBodyModel<T, N>::Vector &q, const typename RigidBodyModel<T, N>::Vector &dq,
@@ -238,28 +314,12 @@ namespace gafro::detail
     {
         const int n = model.size();
         DerivativeWorkspace<T, N> stack;
-        DerivativeWorkspace<T, N> &w = algorithmWorkspace<N>(stack, n, [](auto &shared, int size) {
-            shared.x.resize(size);
-            shared.rotation.resize(size);
-            shared.position.resize(size);
-            for (auto *p : { &shared.s, &shared.ds, &shared.alpha, &shared.v, &shared.a, &shared.force, &shared.momentum })
-            {
-                p->resize(size);
-            }
-            shared.inertia.resize(size);
-            shared.y.resize(size);
-            shared.uh.resize(size);
-        });
+        DerivativeWorkspace<T, N> &w = algorithmWorkspace<N>(stack, n, [](auto &shared, int size) { growDerivativeWorkspace<T, N>(shared, size); });
         for (int i = 0; i < n; ++i)
         {
             w.x[i] = model.jointTransform(i, q(i));  // all first: see RigidBodyModel::inverseDynamics
         }
-        derivativeForwardPass<T, N>(model, dq, ddq, gravity, external, w);
-        dtau_dq.resize(n, n);
-        dtau_dv.resize(n, n);
-        dtau_dq.setZero();
-        dtau_dv.setZero();
-        return derivativeBackwardPass<T, N>(model, w, dtau_dq, dtau_dv);
+        return transformedDynamicsDerivatives<T, N>(model, w.x, dq, ddq, gravity, external, w, dtau_dq, dtau_dv, nullptr);
     }
 
     // The inverse of the mass matrix. ABA with no velocity and no gravity is ddq = M^-1 tau, linear in tau: its bias
@@ -406,7 +466,8 @@ namespace gafro::detail
                                     const std::type_identity_t<Eigen::Matrix<T, 3, 1>> &gravity,
                                     const std::type_identity_t<BodyArray<Vector6<T>, N>> *external, typename RigidBodyModel<T, N>::Vector &ddq,
                                     typename RigidBodyModel<T, N>::Matrix &dddq_dq, typename RigidBodyModel<T, N>::Matrix &dddq_dv,
-                                    typename RigidBodyModel<T, N>::Matrix &minv)
+                                    typename RigidBodyModel<T, N>::Matrix &minv,
+                                    std::type_identity_t<GravityTorquesDerivatives<T, N>> *gravity_torques)
     {
         // ABA, and M^-1 from its articulated inertias (the same S, U and D: ABA's bias forces do not enter them).
         const int n = model.size();
@@ -420,10 +481,78 @@ namespace gafro::detail
         articulatedInertias<T, N>(model, tau, w.bodies);
         ddq = articulatedAccelerations<T, N>(model, gravity, w.bodies);
         inverseMassFromArticulated<T, N>(model, w.bodies, w.force, w.motion, minv);
-        // tau(q, dq, ddq(q, dq, tau)) = tau: M d ddq = -dtau/dq dq - dtau/d(dq) d(dq) + d tau.
-        inverseDynamicsDerivatives(model, q, dq, ddq, gravity, external, w.dtau_dq, w.dtau_dv);
+        // tau(q, dq, ddq(q, dq, tau)) = tau: M d ddq = -dtau/dq dq - dtau/d(dq) d(dq) + d tau. RNEA's derivatives take
+        // ABA's joint transforms: the same q, so the same transforms, without their trigonometric calls again.
+        DerivativeWorkspace<T, N> derivative_stack;
+        DerivativeWorkspace<T, N> &derivative_workspace =
+          algorithmWorkspace<N>(derivative_stack, n, [](auto &shared, int size) { growDerivativeWorkspace<T, N>(shared, size); });
+        (void)transformedDynamicsDerivatives<T, N>(model, w.bodies.transforms, dq, ddq, gravity, external, derivative_workspace, w.dtau_dq,
+                                                   w.dtau_dv, gravity_torques);
         dddq_dq.noalias() = -minv * w.dtau_dq;
         dddq_dv.noalias() = -minv * w.dtau_dv;
+    }
+
+    /// g(q) = RNEA(q, 0, 0) without external wrenches from the poses and motion axes of an articulated-body pass (w):
+    /// at rest every body accelerates by the base's (0, b), b = -gravity, and its force about the base origin is
+    /// I_i (0, b) = (h_i x b, m_i b) for its first moment h_i = m_i (R_i c_i + p_i); tau_j is <S_j, the sum over j's
+    /// subtree> = S_j.top . (H_j x b) + M_j S_j.bottom . b for the subtree's mass M_j and first moment H_j.
+    template <class T, int N>
+    GAFRO_ALWAYS_INLINE void restingGravityTorques(const RigidBodyModel<T, N> &model, const ArticulatedBodyWorkspace<T, N> &w,
+                                                   const Eigen::Matrix<T, 3, 1> &gravity, Eigen::Matrix<T, N, 1> &torques)
+    {
+        using Vector3 = Eigen::Matrix<T, 3, 1>;
+        struct Subtrees
+        {
+            BodyArray<T, N> mass;
+            BodyArray<Vector3, N> moment;
+        };
+        const int n = model.size();
+        Subtrees stack;
+        Subtrees &sums = algorithmWorkspace<N>(stack, n, [](auto &shared, int size) {
+            shared.mass.resize(size);
+            shared.moment.resize(size);
+        });
+        for (int i = 0; i < n; ++i)
+        {
+            const Body<T> &b = model.bodies[i];
+            sums.mass[i] = b.mass;
+            sums.moment[i] = w.rotation[i] * b.first_moment + b.mass * w.position[i];
+        }
+        const Vector3 base = -gravity;
+        torques.resize(n);
+        for (int j = n - 1; j >= 0; --j)
+        {
+            torques(j) = w.s[j].top.dot(sums.moment[j].cross(base)) + sums.mass[j] * w.s[j].bottom.dot(base);
+            const int parent = model.bodies[j].parent;
+            if (parent >= 0)
+            {
+                sums.mass[parent] += sums.mass[j];
+                sums.moment[parent] += sums.moment[j];
+            }
+        }
+    }
+
+    template <class T, int N>
+    typename RigidBodyModel<T, N>::Vector forwardDynamicsAndGravity(const RigidBodyModel<T, N> &model, const typename RigidBodyModel<T, N>::Vector &q,
+                                                                    const typename RigidBodyModel<T, N>::Vector &dq,
+                                                                    const typename RigidBodyModel<T, N>::Vector &tau,
+                                                                    const std::type_identity_t<Eigen::Matrix<T, 3, 1>> &gravity,
+                                                                    const std::type_identity_t<BodyArray<Vector6<T>, N>> *external,
+                                                                    typename RigidBodyModel<T, N>::Vector &gravity_torques)
+    {
+        // RigidBodyModel::forwardDynamics' steps, in its order, then the gravity torques from the poses they left.
+        const int n = model.size();
+        ArticulatedBodyWorkspace<T, N> stack;
+        ArticulatedBodyWorkspace<T, N> &w = algorithmWorkspace<N>(stack, n, [](auto &shared, int size) { shared.resize(size); });
+        for (int i = 0; i < n; ++i)
+        {
+            w.transforms[i] = model.jointTransform(i, q(i));  // all first: see RigidBodyModel::inverseDynamics
+        }
+        articulatedVelocities<T, N>(model, dq, external, w);
+        articulatedInertias<T, N>(model, tau, w);
+        const typename RigidBodyModel<T, N>::Vector ddq = articulatedAccelerations<T, N>(model, gravity, w);
+        restingGravityTorques<T, N>(model, w, gravity, gravity_torques);
+        return ddq;
     }
 
 }  // namespace gafro::detail
