@@ -54,7 +54,8 @@ namespace gafro
 
     /// The first-order model of one node: the Jacobians of the integrator and the gradient and Gauss-Newton Hessian of the
     /// node's cost, in the state x = (q, v) and the control u = tau. A terminal node has no control: its fx, fu, lu, luu
-    /// and lux are zero.
+    /// and lux are zero. The integrator is semi-implicit Euler (q+ = q + dt v+): the top rows of fx are [I, 0] plus dt
+    /// times its bottom rows, those of fu dt times its bottom rows, which BoxFddp's backward pass relies on.
     template <class T, int N>
     struct ShootingNodeDerivatives
     {
@@ -145,7 +146,12 @@ namespace gafro
         /// The cost of a running node and of the terminal node.
         [[nodiscard]] T runningCost(const State &x, const Vector &u) const;
         [[nodiscard]] T terminalCost(const State &x) const;
-        /// The first-order model of a running node (fx, fu and the cost's derivatives) and of the terminal node.
+        /// runningCost(x, u), and integrate(x, u) into next, with one recursion of the dynamics: the control term's
+        /// g(q) comes from the articulated-body pass of the step (equal to gravityTorques up to rounding). The solver's
+        /// rollouts call it.
+        [[nodiscard]] T runningCostAndIntegrate(const State &x, const Vector &u, State &next) const;
+        /// The first-order model of a running node (fx, fu and the cost's derivatives) and of the terminal node. The
+        /// control term's g(q) and d g / dq come from the recursion of the integrator's Jacobians.
         void runningDerivatives(const State &x, const Vector &u, Derivatives &derivatives) const;
         void terminalDerivatives(const State &x, Derivatives &derivatives) const;
 
@@ -168,6 +174,12 @@ namespace gafro
       private:
         /// Throws std::invalid_argument for invalid options.
         static void checkOptions(const ShootingProblemOptions<T> &options);
+        /// The state after one step of dt from x with the accelerations a: v+ = v + dt a, q+ = q + dt v+.
+        [[nodiscard]] State step(const State &x, const Vector &a) const;
+        /// fx and fu of that step from the derivatives of the accelerations.
+        void stepJacobians(const JointAccelerationsDerivatives<T, N> &a, StateMatrix &fx, ControlJacobian &fu) const;
+        /// The control term for the gravity torques g(q) and, when `derivatives` is given, their derivative g_dq.
+        T controlCostOf(const Vector &u, const Vector &g, const Matrix *g_dq, Derivatives *derivatives) const;
 
         const Manipulator<T, N> *manipulator_;
         Task task_;

@@ -169,28 +169,20 @@ namespace gafro
     }
 
     template <class T, int N, class Task>
-    auto ManipulatorShootingProblem<T, N, Task>::integrate(const State &x, const Vector &u) const -> State
+    auto ManipulatorShootingProblem<T, N, Task>::step(const State &x, const Vector &a) const -> State
     {
-        const Vector q = x.template head<N>();
-        const Vector v = x.template tail<N>();
-        const Vector a = manipulator_->computeJointAccelerations(q, v, u, options_.gravity);
-        const Vector v_next = v + options_.dt * a;
+        const Vector v_next = x.template tail<N>() + options_.dt * a;
         State next;
-        next << q + options_.dt * v_next, v_next;
+        next << x.template head<N>() + options_.dt * v_next, v_next;
         return next;
     }
 
     template <class T, int N, class Task>
-    auto ManipulatorShootingProblem<T, N, Task>::integrate(const State &x, const Vector &u, StateMatrix &fx, ControlJacobian &fu) const -> State
+    void ManipulatorShootingProblem<T, N, Task>::stepJacobians(const JointAccelerationsDerivatives<T, N> &a, StateMatrix &fx,
+                                                               ControlJacobian &fu) const
     {
-        const T dt = options_.dt;
-        const Vector q = x.template head<N>();
-        const Vector v = x.template tail<N>();
-        const JointAccelerationsDerivatives<T, N> a = manipulator_->computeJointAccelerationsDerivatives(q, v, u, options_.gravity);
-        const Vector v_next = v + dt * a.ddq;
-        State next;
-        next << q + dt * v_next, v_next;
         // v+ = v + dt ddq(q, v, u) and q+ = q + dt v+: the rows of q+ are the identity's plus dt times those of v+.
+        const T dt = options_.dt;
         const Matrix identity = Matrix::Identity();
         fx.template bottomLeftCorner<N, N>() = dt * a.dq;
         fx.template bottomRightCorner<N, N>() = identity + dt * a.dv;
@@ -198,7 +190,24 @@ namespace gafro
         fx.template topRightCorner<N, N>() = dt * fx.template bottomRightCorner<N, N>();
         fu.template bottomRows<N>() = dt * a.dtau;
         fu.template topRows<N>() = dt * fu.template bottomRows<N>();
-        return next;
+    }
+
+    template <class T, int N, class Task>
+    auto ManipulatorShootingProblem<T, N, Task>::integrate(const State &x, const Vector &u) const -> State
+    {
+        const Vector q = x.template head<N>();
+        const Vector v = x.template tail<N>();
+        return step(x, manipulator_->computeJointAccelerations(q, v, u, options_.gravity));
+    }
+
+    template <class T, int N, class Task>
+    auto ManipulatorShootingProblem<T, N, Task>::integrate(const State &x, const Vector &u, StateMatrix &fx, ControlJacobian &fu) const -> State
+    {
+        const Vector q = x.template head<N>();
+        const Vector v = x.template tail<N>();
+        const JointAccelerationsDerivatives<T, N> a = manipulator_->computeJointAccelerationsDerivatives(q, v, u, options_.gravity);
+        stepJacobians(a, fx, fu);
+        return step(x, a.ddq);
     }
 
     template <class T, int N, class Task>
@@ -211,28 +220,40 @@ namespace gafro
     template <class T, int N, class Task>
     T ManipulatorShootingProblem<T, N, Task>::controlCost(const State &x, const Vector &u, Derivatives *derivatives) const
     {
-        const T w = options_.weights.control;
-        if (w == T(0))
+        if (options_.weights.control == T(0))
         {
             return T(0);
         }
         const Vector q = x.template head<N>();
         if (derivatives == nullptr)
         {
-            const Vector r = u - gravityTorques(q);
-            return T(0.5) * w * r.squaredNorm();
+            return controlCostOf(u, gravityTorques(q), nullptr, nullptr);
         }
         const Vector zero = Vector::Zero();
         const JointTorquesDerivatives<T, N> g = manipulator_->computeJointTorquesDerivatives(q, zero, zero, options_.gravity);
-        const Vector r = u - g.tau;
-        // r depends on q through -g(q): dr/dq = -dg/dq, dr/du = I.
-        const Vector gradient_q = g.dq.transpose() * r;
-        const Matrix hessian_q = g.dq.transpose() * g.dq;
-        derivatives->lu += w * r;
-        derivatives->lx.template head<N>() -= w * gradient_q;
-        derivatives->luu.diagonal().array() += w;
-        derivatives->lxx.template topLeftCorner<N, N>() += w * hessian_q;
-        derivatives->lux.template leftCols<N>() -= w * g.dq;
+        return controlCostOf(u, g.tau, &g.dq, derivatives);
+    }
+
+    template <class T, int N, class Task>
+    T ManipulatorShootingProblem<T, N, Task>::controlCostOf(const Vector &u, const Vector &g, const Matrix *g_dq, Derivatives *derivatives) const
+    {
+        const T w = options_.weights.control;
+        if (w == T(0))
+        {
+            return T(0);
+        }
+        const Vector r = u - g;
+        if (derivatives != nullptr)
+        {
+            // r depends on q through -g(q): dr/dq = -dg/dq, dr/du = I.
+            const Vector gradient_q = g_dq->transpose() * r;
+            const Matrix hessian_q = g_dq->transpose() * *g_dq;
+            derivatives->lu += w * r;
+            derivatives->lx.template head<N>() -= w * gradient_q;
+            derivatives->luu.diagonal().array() += w;
+            derivatives->lxx.template topLeftCorner<N, N>() += w * hessian_q;
+            derivatives->lux.template leftCols<N>() -= w * *g_dq;
+        }
         return T(0.5) * w * r.squaredNorm();
     }
 
@@ -335,11 +356,27 @@ namespace gafro
     }
 
     template <class T, int N, class Task>
+    T ManipulatorShootingProblem<T, N, Task>::runningCostAndIntegrate(const State &x, const Vector &u, State &next) const
+    {
+        const Vector q = x.template head<N>();
+        const Vector v = x.template tail<N>();
+        Vector g;
+        next = step(x, manipulator_->computeJointAccelerationsAndGravity(q, v, u, options_.gravity, g));
+        // The terms in runningCost's order.
+        return controlCostOf(u, g, nullptr, nullptr) + stateCost(x) + jointLimitCost(x) + taskCost(x, options_.weights.running_task);
+    }
+
+    template <class T, int N, class Task>
     void ManipulatorShootingProblem<T, N, Task>::runningDerivatives(const State &x, const Vector &u, Derivatives &derivatives) const
     {
         derivatives.setZero();
-        (void)integrate(x, u, derivatives.fx, derivatives.fu);
-        (void)controlCost(x, u, &derivatives);
+        // The integrator's Jacobians and the control term's g(q), d g / dq from one recursion of the dynamics' derivatives.
+        const Vector q = x.template head<N>();
+        const Vector v = x.template tail<N>();
+        JointTorquesDerivatives<T, N> g;
+        const JointAccelerationsDerivatives<T, N> a = manipulator_->computeJointAccelerationsDerivativesAndGravity(q, v, u, options_.gravity, g);
+        stepJacobians(a, derivatives.fx, derivatives.fu);
+        (void)controlCostOf(u, g.tau, &g.dq, &derivatives);
         (void)stateCost(x, &derivatives);
         (void)jointLimitCost(x, &derivatives);
         (void)taskCost(x, options_.weights.running_task, &derivatives);
