@@ -103,7 +103,7 @@ namespace gafro
         /// Minimises 0.5 x^T h x + g^T x within lower <= x <= upper by projected Newton steps from qp.x (clamped into the
         /// box): each iteration holds the clamped controls, takes the Newton step of the free ones and projects it on
         /// the box with an Armijo backtracking. On return qp holds x, the free set at x and the factor of h on it; false
-        /// when h on the free set is not positive definite.
+        /// when h on the free set is not positive definite. h is factored again only when the free set changes.
         template <class T, int N>
         bool solveBoxQp(const Eigen::Matrix<T, N, N> &h, const Eigen::Matrix<T, N, 1> &g, const Eigen::Matrix<T, N, 1> &lower,
                         const Eigen::Matrix<T, N, 1> &upper, const BoxFddpOptions<T> &options, BoxQp<T, N> &qp);
@@ -150,6 +150,16 @@ namespace gafro
       private:
         using Clock = std::chrono::steady_clock;
 
+        /// The quadratic model of a node's action value Q(dx, du): its gradients and Gauss-Newton Hessian blocks.
+        struct ActionValue
+        {
+            State qx;
+            Vector qu;
+            StateMatrix qxx;
+            Matrix quu;
+            Gain qux;
+        };
+
         /// Checks and takes the warm start, evaluates it; false (result invalid) for invalid input.
         bool start(const Problem &problem, const std::vector<State> &xs, const std::vector<Vector> &us, Result &result);
         void resize(int nodes);
@@ -163,6 +173,8 @@ namespace gafro
         bool backwardPass(const Problem &problem);
         /// The Riccati step of node k; false when its Q_uu is not positive definite on the free controls.
         bool backwardNode(const Problem &problem, int k);
+        /// Q of node k from its model and the value of node k + 1, by the blocks of the integrator's Jacobians.
+        void actionValue(const Problem &problem, int k, ActionValue &value) const;
         /// g_ and h_: the cost change of the step alpha is expected to be alpha g_ + 0.5 alpha^2 h_ (the linearised
         /// rollout of the full step through the quadratic model).
         void expectedModel(const Problem &problem);

@@ -40,16 +40,27 @@ namespace gafro
         }
 
         /// The free set at qp.x for the gradient there, and the factor of h on it; false when it does not factor.
+        /// `factored` says that qp.factor holds the factor of this h on qp.free (and is set when it does on return): the
+        /// same free set keeps it, the same matrix as it would factor again.
         template <class T, int N>
         bool factorFreeSet(const Eigen::Matrix<T, N, N> &h, const Eigen::Matrix<T, N, 1> &gradient, const Eigen::Matrix<T, N, 1> &lower,
-                           const Eigen::Matrix<T, N, 1> &upper, BoxQp<T, N> &qp)
+                           const Eigen::Matrix<T, N, 1> &upper, BoxQp<T, N> &qp, bool &factored)
         {
-            Eigen::Matrix<T, N, N> reduced = h;
+            Eigen::Matrix<bool, N, 1> free_set;
             for (int i = 0; i < N; ++i)
             {
                 const bool at_lower = qp.x(i) <= lower(i) && gradient(i) > T(0);
                 const bool at_upper = qp.x(i) >= upper(i) && gradient(i) < T(0);
-                qp.free(i) = !(at_lower || at_upper);
+                free_set(i) = !(at_lower || at_upper);
+            }
+            if (factored && free_set == qp.free)
+            {
+                return true;
+            }
+            qp.free = free_set;
+            Eigen::Matrix<T, N, N> reduced = h;
+            for (int i = 0; i < N; ++i)
+            {
                 if (!qp.free(i))
                 {
                     reduced.row(i).setZero();
@@ -58,7 +69,8 @@ namespace gafro
                 }
             }
             qp.factor.compute(reduced);
-            return qp.factor.info() == Eigen::Success;
+            factored = qp.factor.info() == Eigen::Success;
+            return factored;
         }
 
         /// x moved by the first step of the backtracking along `step`, projected on the box, that decreases the value
@@ -90,10 +102,11 @@ namespace gafro
         {
             using Vector = Eigen::Matrix<T, N, 1>;
             qp.x = qp.x.cwiseMax(lower).cwiseMin(upper);
+            bool factored = false;  // qp.factor is the last node's until the first factorisation
             for (int iteration = 0; iteration < options.box_qp_iterations; ++iteration)
             {
                 const Vector gradient = g + h * qp.x;
-                if (!factorFreeSet<T, N>(h, gradient, lower, upper, qp))
+                if (!factorFreeSet<T, N>(h, gradient, lower, upper, qp, factored))
                 {
                     return false;
                 }
@@ -118,7 +131,7 @@ namespace gafro
                 }
             }
             const Vector gradient = g + h * qp.x;
-            return factorFreeSet<T, N>(h, gradient, lower, upper, qp);
+            return factorFreeSet<T, N>(h, gradient, lower, upper, qp, factored);
         }
     }  // namespace detail
 
@@ -207,6 +220,7 @@ namespace gafro
         {
             return false;
         }
+        result.costs.reserve(static_cast<std::size_t>(std::max(options_.max_iterations, 0)) + 1);  // one allocation per solve
         result.costs.push_back(cost_);
         mu_ = std::max(options_.initial_regularisation, options_.min_regularisation);
         g_ = h_ = T(0);
@@ -288,10 +302,11 @@ namespace gafro
         const int n = problem.nodes();
         T cost = T(0);
         gaps_[0].setZero();
+        State next;
         for (int k = 0; k < n; ++k)
         {
-            cost += problem.runningCost(xs_[k], us_[k]);
-            gaps_[k + 1] = problem.integrate(xs_[k], us_[k]) - xs_[k + 1];
+            cost += problem.runningCostAndIntegrate(xs_[k], us_[k], next);
+            gaps_[k + 1] = next - xs_[k + 1];
         }
         cost += problem.terminalCost(xs_[n]);
         const T gap = largestGap();
@@ -327,31 +342,59 @@ namespace gafro
     }
 
     template <class T, int N, class Task>
+    void BoxFddp<T, N, Task>::actionValue(const Problem &problem, int k, ActionValue &value) const
+    {
+        // Semi-implicit Euler gives fx = [[I, 0], [0, 0]] + P^T B_x and fu = P^T B_u for P = [dt I, I] and the bottom
+        // rows B_x (N x 2N), B_u (N x N) of fx, fu (ShootingNodeDerivatives): with V = Vxx_{k+1}, V fx = [V_L, 0] + (V P^T)
+        // B_x and fx^T X = [X_top; 0] + B_x^T (P X), so that Q takes products of N x 2N blocks, half the work of the
+        // 2N x 2N products fx^T (V fx).
+        const Derivatives &d = derivatives_[k];
+        const T dt = problem.dt();
+        const auto bx = d.fx.template bottomRows<N>();
+        const auto bu = d.fu.template bottomRows<N>();
+        const StateMatrix &v = vxx_[k + 1];
+        // The value of the next node, expanded about the state the dynamics reach: its gradient moved by the gap.
+        const State vx_next = vx_[k + 1] + v * gaps_[k + 1];
+        const Vector p_vx = dt * vx_next.template head<N>() + vx_next.template tail<N>();
+        value.qx = d.lx;
+        value.qx.template head<N>() += vx_next.template head<N>();
+        value.qx.noalias() += bx.transpose() * p_vx;
+        value.qu = d.lu;
+        value.qu.noalias() += bu.transpose() * p_vx;
+        const ControlJacobian v_pt = dt * v.template leftCols<N>() + v.template rightCols<N>();  // V P^T
+        StateMatrix v_fx;
+        v_fx.noalias() = v_pt * bx;
+        v_fx.template leftCols<N>() += v.template leftCols<N>();
+        const Gain p_v_fx = dt * v_fx.template topRows<N>() + v_fx.template bottomRows<N>();  // P V fx
+        value.qxx = d.lxx;
+        value.qxx.template topRows<N>() += v_fx.template topRows<N>();
+        value.qxx.noalias() += bx.transpose() * p_v_fx;
+        const Matrix p_v_pt = dt * v_pt.template topRows<N>() + v_pt.template bottomRows<N>();  // P V P^T
+        const Matrix p_v_pt_bu = p_v_pt * bu;
+        value.quu = d.luu;
+        value.quu.noalias() += bu.transpose() * p_v_pt_bu;
+        value.qux = d.lux;
+        value.qux.noalias() += bu.transpose() * p_v_fx;
+    }
+
+    template <class T, int N, class Task>
     bool BoxFddp<T, N, Task>::backwardNode(const Problem &problem, int k)
     {
-        const Derivatives &d = derivatives_[k];
-        // The value of the next node, expanded about the state the dynamics reach: its gradient moved by the gap.
-        const State vx_next = vx_[k + 1] + vxx_[k + 1] * gaps_[k + 1];
-        const StateMatrix vxx_fx = vxx_[k + 1] * d.fx;
-        const ControlJacobian vxx_fu = vxx_[k + 1] * d.fu;
-        const State qx = d.lx + d.fx.transpose() * vx_next;
-        const Vector qu = d.lu + d.fu.transpose() * vx_next;
-        const StateMatrix qxx = d.lxx + d.fx.transpose() * vxx_fx;
-        const Matrix quu = d.luu + d.fu.transpose() * vxx_fu;
-        const Gain qux = d.lux + d.fu.transpose() * vxx_fx;
-        Matrix regularised = quu;
+        ActionValue value;
+        actionValue(problem, k, value);
+        Matrix regularised = value.quu;
         regularised.diagonal().array() += mu_;
         // The controls' step within the box about us_[k], from the last iteration's step.
         const Vector lower = problem.getControlLowerBound() - us_[k];
         const Vector upper = problem.getControlUpperBound() - us_[k];
         qp_.x = feedforward_[k];
-        if (!detail::solveBoxQp<T, N>(regularised, qu, lower, upper, options_, qp_))
+        if (!detail::solveBoxQp<T, N>(regularised, value.qu, lower, upper, options_, qp_))
         {
             return false;
         }
         feedforward_[k] = qp_.x;
         // The feedback of the free controls; the rows of clamped controls are zero.
-        Gain rhs = -qux;
+        Gain rhs = -value.qux;
         for (int i = 0; i < N; ++i)
         {
             if (!qp_.free(i))
@@ -362,9 +405,14 @@ namespace gafro
         gains_[k] = qp_.factor.solve(rhs);
         const Gain &gain = gains_[k];
         const Vector &step = feedforward_[k];
-        const Vector quu_step = quu * step;
-        vx_[k] = qx + gain.transpose() * (quu_step + qu) + qux.transpose() * step;
-        const StateMatrix vxx = qxx + gain.transpose() * (quu * gain) + gain.transpose() * qux + qux.transpose() * gain;
+        const Vector quu_step = value.quu * step;
+        vx_[k] = value.qx + gain.transpose() * (quu_step + value.qu) + value.qux.transpose() * step;
+        // Vxx = Qxx + K^T Quu K + K^T Qux + Qux^T K, the middle two terms as the one product K^T (Quu K + Qux).
+        Gain quu_gain_qux = value.qux;
+        quu_gain_qux.noalias() += value.quu * gain;
+        StateMatrix vxx = value.qxx;
+        vxx.noalias() += gain.transpose() * quu_gain_qux;
+        vxx.noalias() += value.qux.transpose() * gain;
         vxx_[k] = T(0.5) * (vxx + vxx.transpose());
         return true;
     }
@@ -374,7 +422,9 @@ namespace gafro
     {
         // The full step through the linearised dynamics: dx_0 = 0 (xs_[0] is the initial state), du_k = k_k + K_k dx_k,
         // dx_{k+1} = fx dx_k + fu du_k + gap_{k+1}; the step alpha scales every dx and du by alpha.
+        // fx dx + fu du = [dx_q; 0] + P^T (B_x dx + B_u du) for the bottom rows B_x, B_u (see actionValue).
         const int n = problem.nodes();
+        const T dt = problem.dt();
         State dx = State::Zero();
         T g = T(0), h = T(0);
         for (int k = 0; k < n; ++k)
@@ -386,7 +436,10 @@ namespace gafro
             const Vector luu_du = d.luu * du;
             g += d.lx.dot(dx) + d.lu.dot(du);
             h += dx.dot(lxx_dx) + T(2) * du.dot(lux_dx) + du.dot(luu_du);
-            const State next = d.fx * dx + d.fu * du + gaps_[k + 1];
+            const Vector dv = d.fx.template bottomRows<N>() * dx + d.fu.template bottomRows<N>() * du;
+            State next = gaps_[k + 1];
+            next.template head<N>() += dx.template head<N>() + dt * dv;
+            next.template tail<N>() += dv;
             dx = next;
         }
         const State lxx_dx = derivatives_[n].lxx * dx;
@@ -404,15 +457,16 @@ namespace gafro
         const Vector &upper = problem.getControlUpperBound();
         const T remaining = T(1) - alpha;
         T cost = T(0);
+        State next;
         xs_try_[0] = xs_[0];
         for (int k = 0; k < n; ++k)
         {
             const State dx = xs_try_[k] - xs_[k];
             const Vector u = us_[k] + alpha * feedforward_[k] + gains_[k] * dx;
             us_try_[k] = u.cwiseMax(lower).cwiseMin(upper);
-            cost += problem.runningCost(xs_try_[k], us_try_[k]);
+            cost += problem.runningCostAndIntegrate(xs_try_[k], us_try_[k], next);
             // The gap left open: (1 - alpha) of the current one.
-            xs_try_[k + 1] = problem.integrate(xs_try_[k], us_try_[k]) - remaining * gaps_[k + 1];
+            xs_try_[k + 1] = next - remaining * gaps_[k + 1];
             if (!xs_try_[k + 1].allFinite())
             {
                 return std::numeric_limits<T>::infinity();
