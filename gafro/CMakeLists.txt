@@ -52,7 +52,8 @@ if(GAFRO_HAS_YAML)
   add_library(gafro::io ALIAS gafro_io)
   set_target_properties(gafro_io PROPERTIES EXPORT_NAME io POSITION_INDEPENDENT_CODE ON)
   target_link_libraries(gafro_io PUBLIC gafro PRIVATE yaml-cpp)
-  target_compile_definitions(gafro_io INTERFACE GAFRO_COMPILED_ROBOTS)
+  # PUBLIC: the readers' own units take the robot classes from src/robot/ too, instead of instantiating them again.
+  target_compile_definitions(gafro_io PUBLIC GAFRO_COMPILED_ROBOTS)
   # The library's own build is optimised when no build type is chosen (a plain `cmake -S gafro -B build`); no flag
   # of this reaches users.
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
