@@ -54,6 +54,16 @@ if(GAFRO_HAS_YAML)
   target_link_libraries(gafro_io PUBLIC gafro PRIVATE yaml-cpp)
   # PUBLIC: the readers' own units take the robot classes from src/robot/ too, instead of instantiating them again.
   target_compile_definitions(gafro_io PUBLIC GAFRO_COMPILED_ROBOTS)
+  # As fast as a user's own instantiation: a unit that instantiates a whole class (every member of System or of a
+  # Manipulator) is large, and GCC's limit on a unit's growth by inlining then stops it inlining the small kernels the
+  # algorithms are made of, which made the compiled kinematics and dynamics 1.5 to 1.9 times slower than the
+  # header-only ones (gafro_benchmark_robot: forward kinematics 225 vs 130 ns, ABA 1443 vs 775 ns); with the limits
+  # raised they are at par (148 ns, 931 ns in the same run as KDL's 516 ns and 3852 ns). No semantic interposition:
+  # nothing interposes a static library's functions. Flags of the library's own build, not of its users'.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(gafro_io PRIVATE -fno-semantic-interposition "SHELL:--param inline-unit-growth=400"
+                                            "SHELL:--param large-unit-insns=200000")
+  endif()
   # The library's own build is optimised when no build type is chosen (a plain `cmake -S gafro -B build`); no flag
   # of this reaches users.
   if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
