@@ -289,8 +289,7 @@ namespace gafro_ros
             if (!(request.dt >= min_request_dt && request.dt <= max_request_dt))
             {
                 throw std::invalid_argument("dt: " + number(request.dt) + " s, expected a time step in [" + number(min_request_dt) + ", " +
-                                            number(max_request_dt) +
-                                            "] (0: the default, " + number(options.dt) + ")");
+                                            number(max_request_dt) + "] (0: the default, " + number(options.dt) + ")");
             }
             options.dt = request.dt;
         }

@@ -127,8 +127,7 @@ namespace gafro
         /// subtrees' masses and first moments, a few products per joint instead of a second recursion and its own
         /// trigonometry. For a caller that needs both at one state (the control cost of an optimal-control rollout).
         [[nodiscard]] Vector computeJointAccelerationsAndGravity(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity,
-                                                                 Vector &gravity_torques) const
-            requires(N != Eigen::Dynamic);
+                                                                 Vector &gravity_torques) const requires(N != Eigen::Dynamic);
 
         /// computeJointAccelerationsDerivatives(q, dq, tau, gravity), and into gravity_torques g(q) with d g / dq
         /// (computeJointTorquesDerivatives(q, 0, 0, gravity) equal up to rounding; .dv is zero) from the composite

@@ -395,8 +395,7 @@ namespace gafro
 
     template <class T, int N>
     auto Manipulator<T, N>::computeJointAccelerationsAndGravity(const Vector &q, const Vector &dq, const Vector &tau, const Vector3 &gravity,
-                                                                Vector &gravity_torques) const -> Vector
-        requires(N != Eigen::Dynamic)
+                                                                Vector &gravity_torques) const -> Vector requires(N != Eigen::Dynamic)
     {
         return detail::forwardDynamicsAndGravity(chain_, q, dq, tau, gravity, nullptr, gravity_torques);
     }

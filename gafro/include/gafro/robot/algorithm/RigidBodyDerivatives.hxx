@@ -484,10 +484,10 @@ namespace gafro::detail
         // tau(q, dq, ddq(q, dq, tau)) = tau: M d ddq = -dtau/dq dq - dtau/d(dq) d(dq) + d tau. RNEA's derivatives take
         // ABA's joint transforms: the same q, so the same transforms, without their trigonometric calls again.
         DerivativeWorkspace<T, N> derivative_stack;
-        DerivativeWorkspace<T, N> &derivative_workspace =
-          algorithmWorkspace<N>(derivative_stack, n, [](auto &shared, int size) { growDerivativeWorkspace<T, N>(shared, size); });
-        (void)transformedDynamicsDerivatives<T, N>(model, w.bodies.transforms, dq, ddq, gravity, external, derivative_workspace, w.dtau_dq,
-                                                   w.dtau_dv, gravity_torques);
+        DerivativeWorkspace<T, N> &derivative_workspace = algorithmWorkspace<N>(
+          derivative_stack, n, [](auto &shared, int size) { growDerivativeWorkspace<T, N>(shared, size); });
+        (void)transformedDynamicsDerivatives<T, N>(model, w.bodies.transforms, dq, ddq, gravity, external, derivative_workspace, w.dtau_dq, w.dtau_dv,
+                                                   gravity_torques);
         dddq_dq.noalias() = -minv * w.dtau_dq;
         dddq_dv.noalias() = -minv * w.dtau_dv;
     }
