@@ -23,10 +23,10 @@ namespace
 {
     const std::string real_directory = std::string(GAFRO_TEST_DIRECTORY) + "/robots/real/";
 
-    /// Random states per robot checked against finite differences (and automatic differentiation).
+    /// Random states per robot checked against automatic differentiation; the first finite_difference_states of them
+    /// against central differences too.
+    constexpr int automatic_states = 1000;
     constexpr int finite_difference_states = 200;
-    /// Random states of the Panda checked against automatic differentiation.
-    constexpr int panda_automatic_states = 1000;
     /// The step of the central differences in q. In dq and tau the accelerations are a polynomial of degree two and
     /// one, which central differences of any step reproduce exactly: there a large step keeps the rounding small.
     constexpr double test_step = 1e-6;
@@ -236,14 +236,41 @@ namespace
         return s;
     }
 
-    void checkRandomStates(const System<double> &system, const std::string &name, int states, unsigned seed)
+    /// The derivatives and M^-1 of a state against automatic differentiation and M only (the states beyond the first
+    /// finite_difference_states).
+    void checkAgainstAutomatic(const System<double> &system, const System<AutoDiff> &automatic, const State &s, const std::string &label)
     {
-        std::cout << "[          ] " << name << ": " << states << " random states, " << system.getDoF() << " degrees of freedom\n";
+        SCOPED_TRACE(label);
+        const JointTorquesDerivatives<double> d = system.computeJointTorquesDerivatives(s.q, s.dq, s.ddq, s.gravity, s.wrenches);
+        const auto [by_q, by_dq] = automaticDerivatives(automatic, s, s.ddq, false);
+        EXPECT_TRUE(agrees(d.dq, by_q, 1e-9)) << "d tau / dq against automatic differentiation";
+        EXPECT_TRUE(agrees(d.dv, by_dq, 1e-9)) << "d tau / d dq against automatic differentiation";
+        const Eigen::MatrixXd m = system.getMassMatrix(s.q);
+        const double factor = conditionFactor(m);
+        const JointAccelerationsDerivatives<double> a = system.computeJointAccelerationsDerivatives(s.q, s.dq, d.tau, s.gravity, s.wrenches);
+        EXPECT_TRUE(agrees(a.dtau * m, Eigen::MatrixXd::Identity(m.rows(), m.cols()), 1e-10 * factor)) << "M^-1 M";
+        const auto [ad_q, ad_dq] = automaticDerivatives(automatic, s, d.tau, true);
+        EXPECT_TRUE(agrees(a.dq, ad_q, 1e-9 * factor)) << "d ddq / dq against automatic differentiation";
+        EXPECT_TRUE(agrees(a.dv, ad_dq, 1e-9 * factor)) << "d ddq / d dq against automatic differentiation";
+    }
+
+    void checkRandomStates(const System<double> &system, const std::string &name, unsigned seed)
+    {
+        std::cout << "[          ] " << name << ": " << automatic_states << " random states (" << finite_difference_states
+                  << " with finite differences), " << system.getDoF() << " degrees of freedom\n";
         const System<AutoDiff> automatic = system.cast<AutoDiff>();
         std::mt19937 rng(seed);
-        for (int k = 0; k < states; ++k)
+        for (int k = 0; k < automatic_states; ++k)
         {
-            checkState(system, &automatic, randomState(system, rng), name + ", state " + std::to_string(k));
+            const std::string label = name + ", state " + std::to_string(k);
+            if (k < finite_difference_states)
+            {
+                checkState(system, &automatic, randomState(system, rng), label);
+            }
+            else
+            {
+                checkAgainstAutomatic(system, automatic, randomState(system, rng), label);
+            }
             if (::testing::Test::HasFailure())
             {
                 return;  // the first state that fails says it; the others would repeat it
@@ -253,15 +280,15 @@ namespace
 
     /// The fixed-size overloads of a manipulator against its System's functions (the end-effector wrench a link
     /// wrench there), and the System's against the references: finite differences for the first
-    /// finite_difference_states states, automatic differentiation for `automatic_states`.
+    /// finite_difference_states states, automatic differentiation for `automatic_count`.
     template <int N>
-    void checkManipulator(const Manipulator<double, N> &robot, const std::string &name, int automatic_states)
+    void checkManipulator(const Manipulator<double, N> &robot, const std::string &name, int automatic_count)
     {
         using Vector = Eigen::Matrix<double, N, 1>;
         const System<double> &system = robot;
         const System<AutoDiff> automatic = system.cast<AutoDiff>();
         const std::string end_effector = robot.getJoint(robot.getEEJoint()).getChildLink();
-        const int states = std::max(finite_difference_states, automatic_states);
+        const int states = std::max(finite_difference_states, automatic_count);
         std::cout << "[          ] " << name << ": " << states << " random states (" << finite_difference_states << " with finite differences)\n";
         std::mt19937 rng(11);
         for (int k = 0; k < states; ++k)
@@ -298,7 +325,7 @@ namespace
               << "without a wrench";
             if (k < finite_difference_states)
             {
-                checkState(system, k < automatic_states ? &automatic : nullptr, s, "the system");
+                checkState(system, k < automatic_count ? &automatic : nullptr, s, "the system");
             }
             else
             {
@@ -391,12 +418,12 @@ namespace
 
 TEST(DynamicsDerivatives, ThePandaManipulatorAgreesWithFiniteAndAutomaticDifferentiation)
 {
-    checkManipulator(FrankaEmikaRobot<double>(), "Panda (Manipulator<double, 7>)", panda_automatic_states);
+    checkManipulator(FrankaEmikaRobot<double>(), "Panda (Manipulator<double, 7>)", automatic_states);
 }
 
 TEST(DynamicsDerivatives, TheUR5ManipulatorAgreesWithFiniteAndAutomaticDifferentiation)
 {
-    checkManipulator(UR5<double>(), "UR5 (Manipulator<double, 6>)", finite_difference_states);
+    checkManipulator(UR5<double>(), "UR5 (Manipulator<double, 6>)", automatic_states);
 }
 
 TEST(DynamicsDerivatives, EveryRealRobotAgreesWithFiniteAndAutomaticDifferentiation)
@@ -407,7 +434,7 @@ TEST(DynamicsDerivatives, EveryRealRobotAgreesWithFiniteAndAutomaticDifferentiat
     for (const char *file : { "franka_panda.urdf", "ur10.urdf", "kuka_iiwa7.urdf", "solo12.urdf", "nao.urdf" })
     {
         const System<double> system = loadSystemFromUrdf<double>(real_directory + file);
-        checkRandomStates(system, file, finite_difference_states, seed++);
+        checkRandomStates(system, file, seed++);
     }
 }
 
@@ -417,8 +444,8 @@ TEST(DynamicsDerivatives, AHandMadeTreeOfEveryJointKindAgrees)
     ASSERT_FALSE(tree.hasFollowers());
     ASSERT_TRUE(coupled.hasFollowers());
     ASSERT_EQ(coupled.getDoF(), tree.getDoF() - 1);
-    checkRandomStates(tree, "hand-made tree", finite_difference_states, 21);
-    checkRandomStates(coupled, "hand-made tree with a follower", finite_difference_states, 22);
+    checkRandomStates(tree, "hand-made tree", 21);
+    checkRandomStates(coupled, "hand-made tree with a follower", 22);
 }
 
 TEST(DynamicsDerivatives, SpecialStatesAgree)
