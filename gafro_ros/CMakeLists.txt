@@ -55,6 +55,11 @@ add_library(gafro_ros_optimal_control
 target_link_libraries(gafro_ros_optimal_control PUBLIC gafro_ros_inverse_kinematics)
 add_dependencies(gafro_ros_optimal_control ${catkin_EXPORTED_TARGETS})
 
+# Each library's light sources compile as one translation unit: their shared cost (the ROS, Eigen and gafro headers)
+# once, not once per source. The solvers' units, the heavy ones, stay apart and compile beside it.
+set_target_properties(gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_optimal_control PROPERTIES UNITY_BUILD ON)
+set_source_files_properties(src/inverse_kinematics_solver.cpp src/optimal_control.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+
 # The primitive publisher reads its list as YAML text.
 find_package(yaml-cpp REQUIRED)
 add_library(gafro_ros_primitive_publisher src/primitive_publisher.cpp)
