@@ -9,13 +9,16 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <array>
 #include <gafro/robot.hpp>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <random>
+#include <string>
 #include <unsupported/Eigen/AutoDiff>
+#include <vector>
 
 namespace
 {
@@ -345,8 +348,9 @@ namespace
             { "  by AutoDiff", "acceleration_derivatives_autodiff", "forward_dynamics" },
             { "  by central differences", "acceleration_derivatives_finite_differences", "forward_dynamics" },
         };
-        std::cout << "\ngafro built with " << GAFRO_BENCHMARK_FLAGS << "; Franka Emika Panda, ns per call and the ratio to RNEA (torques) or ABA "
-                  << "(M^-1, accelerations)\n";
+        std::cout << "\ngafro built with " << GAFRO_BENCHMARK_FLAGS
+                  << "; Franka Emika Panda, ns per call (the fastest repetition where there are several) and "
+                  << "the ratio to RNEA (torques) or ABA (M^-1, accelerations)\n";
         std::cout << std::left << std::setw(28) << "algorithm" << std::right << std::setw(12) << "fixed" << std::setw(10) << "ratio" << std::setw(12)
                   << "System" << std::setw(10) << "ratio"
                   << "\n";
@@ -365,29 +369,45 @@ namespace
     }
 }  // namespace
 
-BENCHMARK(fixedInverseDynamics)->Name("fixed/inverse_dynamics");
-BENCHMARK(fixedForwardDynamics)->Name("fixed/forward_dynamics");
-BENCHMARK(fixedTorqueDerivatives)->Name("fixed/torque_derivatives");
-BENCHMARK(fixedTorqueDerivativesByAutoDiff)->Name("fixed/torque_derivatives_autodiff");
-BENCHMARK(fixedTorqueDerivativesByFiniteDifferences)->Name("fixed/torque_derivatives_finite_differences");
-BENCHMARK(fixedMinverse)->Name("fixed/minverse");
-BENCHMARK(fixedMinverseByCholesky)->Name("fixed/minverse_cholesky");
-BENCHMARK(fixedAccelerationDerivatives)->Name("fixed/acceleration_derivatives");
-BENCHMARK(fixedAccelerationDerivativesByAutoDiff)->Name("fixed/acceleration_derivatives_autodiff");
-BENCHMARK(fixedAccelerationDerivativesByFiniteDifferences)->Name("fixed/acceleration_derivatives_finite_differences");
-BENCHMARK(systemInverseDynamics)->Name("system/inverse_dynamics");
-BENCHMARK(systemForwardDynamics)->Name("system/forward_dynamics");
-BENCHMARK(systemTorqueDerivatives)->Name("system/torque_derivatives");
-BENCHMARK(systemTorqueDerivativesByAutoDiff)->Name("system/torque_derivatives_autodiff");
-BENCHMARK(systemTorqueDerivativesByFiniteDifferences)->Name("system/torque_derivatives_finite_differences");
-BENCHMARK(systemMinverse)->Name("system/minverse");
-BENCHMARK(systemMinverseByCholesky)->Name("system/minverse_cholesky");
-BENCHMARK(systemAccelerationDerivatives)->Name("system/acceleration_derivatives");
-BENCHMARK(systemAccelerationDerivativesByAutoDiff)->Name("system/acceleration_derivatives_autodiff");
-BENCHMARK(systemAccelerationDerivativesByFiniteDifferences)->Name("system/acceleration_derivatives_finite_differences");
+BENCHMARK(fixedInverseDynamics)->Name("fixed/inverse_dynamics")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(fixedForwardDynamics)->Name("fixed/forward_dynamics")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(fixedTorqueDerivatives)->Name("fixed/torque_derivatives")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(fixedTorqueDerivativesByAutoDiff)->Name("fixed/torque_derivatives_autodiff")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(fixedTorqueDerivativesByFiniteDifferences)->Name("fixed/torque_derivatives_finite_differences")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(fixedMinverse)->Name("fixed/minverse")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(fixedMinverseByCholesky)->Name("fixed/minverse_cholesky")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(fixedAccelerationDerivatives)->Name("fixed/acceleration_derivatives")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(fixedAccelerationDerivativesByAutoDiff)->Name("fixed/acceleration_derivatives_autodiff")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(fixedAccelerationDerivativesByFiniteDifferences)
+  ->Name("fixed/acceleration_derivatives_finite_differences")
+  ->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(systemInverseDynamics)->Name("system/inverse_dynamics")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(systemForwardDynamics)->Name("system/forward_dynamics")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(systemTorqueDerivatives)->Name("system/torque_derivatives")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(systemTorqueDerivativesByAutoDiff)->Name("system/torque_derivatives_autodiff")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(systemTorqueDerivativesByFiniteDifferences)->Name("system/torque_derivatives_finite_differences")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(systemMinverse)->Name("system/minverse")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(systemMinverseByCholesky)->Name("system/minverse_cholesky")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(systemAccelerationDerivatives)->Name("system/acceleration_derivatives")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(systemAccelerationDerivativesByAutoDiff)->Name("system/acceleration_derivatives_autodiff")->Apply(gafro_benchmark::addMinimum);
+BENCHMARK(systemAccelerationDerivativesByFiniteDifferences)
+  ->Name("system/acceleration_derivatives_finite_differences")
+  ->Apply(gafro_benchmark::addMinimum);
 
 int main(int argc, char **argv)
 {
+    // By default each benchmark runs 10 times, in random order among the others, and the tables take the fastest run
+    // of each: the ratios then compare each algorithm's own time, not the interference (other processes, a busy
+    // sibling core) that each happened to meet. --benchmark_repetitions=1 gives a single run of each.
+    std::vector<char *> arguments(argv, argv + argc);
+    std::string repetitions = "--benchmark_repetitions=10", interleaving = "--benchmark_enable_random_interleaving=true",
+                aggregates = "--benchmark_report_aggregates_only=true", time = "--benchmark_min_time=0.1";
+    if (std::none_of(argv, argv + argc, [](const char *a) { return std::string(a).starts_with("--benchmark_repetitions"); }))
+    {
+        arguments.insert(arguments.begin() + 1, { repetitions.data(), interleaving.data(), aggregates.data(), time.data() });
+    }
+    argc = static_cast<int>(arguments.size());
+    argv = arguments.data();
     benchmark::Initialize(&argc, argv);
     benchmark::AddCustomContext("gafro flags", GAFRO_BENCHMARK_FLAGS);
     printAgreement();

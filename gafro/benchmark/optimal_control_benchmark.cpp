@@ -106,6 +106,9 @@ namespace
         int reached = 0;
         int solves = 0;
         std::vector<double> milliseconds, iterations;
+        gafro::OptimalControlTimings timings;  // summed over the solves
+        int total_iterations = 0;
+        int nodes = 0;
     };
 
     template <class Tool, class Target>
@@ -117,6 +120,13 @@ namespace
         const gafro::BoxFddpResult<double, 7> result = gafro::solveBoxFddp(problem);
         stats.milliseconds.push_back(millisecondsSince(begin));
         stats.iterations.push_back(double(result.iterations));
+        stats.timings.calc += result.timings.calc;
+        stats.timings.calc_diff += result.timings.calc_diff;
+        stats.timings.backward_pass += result.timings.backward_pass;
+        stats.timings.forward_pass += result.timings.forward_pass;
+        stats.timings.rollout_count += result.timings.rollout_count;
+        stats.total_iterations += result.iterations;
+        stats.nodes = problem.nodes();
         ++stats.solves;
         stats.reached += problem.taskResidual(result.xs.back()) <= 1e-4 ? 1 : 0;
     }
@@ -154,6 +164,33 @@ namespace
         return (ready + Vector7::NullaryExpr([&] { return offset(rng); })).cwiseMax(lower).cwiseMin(upper);
     }
 
+    /// The iterations of all the solves: their phases (the warm start's task IK and quintic excluded, its calc included)
+    /// summed over every pair and divided by the iterations, as Crocoddyl reports a solve's iterations.
+    void printIterationsOfSolves(const std::map<std::string, Stats> &stats)
+    {
+        gafro::OptimalControlTimings total;
+        int iterations = 0, nodes = 1;
+        for (const auto &[name, s] : stats)
+        {
+            nodes = s.nodes;
+            total.calc += s.timings.calc;
+            total.calc_diff += s.timings.calc_diff;
+            total.backward_pass += s.timings.backward_pass;
+            total.forward_pass += s.timings.forward_pass;
+            total.rollout_count += s.timings.rollout_count;
+            iterations += s.total_iterations;
+        }
+        const double seconds = total.calc + total.calc_diff + total.backward_pass + total.forward_pass;
+        std::cout << "an iteration of these solves (" << iterations << " iterations): " << std::fixed << std::setprecision(3)
+                  << 1e3 * seconds / std::max(1, iterations) << " ms\n";
+        printPhase("calc", total.calc, std::max(1, iterations), nodes);
+        printPhase("calcDiff", total.calc_diff, std::max(1, iterations), nodes);
+        printPhase("backward pass", total.backward_pass, std::max(1, iterations), nodes);
+        printPhase("forward pass", total.forward_pass, std::max(1, iterations), nodes);
+        std::cout << "  rollouts of the line search per iteration: " << std::setprecision(2) << double(total.rollout_count) / std::max(1, iterations)
+                  << "\n";
+    }
+
     /// near: targets within a second's reach of ready (nearReady); else anywhere within the limits.
     void reachingRates(int targets, bool near)
     {
@@ -176,6 +213,7 @@ namespace
                       << std::setw(8) << quantile(s.iterations, 0.95) << std::setprecision(1) << std::setw(12) << quantile(s.milliseconds, 0.5)
                       << std::setw(10) << quantile(s.milliseconds, 0.95) << "\n";
         }
+        printIterationsOfSolves(stats);
     }
 
     /// Model predictive control tracking a sphere of 3 cm radius moving at 0.2 m/s on a circle of 10 cm radius, with the
@@ -213,8 +251,9 @@ namespace
         std::cout << "\nmodel predictive control, " << nodes << " nodes, " << mpc.getOptions().iterations_per_tick << " iteration per tick, "
                   << milliseconds.size() << " ticks after the first second: median " << std::fixed << std::setprecision(3)
                   << quantile(milliseconds, 0.5) << " ms (" << std::setprecision(2) << 1e3 * quantile(milliseconds, 0.5) / nodes
-                  << " us per node), p95 " << std::setprecision(3) << quantile(milliseconds, 0.95) << " ms, largest " << quantile(milliseconds, 1.0)
-                  << " ms; largest distance of the tool from the sphere " << std::setprecision(2) << 1e3 * worst << " mm\n";
+                  << " us per node), p95 " << std::setprecision(3) << quantile(milliseconds, 0.95) << " ms, p99 " << quantile(milliseconds, 0.99)
+                  << " ms, largest " << quantile(milliseconds, 1.0) << " ms; largest distance of the tool from the sphere " << std::setprecision(2)
+                  << 1e3 * worst << " mm\n";
     }
 }  // namespace
 
