@@ -258,7 +258,6 @@ namespace
         tf2_ros::Buffer buffer_;
         tf2_ros::TransformListener listener_{ buffer_ };
         ros::Publisher feedback_;
-        ros::Subscriber states_, status_, solutions_, updates_;
         mutable std::mutex mutex_;
         sensor_msgs::JointState::ConstPtr state_;
         int state_count_ = 0;
@@ -266,6 +265,9 @@ namespace
         std::string status_text_;
         float box_red_ = -1, box_green_ = -1;
         std::mt19937 rng_{ 5 };
+        // Last, so destroyed first: a subscriber's destruction waits for its callback in progress on the spinner's
+        // threads, which writes the members above (declared before them, a callback could write them destroyed).
+        ros::Subscriber states_, status_, solutions_, updates_;
     };
 
     ros::WallTime InteractiveTarget::start_;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl_parser/kdl_parser.hpp>
+#include <mutex>
 #include <numbers>
 #include <random>
 #include <ros/ros.h>
@@ -122,9 +123,18 @@ TEST(NodeOnRealRobots, SolvesEachChainCheckedByKdl)
         ASSERT_TRUE(ros::service::waitForService("/" + robot.ns + "/solve_inverse_kinematics", ros::Duration(60)));
         ros::ServiceClient pose = node.serviceClient<gafro_msgs::SolveInverseKinematics>("/" + robot.ns + "/solve_inverse_kinematics");
         ros::ServiceClient primitive = node.serviceClient<gafro_msgs::ReachPrimitive>("/" + robot.ns + "/reach_primitive");
+        // Written on the spinner's thread, read on this one.
+        std::mutex mutex;
         sensor_msgs::JointState::ConstPtr published;
-        const ros::Subscriber states = node.subscribe<sensor_msgs::JointState>(
-          "/" + robot.ns + "/ik/joint_states", 10, [&](const sensor_msgs::JointState::ConstPtr &m) { published = m; });
+        const ros::Subscriber states = node.subscribe<sensor_msgs::JointState>("/" + robot.ns + "/ik/joint_states", 10,
+                                                                               [&](const sensor_msgs::JointState::ConstPtr &m) {
+                                                                                   const std::lock_guard<std::mutex> lock(mutex);
+                                                                                   published = m;
+                                                                               });
+        const auto latest = [&] {
+            const std::lock_guard<std::mutex> lock(mutex);
+            return published;
+        };
         std::mt19937 rng(17);
         int solved = 0;
         const int trials = 50;
@@ -177,13 +187,14 @@ TEST(NodeOnRealRobots, SolvesEachChainCheckedByKdl)
         EXPECT_GE(solved, trials - 1) << "of " << trials << " reachable targets";
         EXPECT_LE(transport_failures, 1) << "service calls that failed in transport";
         // The last solution's state: every moving joint of the robot, finite.
-        for (int wait = 0; wait < 100 && (!published || published->name.size() != robot.moving_joints); ++wait)
+        for (int wait = 0; wait < 100 && (!latest() || latest()->name.size() != robot.moving_joints); ++wait)
         {
             ros::Duration(0.02).sleep();
         }
-        ASSERT_TRUE(published);
-        EXPECT_EQ(published->name.size(), robot.moving_joints);
-        for (const double x : published->position)
+        const sensor_msgs::JointState::ConstPtr last = latest();
+        ASSERT_TRUE(last);
+        EXPECT_EQ(last->name.size(), robot.moving_joints);
+        for (const double x : last->position)
         {
             EXPECT_TRUE(std::isfinite(x));
         }
