@@ -79,9 +79,19 @@ namespace gafro::detail
         RigidInertia<T> out;
         out.mass = b.mass;
         out.h = rh + mp;
-        out.rotational.noalias() = r * b.rotational * r.transpose();
-        out.rotational.noalias() -= (mp + rh) * p.transpose() + p * rh.transpose();
-        out.rotational.diagonal().array() += mp.dot(p) + T(2) * p.dot(rh);
+        // Symmetric: the upper triangle, mirrored.
+        const Eigen::Matrix<T, 3, 3> ra = r * b.rotational;
+        const Eigen::Matrix<T, 3, 1> &h = out.h;
+        const T diagonal = mp.dot(p) + T(2) * p.dot(rh);
+        for (int i = 0; i < 3; ++i)
+        {
+            for (int j = i; j < 3; ++j)
+            {
+                out.rotational(i, j) = ra.row(i).dot(r.row(j)) - h(i) * p(j) - p(i) * rh(j);
+                out.rotational(j, i) = out.rotational(i, j);
+            }
+            out.rotational(i, i) += diagonal;
+        }
         return out;
     }
 
@@ -201,8 +211,10 @@ namespace gafro::detail
         const T uh2 = T(2) * w.uh[j];
         // P x = (Y + Y^T + 2 u.h) x - n x x, P^T x = (Y + Y^T + 2 u.h) x + n x x; BC x = (P x_w, -2 k x x_w) and
         // BC^T x = (P^T x_w + 2 k x x_v, 0) for x = (x_w, x_v).
-        const Vector3 ys = y * s.top + y.transpose() * s.top + uh2 * s.top;
-        const Vector3 yds = y * ds.top + y.transpose() * ds.top + uh2 * ds.top;
+        Eigen::Matrix<T, 3, 3> y_sum = y + y.transpose();  // Y + Y^T + 2 u.h
+        y_sum.diagonal().array() += uh2;
+        const Vector3 ys = y_sum * s.top;
+        const Vector3 yds = y_sum * ds.top;
         const Vector3 ns = nc.cross(s.top);
         const Pair3<T> ids = rigidInertiaTimes(ic, ds);
         const Pair3<T> ialpha = rigidInertiaTimes(ic, w.alpha[j]);
