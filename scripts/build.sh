@@ -9,4 +9,4 @@ if [ ! -e "$WORKSPACE/src" ]; then
 fi
 cd "$WORKSPACE"
 log "catkin_make in $WORKSPACE"
-catkin_make -j"$BUILD_JOBS" "${CATKIN_ARGS[@]}" "$@"
+catkin_make -j"$JOBS" "${CATKIN_ARGS[@]}" "$@"

@@ -5,9 +5,6 @@ REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 # The catkin workspace: its src is a link to this repository, so build output stays out of the tree.
 WORKSPACE="${GAFRO_WORKSPACE:-$REPO/.ws}"
 JOBS="${GAFRO_JOBS:-$(nproc)}"
-# The build runs one compiler more than there are cores: it keeps them busy while another job links or waits for a
-# library (about a minute of a fresh build's 12 ran on one core or none with one job per core).
-BUILD_JOBS="${GAFRO_BUILD_JOBS:-$((JOBS + 1))}"
 
 # Debian's ROS needs Debian's python3 (catkin_pkg, rospkg); a python3 earlier on PATH breaks catkin.
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:$PATH"
