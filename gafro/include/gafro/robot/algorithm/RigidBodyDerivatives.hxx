@@ -271,12 +271,13 @@ namespace gafro::detail
             tau(j) = dot(s, w.force[j]);
             dtau_dq(j, j) = dot(s, t.g);
             dtau_dv(j, j) = dot(s, t.h);
+            const Pair3<T> is2 = { T(2) * t.is.top, T(2) * t.is.bottom };
             for (int k = model.bodies[j].parent; k >= 0; k = model.bodies[k].parent)
             {
                 dtau_dq(k, j) = dot(w.s[k], t.g);
                 dtau_dv(k, j) = dot(w.s[k], t.h);
                 dtau_dq(j, k) = dot(t.is, w.alpha[k]) + t.bs.dot(w.ds[k].top);
-                dtau_dv(j, k) = t.bs.dot(w.s[k].top) + T(2) * dot(t.is, w.ds[k]);
+                dtau_dv(j, k) = t.bs.dot(w.s[k].top) + dot(is2, w.ds[k]);
             }
             const int parent = model.bodies[j].parent;
             if (parent >= 0)
@@ -306,13 +307,26 @@ namespace gafro::detail
         derivativeForwardPass<T, N>(model, x, dq, ddq, gravity, external, w);
         dtau_dq.resize(n, n);
         dtau_dv.resize(n, n);
-        dtau_dq.setZero();
-        dtau_dv.setZero();
+        // In a serial chain every pair of joints is an ancestor and a descendant, whose entries the backward pass writes;
+        // a tree leaves those of joints on different branches, which are zero.
+        bool serial = true;
+        for (int i = 0; i < n; ++i)
+        {
+            serial = serial && model.bodies[i].parent == i - 1;
+        }
+        if (!serial)
+        {
+            dtau_dq.setZero();
+            dtau_dv.setZero();
+        }
         if (gravity_torques != nullptr)
         {
             gravity_torques->tau.resize(n);
             gravity_torques->dq.resize(n, n);
-            gravity_torques->dq.setZero();  // the entries of joints on different branches
+            if (!serial)
+            {
+                gravity_torques->dq.setZero();
+            }
         }
         return derivativeBackwardPass<T, N>(model, w, gravity, gravity_torques, dtau_dq, dtau_dv);
     }
