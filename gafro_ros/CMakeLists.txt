@@ -57,7 +57,10 @@ add_dependencies(gafro_ros_optimal_control ${catkin_EXPORTED_TARGETS})
 
 # Each library's light sources compile as one translation unit: their shared cost (the ROS, Eigen and gafro headers)
 # once, not once per source. The solvers' units, the heavy ones, stay apart and compile beside it.
-set_target_properties(gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_optimal_control PROPERTIES UNITY_BUILD ON)
+# CMAKE_UNITY_BUILD, when given, decides (OFF: each source alone, as a check that each includes what it uses).
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set_target_properties(gafro_ros_conversions gafro_ros_inverse_kinematics gafro_ros_optimal_control PROPERTIES UNITY_BUILD ON)
+endif()
 set_source_files_properties(src/inverse_kinematics_solver.cpp src/optimal_control.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # The primitive publisher reads its list as YAML text.

@@ -24,7 +24,10 @@ add_dependencies(gafro_rviz_geometry ${catkin_EXPORTED_TARGETS})
 
 add_library(gafro_rviz_plugins src/displays.cpp src/primitive_visual.cpp src/frame_rate_display.cpp)
 # Each library compiles as one translation unit: the rviz, OGRE and Qt headers once, not once per source.
-set_target_properties(gafro_rviz_geometry gafro_rviz_plugins PROPERTIES UNITY_BUILD ON)
+# CMAKE_UNITY_BUILD, when given, decides (OFF: each source alone, as a check that each includes what it uses).
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set_target_properties(gafro_rviz_geometry gafro_rviz_plugins PROPERTIES UNITY_BUILD ON)
+endif()
 target_link_libraries(gafro_rviz_plugins gafro_rviz_geometry ${catkin_LIBRARIES} Qt5::Widgets)
 
 install(TARGETS gafro_rviz_plugins LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

@@ -396,17 +396,28 @@ BENCHMARK(systemAccelerationDerivativesByFiniteDifferences)
 
 int main(int argc, char **argv)
 {
-    // By default each benchmark runs 10 times, in random order among the others, and the tables take the fastest run
-    // of each: the ratios then compare each algorithm's own time, not the interference (other processes, a busy
-    // sibling core) that each happened to meet. --benchmark_repetitions=1 gives a single run of each.
-    std::vector<char *> arguments(argv, argv + argc);
-    std::string repetitions = "--benchmark_repetitions=10", interleaving = "--benchmark_enable_random_interleaving=true",
-                aggregates = "--benchmark_report_aggregates_only=true", time = "--benchmark_min_time=0.1";
-    if (std::none_of(argv, argv + argc, [](const char *a) { return std::string(a).starts_with("--benchmark_repetitions"); }))
+    // By default each benchmark runs 10 times, in random order among the others, for 0.1 s at least, and the tables take
+    // the fastest run of each: the ratios then compare each algorithm's own time, not the interference (other
+    // processes, a busy sibling core) that each happened to meet. Each default gives way to the same flag given on the
+    // command line (--benchmark_repetitions=1: a single run of each).
+    const std::vector<std::string> defaults = { "--benchmark_repetitions=10", "--benchmark_enable_random_interleaving=true",
+                                                "--benchmark_report_aggregates_only=true", "--benchmark_min_time=0.1" };
+    std::vector<std::string> chosen;
+    for (const std::string &flag : defaults)
     {
-        arguments.insert(arguments.begin() + 1, { repetitions.data(), interleaving.data(), aggregates.data(), time.data() });
+        const std::string name = flag.substr(0, flag.find('=') + 1);
+        if (std::none_of(argv, argv + argc, [&](const char *a) { return std::string(a).starts_with(name); }))
+        {
+            chosen.push_back(flag);
+        }
+    }
+    std::vector<char *> arguments(argv, argv + argc);
+    for (std::size_t k = 0; k < chosen.size(); ++k)
+    {
+        arguments.insert(arguments.begin() + std::min<std::ptrdiff_t>(1 + static_cast<std::ptrdiff_t>(k), std::ssize(arguments)), chosen[k].data());
     }
     argc = static_cast<int>(arguments.size());
+    arguments.push_back(nullptr);
     argv = arguments.data();
     benchmark::Initialize(&argc, argv);
     benchmark::AddCustomContext("gafro flags", GAFRO_BENCHMARK_FLAGS);

@@ -108,6 +108,7 @@ namespace
         std::vector<double> milliseconds, iterations;
         gafro::OptimalControlTimings timings;  // summed over the solves
         int total_iterations = 0;
+        int converged = 0;  // solves whose last iteration converged: it ran no line search
         int nodes = 0;
     };
 
@@ -126,6 +127,7 @@ namespace
         stats.timings.forward_pass += result.timings.forward_pass;
         stats.timings.rollout_count += result.timings.rollout_count;
         stats.total_iterations += result.iterations;
+        stats.converged += result.status == gafro::OptimalControlStatus::converged ? 1 : 0;
         stats.nodes = problem.nodes();
         ++stats.solves;
         stats.reached += problem.taskResidual(result.xs.back()) <= 1e-4 ? 1 : 0;
@@ -169,10 +171,11 @@ namespace
     void printIterationsOfSolves(const std::map<std::string, Stats> &stats)
     {
         gafro::OptimalControlTimings total;
-        int iterations = 0, nodes = 1;
+        int iterations = 0, nodes = 1, converged = 0;
         for (const auto &[name, s] : stats)
         {
             nodes = s.nodes;
+            converged += s.converged;
             total.calc += s.timings.calc;
             total.calc_diff += s.timings.calc_diff;
             total.backward_pass += s.timings.backward_pass;
@@ -189,6 +192,11 @@ namespace
         printPhase("forward pass", total.forward_pass, std::max(1, iterations), nodes);
         std::cout << "  rollouts of the line search per iteration: " << std::setprecision(2) << double(total.rollout_count) / std::max(1, iterations)
                   << "\n";
+        // A converging iteration stops before its line search: the others, with the forward passes on them alone.
+        const int searched = std::max(1, iterations - converged);
+        std::cout << "  an iteration with a line search (" << searched << " of them): " << std::setprecision(3)
+                  << 1e3 * ((total.calc + total.calc_diff + total.backward_pass) / std::max(1, iterations) + total.forward_pass / searched) << " ms, "
+                  << std::setprecision(2) << double(total.rollout_count) / searched << " rollouts\n";
     }
 
     /// near: targets within a second's reach of ready (nearReady); else anywhere within the limits.

@@ -154,7 +154,10 @@ namespace gafro::detail
             b.origin_translation = b.origin.getTranslation();
             b.mass = b.inertia.mass();
             b.first_moment = b.inertia.mass() * b.inertia.centerOfMass();
-            b.rotational = b.inertia.tensorAboutOrigin();
+            // Symmetric to the bit (Inertia accepts an asymmetry within the model-data tolerance): the algorithms that
+            // use its upper triangle only (the derivatives' world inertias) and those that use all of it agree.
+            const Eigen::Matrix<T, 3, 3> tensor = b.inertia.tensorAboutOrigin();
+            b.rotational = T(0.5) * (tensor + tensor.transpose());
             b.axis_index = -1;
             for (int k = 0; k < 3; ++k)
             {
